@@ -1,0 +1,600 @@
+// rigid::SO3 — rotations of 3-space, stored as a unit quaternion.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#include "rigid/common.hpp"
+#include "rigid/detail/math.hpp"
+#include "rigid/quaternion.hpp"
+
+namespace rigid {
+
+template <class T>
+class SO3;
+
+using SO3d = SO3<double>;
+using SO3f = SO3<float>;
+
+/// An axis and an angle: the rotation by `angle` radians about the unit vector `axis`
+/// (right-hand rule).
+template <class T>
+struct AxisAngle {
+  Vector3<T> axis;
+  T angle;
+};
+
+/// hat(a) = [[0, -a3, a2], [a3, 0, -a1], [-a2, a1, 0]], so that hat(a) b = a x b.
+template <
+    class Derived,
+    std::enable_if_t<Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 1, int> = 0>
+Matrix3<typename Derived::Scalar> hat(const Eigen::MatrixBase<Derived>& a) noexcept {
+  using T = typename Derived::Scalar;
+  Matrix3<T> m;
+  m << T(0), -a(2), a(1), a(2), T(0), -a(0), -a(1), a(0), T(0);
+  return m;
+}
+
+/// vee(M): the vector a with hat(a) = (M - M^T)/2, the skew-symmetric part of M; the
+/// inverse of hat on skew-symmetric matrices.
+template <
+    class Derived,
+    std::enable_if_t<Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 3, int> = 0>
+Vector3<typename Derived::Scalar> vee(const Eigen::MatrixBase<Derived>& m) noexcept {
+  using T = typename Derived::Scalar;
+  return Vector3<T>(m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1)) / T(2);
+}
+
+/// Lie bracket of so(3): [a, b] = vee(hat(a) hat(b) - hat(b) hat(a)) = a x b.
+template <class DA, class DB,
+          std::enable_if_t<DA::RowsAtCompileTime == 3 && DA::ColsAtCompileTime == 1, int> = 0>
+Vector3<typename DA::Scalar> lie_bracket(const Eigen::MatrixBase<DA>& a,
+                                         const Eigen::MatrixBase<DB>& b) noexcept {
+  return a.cross(b);
+}
+
+namespace detail {
+template <class Derived>
+struct traits;
+
+template <class T>
+struct traits<SO3<T>> {
+  using Scalar = T;
+  using Coeffs = Vector4<T>;
+};
+}  // namespace detail
+
+/// Storage-agnostic rotation operations shared by SO3<T>, Eigen::Map<SO3<T>> and
+/// Eigen::Map<const SO3<T>>. Derived provides `coeffs()`: the unit quaternion (x, y, z, w).
+/// The quaternion is kept unit by construction; products correct the norm to first
+/// order (see operator*), so long chains stay unit without `normalize()`.
+template <class Derived>
+class SO3Base {
+ public:
+  using Scalar = typename detail::traits<Derived>::Scalar;
+  using T = Scalar;
+  using Vector3 = rigid::Vector3<T>;
+  using Matrix3 = rigid::Matrix3<T>;
+  using Tangent = Vector3;
+  using Plain = SO3<T>;
+  /// Degrees of freedom (tangent dimension) and number of stored scalars.
+  static constexpr int DoF = 3;
+  static constexpr int num_parameters = 4;
+
+  /// The unit quaternion (x, y, z, w) as stored.
+  decltype(auto) coeffs() const noexcept { return derived().coeffs(); }
+  /// Pointer to the 4 stored scalars in memory order (x, y, z, w).
+  const T* data() const noexcept { return coeffs().data(); }
+
+  /// The unit quaternion q (w may be negative; q and -q are the same rotation).
+  Quaternion<T> quaternion() const noexcept {
+    const auto& c = coeffs();
+    return Quaternion<T>::from_xyzw(c[0], c[1], c[2], c[3]);
+  }
+
+  /// The rotation matrix R(q), with R p = q p q* (active), R_ab maps frame-b coordinates
+  /// into frame a.
+  Matrix3 matrix() const noexcept {
+    const auto& c = coeffs();
+    const T x = c[0], y = c[1], z = c[2], w = c[3];
+    const T tx = T(2) * x, ty = T(2) * y, tz = T(2) * z;
+    const T twx = tx * w, twy = ty * w, twz = tz * w;
+    const T txx = tx * x, txy = ty * x, txz = tz * x;
+    const T tyy = ty * y, tyz = tz * y, tzz = tz * z;
+    Matrix3 r;
+    r << T(1) - (tyy + tzz), txy - twz, txz + twy,  //
+        txy + twz, T(1) - (txx + tzz), tyz - twx,   //
+        txz - twy, tyz + twx, T(1) - (txx + tyy);
+    return r;
+  }
+
+  /// Logarithm: the rotation vector w = angle * axis with |w| in [0, pi], so exp(log R) = R.
+  /// The angle comes from atan(|v|/|w|) of the canonical (w >= 0) quaternion, accurate to a
+  /// few ulp everywhere. At exactly pi (w = 0) the axis sign is chosen so that its first
+  /// non-zero component is positive.
+  Tangent log() const noexcept {
+    using std::abs;
+    const auto& c = coeffs();
+    const T n2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    const T k = T(2) * canonical_sign() * detail::unit_log_coefficient(n2, abs(c[3]));
+    return Tangent(k * c[0], k * c[1], k * c[2]);
+  }
+
+  /// Rotation angle in [0, pi]: 2 atan2(|v|, |w|).
+  T angle() const noexcept {
+    using std::abs;
+    using std::atan2;
+    const auto& c = coeffs();
+    return T(2) * atan2(detail::stable_norm3(c[0], c[1], c[2]), abs(c[3]));
+  }
+
+  /// Axis and angle with the angle in [0, pi] and a unit axis: the axis of `log()`. At
+  /// angle 0 the axis is (1, 0, 0); at pi its first non-zero component is positive.
+  AxisAngle<T> axis_angle() const noexcept {
+    using std::abs;
+    using std::atan2;
+    const auto& c = coeffs();
+    const T n = detail::stable_norm3(c[0], c[1], c[2]);
+    if (!(n > T(0))) return {Vector3::UnitX(), T(0)};
+    const T k = canonical_sign() / n;
+    return {Vector3(k * c[0], k * c[1], k * c[2]), T(2) * atan2(n, abs(c[3]))};
+  }
+
+  /// The inverse rotation R^-1 = R^T, the conjugate quaternion.
+  Plain inverse() const noexcept {
+    const auto& c = coeffs();
+    return Plain::from_quaternion_unchecked(Quaternion<T>::from_xyzw(-c[0], -c[1], -c[2], c[3]));
+  }
+
+  /// Composition R_ac = R_ab * R_bc (apply R_bc first): the Hamilton product, followed by
+  /// one Newton step towards unit norm (a multiply by (3 - |q|^2)/2, no square root). Errors
+  /// therefore do not accumulate: after any number of products |q| stays within a few ulp
+  /// of 1 (tested over 10^6 products), where a plain product drifts linearly.
+  template <class Other>
+  Plain operator*(const SO3Base<Other>& o) const noexcept {
+    const auto& a = coeffs();
+    const auto& b = o.coeffs();
+    // The Hamilton product written out on the (x, y, z, w) coefficients, and the norm as
+    // scalar sums: through Quaternion temporaries or Eigen's squaredNorm (a horizontal
+    // vector reduction) GCC emits code twice as slow.
+    const T x = a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1];
+    const T y = a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0];
+    const T z = a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3];
+    const T w = a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2];
+    const T k = detail::unit_norm_correction(x * x + y * y + z * z + w * w);
+    return Plain::from_quaternion_unchecked(Quaternion<T>::from_xyzw(x * k, y * k, z * k, w * k));
+  }
+
+  /// Rotates a vector (or point): R p, via the quaternion (15 multiplications).
+  template <class D,
+            std::enable_if_t<D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1, int> = 0>
+  Vector3 operator*(const Eigen::MatrixBase<D>& p) const noexcept {
+    const auto& c = coeffs();
+    const T x = c[0], y = c[1], z = c[2], w = c[3];
+    // t = 2 u x p, then p + w t + u x t (written out: scalar code vectorises best here).
+    const T tx = T(2) * (y * p(2) - z * p(1));
+    const T ty = T(2) * (z * p(0) - x * p(2));
+    const T tz = T(2) * (x * p(1) - y * p(0));
+    return Vector3(p(0) + w * tx + (y * tz - z * ty), p(1) + w * ty + (z * tx - x * tz),
+                   p(2) + w * tz + (x * ty - y * tx));
+  }
+
+  /// Adjoint matrix Ad_R = R: R exp(w) R^-1 = exp(Ad_R w).
+  Matrix3 adjoint() const noexcept { return matrix(); }
+
+  /// The same rotation with scalar U.
+  template <class U>
+  SO3<U> cast() const noexcept {
+    return SO3<U>::from_quaternion_unchecked(quaternion().template cast<U>());
+  }
+
+  /// True when the two rotations' quaternions agree up to sign within tol (max norm of
+  /// q1 - q2 or q1 + q2), i.e. the rotations differ by an angle of about 2 tol or less.
+  template <class Other>
+  bool is_approx(const SO3Base<Other>& o, T tol = default_approx_tolerance<T>()) const noexcept {
+    const auto& a = coeffs();
+    const auto& b = o.coeffs();
+    const T dm = (a - b).squaredNorm();
+    const T dp = (a + b).squaredNorm();
+    return (dm < dp ? dm : dp) <= tol * tol;
+  }
+
+ protected:
+  const Derived& derived() const noexcept { return static_cast<const Derived&>(*this); }
+
+  /// +1 or -1: the sign that makes the stored quaternion canonical (w >= 0). At w = 0 (a
+  /// half turn, where q and -q are both canonical) the first non-zero of x, y, z is made
+  /// positive, so that the result depends on the rotation only, not on its storage.
+  T canonical_sign() const noexcept {
+    const auto& c = coeffs();
+    if (c[3] > T(0)) return T(1);
+    if (c[3] < T(0)) return T(-1);
+    const T first = c[0] != T(0) ? c[0] : (c[1] != T(0) ? c[1] : c[2]);
+    return first < T(0) ? T(-1) : T(1);
+  }
+};
+
+/// Operations that write to the storage (SO3<T> and Eigen::Map<SO3<T>>, not the const Map).
+template <class Derived>
+class SO3MutableBase : public SO3Base<Derived> {
+ public:
+  using typename SO3Base<Derived>::T;
+
+  using SO3Base<Derived>::data;
+  /// Mutable pointer to the 4 stored scalars (x, y, z, w); writes must keep unit norm.
+  T* data() noexcept { return mut().coeffs().data(); }
+
+  /// In-place composition *this = *this * o.
+  template <class Other>
+  Derived& operator*=(const SO3Base<Other>& o) noexcept {
+    const SO3<T> r = *this * o;
+    mut().coeffs() = r.coeffs();
+    return mut();
+  }
+
+  /// Rescales the quaternion to unit norm (undoes the drift of long product chains).
+  void normalize() noexcept {
+    using std::sqrt;
+    auto&& c = mut().coeffs();
+    c /= sqrt(c.squaredNorm());
+  }
+
+ private:
+  Derived& mut() noexcept { return static_cast<Derived&>(*this); }
+};
+
+/// A rotation of 3-space (an element of SO(3)), stored as a unit quaternion (x, y, z, w).
+/// `R_a_b` maps coordinates in frame b to frame a and is at once the orientation of b in a.
+template <class T>
+class SO3 : public SO3MutableBase<SO3<T>> {
+  using Base = SO3Base<SO3<T>>;
+
+ public:
+  using Scalar = T;
+  using Vector3 = rigid::Vector3<T>;
+  using Matrix3 = rigid::Matrix3<T>;
+  using Tangent = Vector3;
+
+  /// The identity rotation.
+  SO3() noexcept : q_(T(0), T(0), T(0), T(1)) {}
+  /// Copies any SO3 (including a Map).
+  template <class Other>
+  SO3(const SO3Base<Other>& o)
+  noexcept : q_(o.coeffs()) {}  // NOLINT: implicit by design
+
+  /// The identity rotation.
+  static SO3 identity() noexcept { return SO3(); }
+
+  /// exp(w) = I + (sin t/t) hat(w) + ((1 - cos t)/t^2) hat(w)^2 with t = |w| (Rodrigues),
+  /// built as the quaternion (cos(t/2), sin(t/2) w/t). Accurate to a few ulp for every w.
+  template <class D>
+  static SO3 exp(const Eigen::MatrixBase<D>& w) noexcept {
+    static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1, "exp takes a 3-vector");
+    const T h2 = (w(0) * w(0) + w(1) * w(1) + w(2) * w(2)) / T(4);
+    T cw;
+    T s;
+    detail::unit_exp_coefficients(h2, cw, s);
+    const T k = s / T(2);
+    return SO3(Vector4<T>(k * w(0), k * w(1), k * w(2), cw));
+  }
+
+  /// From a quaternion of any non-zero finite norm, normalised (without overflow or
+  /// underflow). Throws std::invalid_argument for a zero or non-finite quaternion.
+  static SO3 from_quaternion(const Quaternion<T>& q) {
+    using std::isfinite;
+    const T n = q.norm();
+    if (!isfinite(n) || !(n > T(0)))
+      throw std::invalid_argument(
+          std::string("rigid::SO3::from_quaternion: expected a non-zero finite quaternion, got ") +
+          describe(q));
+    return SO3(Vector4<T>(q.xyzw() / n));
+  }
+  /// From Eigen's quaternion; as from_quaternion(rigid::Quaternion).
+  static SO3 from_quaternion(const Eigen::Quaternion<T>& q) {
+    return from_quaternion(Quaternion<T>::from_eigen(q));
+  }
+  /// From a quaternion that is already unit (precondition, not checked): no normalisation.
+  static SO3 from_quaternion_unchecked(const Quaternion<T>& q) noexcept { return SO3(q.xyzw()); }
+
+  /// From a rotation matrix. Throws std::invalid_argument, naming the failed test (a
+  /// non-finite entry, not orthonormal, or a reflection with det R = -1), unless R is within
+  /// tol of a rotation: e^2 = (|r0|^2 - 1)^2 + (|r1|^2 - 1)^2 + 2 (r0.r1)^2 + |r2 - r0 x r1|^2
+  /// <= tol^2 for the columns r0, r1, r2 (to first order the Frobenius norm of R^T R - I;
+  /// default tol sqrt(epsilon): 1.5e-8 for double, 3.5e-4 for float). Converted by the
+  /// largest-pivot (Shepperd) method, then brought to unit norm, so a slightly
+  /// non-orthonormal input gives the nearby unit quaternion.
+  template <class D>
+  static SO3 from_matrix(const Eigen::MatrixBase<D>& r, T tol = default_tolerance<T>()) {
+    static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 3,
+                  "from_matrix takes a 3x3 matrix");
+    using std::abs;
+    // A reference for a plain matrix (a copy here would stall the vector loads that
+    // follow), a temporary for an expression.
+    const auto& m = r.eval();
+    // R is a rotation exactly when its first two columns are orthonormal and the third is
+    // their cross product (that also rules out det R = -1). One branch for every test: a
+    // NaN or inf entry makes e2 NaN or inf and fails `e2 <= tol^2` too; which test failed
+    // is worked out only on the throwing path.
+    const Vector3 c0 = m.col(0), c1 = m.col(1);
+    const T d00 = c0.squaredNorm() - T(1), d11 = c1.squaredNorm() - T(1), d01 = c0.dot(c1);
+    const T e2 = d00 * d00 + d11 * d11 + T(2) * d01 * d01 + (m.col(2) - c0.cross(c1)).squaredNorm();
+    if (!(e2 <= tol * tol)) throw_invalid_matrix(m, tol);
+    return SO3(shepperd(m));
+  }
+
+  /// From a matrix assumed to be a rotation (not checked): the largest-pivot (Shepperd)
+  /// method, accurate to a few ulp near 0 and near pi alike, normalised.
+  template <class D>
+  static SO3 from_matrix_unchecked(const Eigen::MatrixBase<D>& m) noexcept {
+    return SO3(shepperd(m));
+  }
+
+  /// The rotation nearest to M in the Frobenius norm: U diag(1, 1, det(U V^T)) V^T from the
+  /// SVD M = U S V^T. Throws std::invalid_argument for a non-finite M or one of rank < 3
+  /// (smallest singular value <= 3 eps times the largest), where the nearest rotation is
+  /// not unique or not meaningful.
+  template <class D>
+  static SO3 project(const Eigen::MatrixBase<D>& mat) {
+    const Matrix3 m = mat;
+    if (!m.allFinite())
+      throw std::invalid_argument(
+          "rigid::SO3::project: the matrix has a non-finite entry (NaN or inf); expected a "
+          "finite 3x3 matrix");
+    Eigen::JacobiSVD<Matrix3> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    if (svd.info() != Eigen::Success)
+      throw std::invalid_argument(
+          "rigid::SO3::project: the SVD of the matrix did not converge; expected a finite 3x3 "
+          "matrix");
+    const auto& sv = svd.singularValues();
+    if (!(sv(2) > T(3) * epsilon<T>() * sv(0)))
+      throw std::invalid_argument(
+          "rigid::SO3::project: the matrix is rank-deficient (smallest singular value is zero "
+          "to rounding); expected a matrix of full rank");
+    Matrix3 u = svd.matrixU();
+    const Matrix3& v = svd.matrixV();
+    if ((u * v.transpose()).determinant() < T(0)) u.col(2) = -u.col(2);
+    SO3 out = from_matrix_unchecked(u * v.transpose());
+    out.normalize();
+    return out;
+  }
+
+  /// The rotation by `angle` radians about `axis` (right-hand rule); the axis need not be
+  /// unit. Throws std::invalid_argument for a zero or non-finite axis or a non-finite angle.
+  template <class D>
+  static SO3 from_axis_angle(const Eigen::MatrixBase<D>& axis, T angle) {
+    using std::cos;
+    using std::isfinite;
+    using std::sin;
+    const T n = detail::stable_norm3(T(axis(0)), T(axis(1)), T(axis(2)));
+    if (!isfinite(n) || !(n > T(0)))
+      throw std::invalid_argument(
+          "rigid::SO3::from_axis_angle: the axis is zero or not finite; expected a non-zero "
+          "finite axis");
+    if (!isfinite(angle))
+      throw std::invalid_argument(
+          "rigid::SO3::from_axis_angle: the angle is not finite; expected a finite angle in "
+          "radians");
+    const T k = sin(angle / T(2)) / n;
+    return SO3(Vector4<T>(k * axis(0), k * axis(1), k * axis(2), cos(angle / T(2))));
+  }
+
+  /// Rot(x, t) = [[1, 0, 0], [0, c, -s], [0, s, c]].
+  static SO3 rot_x(T t) noexcept { return elementary(0, t); }
+  /// Rot(y, t) = [[c, 0, s], [0, 1, 0], [-s, 0, c]].
+  static SO3 rot_y(T t) noexcept { return elementary(1, t); }
+  /// Rot(z, t) = [[c, -s, 0], [s, c, 0], [0, 0, 1]].
+  static SO3 rot_z(T t) noexcept { return elementary(2, t); }
+
+  /// The minimal rotation (about a x b, by the angle between them) carrying the direction
+  /// of a onto the direction of b. For antiparallel a, b it is the half turn about the axis
+  /// perpendicular to a nearest to the coordinate axis a is least aligned with. Throws
+  /// std::invalid_argument for a zero or non-finite vector.
+  template <class DA, class DB>
+  static SO3 from_two_vectors(const Eigen::MatrixBase<DA>& a, const Eigen::MatrixBase<DB>& b) {
+    using std::abs;
+    using std::isfinite;
+    const T na = detail::stable_norm3(T(a(0)), T(a(1)), T(a(2)));
+    const T nb = detail::stable_norm3(T(b(0)), T(b(1)), T(b(2)));
+    if (!isfinite(na) || !isfinite(nb) || !(na > T(0)) || !(nb > T(0)))
+      throw std::invalid_argument(
+          "rigid::SO3::from_two_vectors: a vector is zero or not finite; expected two non-zero "
+          "finite vectors");
+    const Vector3 ua = a / na;
+    const Vector3 ub = b / nb;
+    // q ~ (1 + ua.ub, ua x ub): the half-way rotation; it degenerates only when antiparallel.
+    const T w = T(1) + ua.dot(ub);
+    if (w > T(8) * epsilon<T>()) {
+      const Vector3 c = ua.cross(ub);
+      return from_quaternion(Quaternion<T>::from_wxyz(w, c(0), c(1), c(2)));
+    }
+    int i = 0;
+    if (abs(ua(1)) < abs(ua(i))) i = 1;
+    if (abs(ua(2)) < abs(ua(i))) i = 2;
+    const Vector3 perp = ua.cross(Vector3::Unit(i)).normalized();
+    return SO3(Vector4<T>(perp(0), perp(1), perp(2), T(0)));
+  }
+
+  /// A rotation drawn uniformly (Haar measure) with the caller's generator, by Shoemake's
+  /// method from three uniform numbers.
+  template <class URBG>
+  static SO3 random(URBG& gen) {
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double u1 = u(gen), u2 = u(gen), u3 = u(gen);
+    const double two_pi = 2.0 * pi<double>();
+    const double a = sqrt(1.0 - u1), b = sqrt(u1);
+    Vector4<T> q(T(a * sin(two_pi * u2)), T(a * cos(two_pi * u2)), T(b * sin(two_pi * u3)),
+                 T(b * cos(two_pi * u3)));
+    return SO3(Vector4<T>(q / sqrt(q.squaredNorm())));
+  }
+
+  /// J_l(w) = I + ((1 - cos t)/t^2) hat(w) + ((t - sin t)/t^3) hat(w)^2, t = |w|:
+  /// exp(w + d) ~ exp(J_l(w) d) exp(w). Coefficients by series where the closed form cancels.
+  template <class D>
+  static Matrix3 left_jacobian(const Eigen::MatrixBase<D>& w) noexcept {
+    const T t2 = w.squaredNorm();
+    const Matrix3 k = hat(w);
+    return Matrix3::Identity() + detail::one_minus_cos_over_t2(t2) * k +
+           detail::t_minus_sin_over_t3(t2) * (k * k);
+  }
+  /// J_l(w)^-1 = I - hat(w)/2 + ((1 - (t/2) cot(t/2))/t^2) hat(w)^2, finite for t < 2 pi.
+  template <class D>
+  static Matrix3 left_jacobian_inverse(const Eigen::MatrixBase<D>& w) noexcept {
+    const T t2 = w.squaredNorm();
+    const Matrix3 k = hat(w);
+    return Matrix3::Identity() - k / T(2) + detail::inverse_jacobian_coefficient(t2) * (k * k);
+  }
+  /// J_r(w) = J_l(-w) = J_l(w)^T: exp(w + d) ~ exp(w) exp(J_r(w) d).
+  template <class D>
+  static Matrix3 right_jacobian(const Eigen::MatrixBase<D>& w) noexcept {
+    return left_jacobian(-w);
+  }
+  /// J_r(w)^-1 = J_l(-w)^-1.
+  template <class D>
+  static Matrix3 right_jacobian_inverse(const Eigen::MatrixBase<D>& w) noexcept {
+    return left_jacobian_inverse(-w);
+  }
+
+  /// The stored unit quaternion (x, y, z, w).
+  const Vector4<T>& coeffs() const noexcept { return q_; }
+  Vector4<T>& coeffs() noexcept { return q_; }
+
+ private:
+  explicit SO3(const Vector4<T>& q) noexcept : q_(q) {}
+
+  static SO3 elementary(int axis, T t) noexcept {
+    using std::cos;
+    using std::sin;
+    Vector4<T> q(T(0), T(0), T(0), cos(t / T(2)));
+    q(axis) = sin(t / T(2));
+    return SO3(q);
+  }
+
+  // Unit quaternion (x, y, z, w) of a rotation matrix by the largest pivot (Shepperd).
+  // With d_w = 1 + tr R and d_x = 1 + R00 - R11 - R22 (d_y, d_z alike), 4 q_p q is, for
+  // the pivot p: w -> (A, B, C, d_w), x -> (d_x, D, E, A), y -> (D, d_y, F, B),
+  // z -> (E, F, d_z, C), where A, B, C = R21 - R12, R02 - R20, R10 - R01 and
+  // D, E, F = R01 + R10, R02 + R20, R12 + R21. The largest d (>= 1, as the four sum to 4)
+  // is the pivot, so no component comes from cancellation; dividing that vector by its norm
+  // gives q exactly normalised. Selects instead of branches: the pivot is unpredictable.
+  template <class D>
+  static Vector4<T> shepperd(const Eigen::MatrixBase<D>& m) noexcept {
+    using std::sqrt;
+    const T dw = T(1) + m(0, 0) + m(1, 1) + m(2, 2);
+    const T dx = T(1) + m(0, 0) - m(1, 1) - m(2, 2);
+    const T dy = T(1) - m(0, 0) + m(1, 1) - m(2, 2);
+    const T dz = T(1) - m(0, 0) - m(1, 1) + m(2, 2);
+    const T a = m(2, 1) - m(1, 2), b = m(0, 2) - m(2, 0), c = m(1, 0) - m(0, 1);
+    const T d = m(0, 1) + m(1, 0), e = m(0, 2) + m(2, 0), f = m(1, 2) + m(2, 1);
+    const bool px = dx > dw && dx >= dy && dx >= dz;
+    const bool py = !px && dy > dw && dy >= dz;
+    const bool pz = !px && !py && dz > dw;
+    const T x = px ? dx : py ? d : pz ? e : a;
+    const T y = px ? d : py ? dy : pz ? f : b;
+    const T z = px ? e : py ? f : pz ? dz : c;
+    const T w = px ? a : py ? b : pz ? c : dw;
+    const T k = T(1) / sqrt(x * x + y * y + z * z + w * w);
+    return Vector4<T>(x * k, y * k, z * k, w * k);
+  }
+
+  // Out of line so that the validating factories stay small enough to inline.
+  [[noreturn]] static void throw_invalid_matrix(const Matrix3& m, T tol) {
+    std::ostringstream os;
+    os << "rigid::SO3::from_matrix: ";
+    const T err = (m.transpose() * m - Matrix3::Identity()).norm();
+    if (!m.allFinite())
+      os << "the matrix has a non-finite entry (NaN or inf); expected a finite rotation matrix";
+    else if (!(err <= tol))
+      os << "the matrix is not orthonormal: |R^T R - I| = " << err
+         << " (Frobenius) exceeds the tolerance " << tol << "; expected a rotation matrix";
+    else
+      os << "det R = " << m.determinant() << " (a reflection); expected a rotation with det R = +1";
+    throw std::invalid_argument(os.str());
+  }
+
+  static std::string describe(const Quaternion<T>& q) {
+    std::ostringstream os;
+    os << q;
+    return os.str();
+  }
+
+  Vector4<T> q_;
+};
+
+/// Geodesic distance |log(a^-1 b)| in [0, pi]: the angle of the rotation b a^-1.
+template <class DA, class DB>
+typename DA::Scalar distance(const SO3Base<DA>& a, const SO3Base<DB>& b) noexcept {
+  return (a.inverse() * b).angle();
+}
+
+/// Geodesic interpolation a exp(t log(a^-1 b)): a at t = 0, b at t = 1, along the shorter
+/// arc, at constant angular rate. At exactly a half turn apart the arc is log's choice.
+template <class DA, class DB>
+SO3<typename DA::Scalar> interpolate(const SO3Base<DA>& a, const SO3Base<DB>& b,
+                                     typename DA::Scalar t) noexcept {
+  return a * SO3<typename DA::Scalar>::exp(t * (a.inverse() * b).log());
+}
+
+}  // namespace rigid
+
+namespace rigid::detail {
+template <class T, int Options>
+struct traits<Eigen::Map<rigid::SO3<T>, Options>> {
+  using Scalar = T;
+};
+template <class T, int Options>
+struct traits<Eigen::Map<const rigid::SO3<T>, Options>> {
+  using Scalar = T;
+};
+}  // namespace rigid::detail
+
+namespace Eigen {
+
+/// An SO3 view over 4 scalars (x, y, z, w) in memory that must hold a unit quaternion;
+/// writes through the Map edit that memory.
+template <class T, int Options>
+class Map<rigid::SO3<T>, Options> : public rigid::SO3MutableBase<Map<rigid::SO3<T>, Options>> {
+ public:
+  using Scalar = T;
+  explicit Map(T* data) noexcept : q_(data) {}
+  Map(const Map&) = default;
+  /// Copies the rotation into the mapped memory.
+  template <class Other>
+  Map& operator=(const rigid::SO3Base<Other>& o) noexcept {
+    q_ = o.coeffs();
+    return *this;
+  }
+  Map& operator=(const Map& o) noexcept {
+    q_ = o.coeffs();
+    return *this;
+  }
+  const Eigen::Map<rigid::Vector4<T>, Options>& coeffs() const noexcept { return q_; }
+  Eigen::Map<rigid::Vector4<T>, Options>& coeffs() noexcept { return q_; }
+
+ private:
+  Eigen::Map<rigid::Vector4<T>, Options> q_;
+};
+
+/// A read-only SO3 view over 4 scalars (x, y, z, w) holding a unit quaternion.
+template <class T, int Options>
+class Map<const rigid::SO3<T>, Options> : public rigid::SO3Base<Map<const rigid::SO3<T>, Options>> {
+ public:
+  using Scalar = T;
+  explicit Map(const T* data) noexcept : q_(data) {}
+  const Eigen::Map<const rigid::Vector4<T>, Options>& coeffs() const noexcept { return q_; }
+
+ private:
+  Eigen::Map<const rigid::Vector4<T>, Options> q_;
+};
+
+}  // namespace Eigen

@@ -1,0 +1,50 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# All unit-test sources, compiled into one executable. To add a test file, append it here.
+set(RIGID_TEST_SOURCES test_quaternion.cpp test_so3.cpp)
+
+# GoogleTest's TYPED_TEST_SUITE(Suite, Types) leaves its `...` empty, which clang's -Wpedantic
+# flags in C++17 (googletest issue #2271, left open: "turn the warning off"). The flag must come
+# after rigid_warnings' -Wpedantic, hence an interface target linked after it.
+add_library(rigid_test_flags INTERFACE)
+target_compile_options(
+  rigid_test_flags
+  INTERFACE $<$<CXX_COMPILER_ID:Clang,AppleClang>:-Wno-gnu-zero-variadic-macro-arguments>)
+
+add_executable(rigid_tests ${RIGID_TEST_SOURCES})
+target_link_libraries(rigid_tests PRIVATE rigid::rigid rigid_warnings rigid_test_flags
+                                          GTest::gtest_main)
+# Reference data (CSV files) is read from the source tree.
+target_compile_definitions(rigid_tests
+                           PRIVATE "RIGID_TEST_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\"")
+
+gtest_discover_tests(
+  rigid_tests
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS unit)
+
+# ---------------------------------------------------------------------------------------------
+# Package test: install into a prefix inside the build tree, then configure, build and run the
+# consumer project in tests/package/ against it with find_package(rigid).
+# ---------------------------------------------------------------------------------------------
+if(RIGID_INSTALL)
+  get_property(_rigid_multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+  if(_rigid_multi_config)
+    set(_rigid_package_config "$<CONFIG>")
+  else()
+    set(_rigid_package_config "${CMAKE_BUILD_TYPE}")
+  endif()
+  add_test(
+    NAME package
+    COMMAND
+      "${CMAKE_COMMAND}" "-DRIGID_BUILD_DIR=${PROJECT_BINARY_DIR}"
+      "-DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package"
+      "-DWORK_DIR=${PROJECT_BINARY_DIR}/package-test"
+      "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}" "-DBUILD_TYPE=${_rigid_package_config}"
+      "-DGENERATOR=${CMAKE_GENERATOR}" "-DGENERATOR_PLATFORM=${CMAKE_GENERATOR_PLATFORM}"
+      "-DGENERATOR_TOOLSET=${CMAKE_GENERATOR_TOOLSET}" "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}"
+      "-DEXECUTABLE_SUFFIX=${CMAKE_EXECUTABLE_SUFFIX}" -P
+      "${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.cmake")
+  set_tests_properties(package PROPERTIES LABELS package TIMEOUT 300)
+endif()

@@ -1,0 +1,104 @@
+// Shared helpers of the unit tests: the typed-test scalar list, per-type tolerances, fixed
+// seeds, random inputs, and long double references (64-bit mantissa on x86-64, 2^11 times
+// finer than double) for accuracy checks.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+
+namespace rigid_test {
+
+/// The scalar types every typed suite runs over.
+using Scalars = ::testing::Types<float, double>;
+
+/// Reference scalar: long double (its epsilon is 1.1e-19 on x86-64).
+using Ref = long double;
+
+template <class T>
+T eps() {
+  return std::numeric_limits<T>::epsilon();
+}
+
+/// A fixed-seed generator per test, so failures reproduce.
+inline std::mt19937_64 make_rng(unsigned seed = 12345) { return std::mt19937_64(seed); }
+
+/// Uniform random unit vector (normalised Gaussian).
+template <class T, class G>
+Eigen::Matrix<T, 3, 1> random_unit(G& g) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::Vector3d v(n(g), n(g), n(g));
+  return (v / v.norm()).cast<T>();
+}
+
+/// Uniform random vector with entries in [-s, s].
+template <class T, int N, class G>
+Eigen::Matrix<T, N, 1> random_vec(G& g, double s = 1.0) {
+  std::uniform_real_distribution<double> u(-s, s);
+  Eigen::Matrix<T, N, 1> v;
+  for (int i = 0; i < N; ++i) v(i) = T(u(g));
+  return v;
+}
+
+/// Relative error |a - b| / |b| (absolute when |b| = 0), measured in long double.
+template <class DA, class DB>
+Ref rel_err(const Eigen::MatrixBase<DA>& a, const Eigen::MatrixBase<DB>& b) {
+  const auto ar = a.template cast<Ref>().eval();
+  const auto br = b.template cast<Ref>().eval();
+  const Ref nb = br.norm();
+  const Ref d = (ar - br).norm();
+  return nb > 0 ? d / nb : d;
+}
+
+/// Max absolute entry difference, in long double.
+template <class DA, class DB>
+Ref max_abs_diff(const Eigen::MatrixBase<DA>& a, const Eigen::MatrixBase<DB>& b) {
+  return (a.template cast<Ref>() - b.template cast<Ref>()).cwiseAbs().maxCoeff();
+}
+
+/// Central-difference Jacobian of f: R^N -> R^M at x, with step h, evaluated in the
+/// scalar of x (use long double for a reference well below double's rounding).
+template <int M, int N, class S, class F>
+Eigen::Matrix<S, M, N> numeric_jacobian(F&& f, const Eigen::Matrix<S, N, 1>& x, S h) {
+  Eigen::Matrix<S, M, N> j;
+  for (int i = 0; i < N; ++i) {
+    Eigen::Matrix<S, N, 1> xp = x, xm = x;
+    xp(i) += h;
+    xm(i) -= h;
+    j.col(i) = (f(xp) - f(xm)) / (S(2) * h);
+  }
+  return j;
+}
+
+/// Step of a long double central difference: cbrt(eps) balances the O(h^2) truncation and
+/// the O(eps/h) rounding, leaving an error near eps^(2/3) = 2e-13 — far below double's
+/// rounding, so analytic Jacobians in float and double can be held to their own epsilon.
+inline Ref ref_step() { return std::cbrt(std::numeric_limits<Ref>::epsilon()); }
+
+}  // namespace rigid_test
+
+namespace rigid_test {
+
+/// Asserts that f() throws E and that the message contains `needle` (the error names its
+/// problem), returning the message for further checks.
+template <class E, class F>
+std::string expect_throws_with(F&& f, const std::string& needle) {
+  try {
+    f();
+  } catch (const E& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(needle), std::string::npos) << "message: " << what;
+    return what;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "threw the wrong exception type: " << e.what();
+    return {};
+  }
+  ADD_FAILURE() << "did not throw; expected a message containing '" << needle << "'";
+  return {};
+}
+
+}  // namespace rigid_test
