@@ -1,6 +1,8 @@
 // rigid — umbrella header: includes every public header of the library.
 #pragma once
 
+#include "rigid/chain.hpp"
 #include "rigid/common.hpp"
 #include "rigid/quaternion.hpp"
+#include "rigid/se3.hpp"
 #include "rigid/so3.hpp"

@@ -211,15 +211,10 @@ class SO3Base {
  protected:
   const Derived& derived() const noexcept { return static_cast<const Derived&>(*this); }
 
-  /// +1 or -1: the sign that makes the stored quaternion canonical (w >= 0). At w = 0 (a
-  /// half turn, where q and -q are both canonical) the first non-zero of x, y, z is made
-  /// positive, so that the result depends on the rotation only, not on its storage.
+  /// +1 or -1: the sign that makes the stored quaternion canonical (detail::canonical_sign).
   T canonical_sign() const noexcept {
     const auto& c = coeffs();
-    if (c[3] > T(0)) return T(1);
-    if (c[3] < T(0)) return T(-1);
-    const T first = c[0] != T(0) ? c[0] : (c[1] != T(0) ? c[1] : c[2]);
-    return first < T(0) ? T(-1) : T(1);
+    return detail::canonical_sign(c[0], c[1], c[2], c[3]);
   }
 };
 

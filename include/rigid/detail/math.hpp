@@ -52,6 +52,17 @@ T stable_norm4(T w, T x, T y, T z) {
   return m * sqrt(w * w + x * x + y * y + z * z);
 }
 
+/// +1 or -1: the sign that makes the quaternion (x, y, z, w) canonical (w >= 0). At w = 0 (a
+/// half turn, where q and -q are both canonical) the first non-zero of x, y, z is made
+/// positive, so that log and axis_angle depend on the rotation only, not on its storage.
+template <class T>
+T canonical_sign(T x, T y, T z, T w) noexcept {
+  if (w > T(0)) return T(1);
+  if (w < T(0)) return T(-1);
+  const T first = x != T(0) ? x : (y != T(0) ? y : z);
+  return first < T(0) ? T(-1) : T(1);
+}
+
 /// The factor (3 - n2)/2 that scales a vector of squared norm n2 = (1 + d)^2 to norm
 /// 1 - (3/2) d^2 + O(d^3): one Newton step of 1/sqrt(n2) from 1. It keeps a quaternion unit
 /// to rounding when |d| < sqrt(eps), with a multiply instead of a square root and a division.
@@ -153,6 +164,105 @@ T inverse_jacobian_coefficient(T t2) {
   }
   const T h = sqrt(t2) / T(2);
   return (T(1) - h * cos(h) / sin(h)) / t2;
+}
+
+}  // namespace rigid::detail
+
+// ---------------------------------------------------------------------------------------------
+// SE3: the coefficients of exp, log and the Jacobians' Q(rho, theta) block.
+// ---------------------------------------------------------------------------------------------
+namespace rigid::detail {
+
+/// Every coefficient of SE3's exp from one sine-cosine pair of the half angle h = t/2, given
+/// t^2 = |w|^2: cos_half = cos h, sinc_half = sin(h)/h (the quaternion is (cos h, sinc_half
+/// w/2)), a = (1 - cos t)/t^2 = sinc_half^2/2 and b = (t - sin t)/t^3, so that
+/// J_l(w) = I + a hat(w) + b hat(w)^2. Below h^2 < eps the half-angle series 1 - h^2/2,
+/// 1 - h^2/6 are exact to rounding (next terms < eps^2/24). For t^2 < 4, b is the series
+/// sum_k (-1)^k t^(2k)/(2k+3)! through k = 12 (remainder < 5e-23 relative, under the epsilon of
+/// long double); above, t - sin t with sin t = 2 sin h cos h cancels by at most
+/// sin(2)/(2 - sin 2) < 0.84, so b keeps the few-ulp accuracy of the product.
+template <class T>
+void se3_exp_coefficients(T t2, T& cos_half, T& sinc_half, T& a, T& b) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T h2 = t2 / T(4);
+  if (h2 < epsilon<T>()) {
+    cos_half = T(1) - h2 / T(2);
+    sinc_half = T(1) - h2 / T(6);
+  } else {
+    const T h = sqrt(h2);
+    cos_half = cos(h);
+    sinc_half = sin(h) / h;
+  }
+  a = sinc_half * sinc_half / T(2);
+  if (t2 < T(4)) {
+    // Horner in t^2 of sum_k (-1)^k t^(2k) / (2k+3)!, k = 0..12.
+    static constexpr long double c[] = {
+        9.183689863795546148426e-29L, 6.446950284384473396195e-26L, 3.868170170630684037717e-23L,
+        1.957294106339126123085e-20L, 8.220635246624329716956e-18L, 2.811457254345520763199e-15L,
+        7.647163731819816475901e-13L, 1.605904383682161459939e-10L, 2.505210838544171877505e-8L,
+        2.755731922398589065256e-6L,  1.984126984126984126984e-4L,  8.333333333333333333333e-3L};
+    T r = T(c[0]);
+    for (int i = 1; i < 12; ++i) r = T(c[i]) - t2 * r;
+    b = T(1) / T(6) - t2 * r;
+  } else {
+    const T t = sqrt(t2);
+    const T h = t / T(2);
+    b = (t - T(2) * (sinc_half * h) * cos_half) / (t2 * t);
+  }
+}
+
+/// The hat(w)^2 coefficient of the inverse SO3 Jacobian, (1 - (t/2) cot(t/2))/t^2, as
+/// `inverse_jacobian_coefficient(t2)`, when h cot h (h = t/2) is already known, e.g. from a
+/// unit quaternion (cos h, sin h u) as h cos h / sin h: the same series below t^2 < 4; above,
+/// 1 - h cot h cancels by at most 1/(1 - cot 1) < 2.8 and no trigonometric function is called.
+/// Near t = pi, h cot h -> 0 and the result -> 1/pi^2 without any division by sin t.
+template <class T>
+T inverse_jacobian_coefficient_from_cot(T t2, T h_cot_h) {
+  if (t2 < T(4)) return inverse_jacobian_coefficient(t2);
+  return (T(1) - h_cot_h) / t2;
+}
+
+/// (t^2 + 2 cos t - 2)/(2 t^4) from t^2 (the third coefficient of SE3's Q block, 1/24 at 0).
+/// With h = t/2: t^2 + 2 cos t - 2 = t^2 - 4 sin^2 h = 4 (h - sin h)(h + sin h), so the value is
+/// ((h - sin h)/h^3) (1 + sin(h)/h)/8: a product of two terms that never cancel
+/// (`t_minus_sin_over_t3` is accurate), where the closed form loses 1/t^4 digits.
+template <class T>
+T t2_plus_2cos_minus_2_over_2t4(T t2) {
+  using std::sin;
+  using std::sqrt;
+  const T h2 = t2 / T(4);
+  T sinc_half;
+  if (h2 < epsilon<T>()) {
+    sinc_half = T(1) - h2 / T(6);  // next term h^4/120 < eps^2/120
+  } else {
+    const T h = sqrt(h2);
+    sinc_half = sin(h) / h;
+  }
+  return t_minus_sin_over_t3(h2) * (T(1) + sinc_half) / T(8);
+}
+
+/// (2 t - 3 sin t + t cos t)/(2 t^5) from t^2 (the fourth coefficient of SE3's Q block, 1/120
+/// at 0). It equals (3 b - a)/(2 t^2) with a = (1 - cos t)/t^2, b = (t - sin t)/t^3. For
+/// t^2 < 10 (all of [0, pi]) the series sum_{n>=2} (-1)^n (n-1) t^(2n-4)/(2n+1)! through n = 16:
+/// its terms shrink by at least 0.48 each and the remainder is < 4e-22 relative (under the
+/// epsilon of long double). Above, 3 b - a cancels by at most a factor 3.
+template <class T>
+T two_t_minus_3sin_plus_tcos_over_2t5(T t2) {
+  if (t2 < T(10)) {
+    // Horner in t^2 of sum_{n=2..16} (-1)^n (n - 1) t^(2n-4) / (2n + 1)!.
+    static constexpr long double c[] = {
+        1.727450343115792542088e-36L, 1.702575058174925129482e-33L, 1.470295175238203201103e-30L,
+        1.102042783655465537811e-27L, 7.091645312822920735814e-25L, 3.868170170630684037717e-22L,
+        1.761564695705213510776e-19L, 6.576508197299463773565e-17L, 1.968020078041864534239e-14L,
+        4.588298239091889885541e-12L, 8.029521918410807299696e-10L, 1.002084335417668751002e-7L,
+        8.267195767195767195767e-6L,  3.968253968253968253968e-4L};
+    T r = T(c[0]);
+    for (int i = 1; i < 14; ++i) r = T(c[i]) - t2 * r;
+    return T(1) / T(120) - t2 * r;
+  }
+  return (T(3) * t_minus_sin_over_t3(t2) - one_minus_cos_over_t2(t2)) / (T(2) * t2);
 }
 
 }  // namespace rigid::detail

@@ -1,0 +1,644 @@
+// rigid::SE3 — rigid motions of 3-space, stored as a unit quaternion and a translation.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#include "rigid/common.hpp"
+#include "rigid/detail/math.hpp"
+#include "rigid/quaternion.hpp"
+#include "rigid/so3.hpp"
+
+namespace rigid {
+
+template <class T>
+class SE3;
+
+using SE3d = SE3<double>;
+using SE3f = SE3<float>;
+
+/// hat(xi) for a twist xi = (v, w) (linear part first): the 4x4 matrix [[hat(w), v], [0, 0]].
+template <
+    class Derived,
+    std::enable_if_t<Derived::RowsAtCompileTime == 6 && Derived::ColsAtCompileTime == 1, int> = 0>
+Matrix4<typename Derived::Scalar> hat(const Eigen::MatrixBase<Derived>& xi) noexcept {
+  using T = typename Derived::Scalar;
+  Matrix4<T> m;
+  m << T(0), -xi(5), xi(4), xi(0),  //
+      xi(5), T(0), -xi(3), xi(1),   //
+      -xi(4), xi(3), T(0), xi(2),   //
+      T(0), T(0), T(0), T(0);
+  return m;
+}
+
+/// vee(M) = (v, w) for M = [[W, v], [., .]]: v is the top of the last column and w = vee(W),
+/// the axial vector of the skew-symmetric part of W. The inverse of hat on se(3); the bottom
+/// row is ignored.
+template <
+    class Derived,
+    std::enable_if_t<Derived::RowsAtCompileTime == 4 && Derived::ColsAtCompileTime == 4, int> = 0>
+Vector6<typename Derived::Scalar> vee(const Eigen::MatrixBase<Derived>& m) noexcept {
+  using T = typename Derived::Scalar;
+  Vector6<T> xi;
+  xi << m(0, 3), m(1, 3), m(2, 3), (m(2, 1) - m(1, 2)) / T(2), (m(0, 2) - m(2, 0)) / T(2),
+      (m(1, 0) - m(0, 1)) / T(2);
+  return xi;
+}
+
+/// The small adjoint of a twist xi = (v, w): ad(xi) = [[hat(w), hat(v)], [0, hat(w)]] (6x6), so
+/// that ad(xi) eta = [xi, eta] and exp(ad(xi)) = Ad_exp(xi).
+template <
+    class Derived,
+    std::enable_if_t<Derived::RowsAtCompileTime == 6 && Derived::ColsAtCompileTime == 1, int> = 0>
+Matrix6<typename Derived::Scalar> ad(const Eigen::MatrixBase<Derived>& xi) noexcept {
+  using T = typename Derived::Scalar;
+  const Matrix3<T> hw = hat(xi.template tail<3>());
+  Matrix6<T> m;
+  m << hw, hat(xi.template head<3>()), Matrix3<T>::Zero(), hw;
+  return m;
+}
+
+/// Lie bracket of se(3): [xi, eta] = vee(hat(xi) hat(eta) - hat(eta) hat(xi))
+/// = (w1 x v2 - w2 x v1, w1 x w2) for xi = (v1, w1), eta = (v2, w2).
+template <class DA, class DB,
+          std::enable_if_t<DA::RowsAtCompileTime == 6 && DA::ColsAtCompileTime == 1, int> = 0>
+Vector6<typename DA::Scalar> lie_bracket(const Eigen::MatrixBase<DA>& xi,
+                                         const Eigen::MatrixBase<DB>& eta) noexcept {
+  using T = typename DA::Scalar;
+  const Vector3<T> v1 = xi.template head<3>(), w1 = xi.template tail<3>();
+  const Vector3<T> v2 = eta.template head<3>(), w2 = eta.template tail<3>();
+  Vector6<T> out;
+  out << w1.cross(v2) - w2.cross(v1), w1.cross(w2);
+  return out;
+}
+
+namespace detail {
+template <class T>
+struct traits<SE3<T>> {
+  using Scalar = T;
+};
+}  // namespace detail
+
+/// Storage-agnostic rigid-motion operations shared by SE3<T>, Eigen::Map<SE3<T>> and
+/// Eigen::Map<const SE3<T>>. Derived provides `coeffs()`: 7 scalars, the unit quaternion
+/// (x, y, z, w) of the rotation, then the translation (x, y, z). T = (R, t) maps a point p to
+/// R p + t and a free vector v to R v; `T_a_b` maps frame-b coordinates to frame a.
+template <class Derived>
+class SE3Base {
+ public:
+  using Scalar = typename detail::traits<Derived>::Scalar;
+  using T = Scalar;
+  using Vector3 = rigid::Vector3<T>;
+  using Vector4 = rigid::Vector4<T>;
+  using Vector6 = rigid::Vector6<T>;
+  using Matrix3 = rigid::Matrix3<T>;
+  using Matrix4 = rigid::Matrix4<T>;
+  using Matrix6 = rigid::Matrix6<T>;
+  using Matrix3x4 = Eigen::Matrix<T, 3, 4>;
+  using Isometry = Eigen::Transform<T, 3, Eigen::Isometry>;
+  using Tangent = Vector6;
+  using Plain = SE3<T>;
+  /// Degrees of freedom (tangent dimension) and number of stored scalars.
+  static constexpr int DoF = 6;
+  static constexpr int num_parameters = 7;
+
+  /// The 7 stored scalars: quaternion (x, y, z, w), then translation (x, y, z).
+  decltype(auto) coeffs() const noexcept { return derived().coeffs(); }
+  /// Pointer to the 7 stored scalars in memory order (qx, qy, qz, qw, tx, ty, tz).
+  const T* data() const noexcept { return coeffs().data(); }
+
+  /// The rotation R: a read-only view into this pose's storage (like Eigen's block()); copy
+  /// it into an SO3<T> to keep it beyond the pose's lifetime.
+  Eigen::Map<const SO3<T>> rotation() const noexcept { return Eigen::Map<const SO3<T>>(data()); }
+  /// The translation t (the origin of the moved frame): a read-only view into the storage.
+  Eigen::Map<const Vector3> translation() const noexcept {
+    return Eigen::Map<const Vector3>(data() + 4);
+  }
+  /// The rotation's unit quaternion (w may be negative; q and -q are the same rotation).
+  Quaternion<T> quaternion() const noexcept {
+    const T* d = data();
+    return Quaternion<T>::from_xyzw(d[0], d[1], d[2], d[3]);
+  }
+
+  /// The homogeneous matrix [[R, t], [0, 0, 0, 1]].
+  Matrix4 matrix() const noexcept {
+    Matrix4 m;
+    m.template topLeftCorner<3, 3>() = rotation().matrix();
+    m.template topRightCorner<3, 1>() = translation();
+    m.row(3) << T(0), T(0), T(0), T(1);
+    return m;
+  }
+  /// The top three rows [R, t] of the homogeneous matrix.
+  Matrix3x4 matrix3x4() const noexcept {
+    Matrix3x4 m;
+    m.template leftCols<3>() = rotation().matrix();
+    m.col(3) = translation();
+    return m;
+  }
+  /// The same motion as an Eigen::Isometry3 (a 4x4 matrix [[R, t], [0, 1]]).
+  Isometry to_isometry() const noexcept {
+    Isometry iso;
+    iso.matrix() = matrix();
+    return iso;
+  }
+
+  /// Logarithm: the twist xi = (v, w) with exp(xi) = T and |w| in [0, pi]: w = log(R) (as
+  /// SO3::log, including the axis sign at exactly pi) and v = J_l(w)^-1 t, where
+  /// J_l(w)^-1 = I - hat(w)/2 + ((1 - (t/2) cot(t/2))/t^2) hat(w)^2. The coefficient is a series
+  /// below |w| < 2 and, above, h cot h (h = |w|/2) is read off the quaternion as
+  /// h w_q/|v_q|, so that it stays accurate up to pi without dividing by sin|w|.
+  Tangent log() const noexcept {
+    using std::abs;
+    const T* d = data();
+    const T x = d[0], y = d[1], z = d[2], qw = d[3];
+    const T n2 = x * x + y * y + z * z;
+    const T aw = abs(qw);
+    const T c = detail::unit_log_coefficient(n2, aw);  // h / |v_q|
+    const T k = T(2) * detail::canonical_sign(x, y, z, qw) * c;
+    const Vector3 w(k * x, k * y, k * z);
+    const T cinv = detail::inverse_jacobian_coefficient_from_cot(w.squaredNorm(), c * aw);
+    const Vector3 p(d[4], d[5], d[6]);
+    const Vector3 wxp = w.cross(p);
+    Tangent xi;
+    xi << p - wxp / T(2) + cinv * w.cross(wxp), w;
+    return xi;
+  }
+
+  /// The inverse T^-1 = (R^T, -R^T t).
+  Plain inverse() const noexcept {
+    const T* d = data();
+    const Vector3 t = rotate(-d[0], -d[1], -d[2], d[3], d[4], d[5], d[6], T(0), T(0), T(0));
+    return Plain(-d[0], -d[1], -d[2], d[3], -t(0), -t(1), -t(2));
+  }
+
+  /// Composition T_ac = T_ab * T_bc = (R_ab R_bc, R_ab t_bc + t_ab) (apply T_bc first). The
+  /// rotation is SO3's product (Hamilton product and one Newton step towards unit norm, so
+  /// that |q| stays within a few ulp of 1 over any number of products); the translation is a
+  /// quaternion rotation. Written out in scalars so that batch loops vectorise.
+  template <class Other>
+  Plain operator*(const SE3Base<Other>& o) const noexcept {
+    const T* a = data();
+    const T* b = o.data();
+    const T ax = a[0], ay = a[1], az = a[2], aw = a[3];
+    const T bx = b[0], by = b[1], bz = b[2], bw = b[3];
+    const T x = aw * bx + ax * bw + ay * bz - az * by;
+    const T y = aw * by - ax * bz + ay * bw + az * bx;
+    const T z = aw * bz + ax * by - ay * bx + az * bw;
+    const T w = aw * bw - ax * bx - ay * by - az * bz;
+    const T k = detail::unit_norm_correction((x * x + y * y) + (z * z + w * w));
+    const Vector3 t = rotate(a, b[4], b[5], b[6], a[4], a[5], a[6]);
+    return Plain(x * k, y * k, z * k, w * k, t(0), t(1), t(2));
+  }
+
+  /// Transforms a point: R p + t.
+  template <class D,
+            std::enable_if_t<D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1, int> = 0>
+  Vector3 operator*(const Eigen::MatrixBase<D>& p) const noexcept {
+    const T* d = data();
+    return rotate(d, p(0), p(1), p(2), d[4], d[5], d[6]);
+  }
+
+  /// Transforms homogeneous coordinates (x, s): (R x + s t, s). A point is (p, 1), a free
+  /// vector (v, 0); translation moves points and leaves vectors unchanged.
+  template <class D,
+            std::enable_if_t<D::RowsAtCompileTime == 4 && D::ColsAtCompileTime == 1, int> = 0>
+  Vector4 operator*(const Eigen::MatrixBase<D>& h) const noexcept {
+    const T* d = data();
+    const T s = h(3);
+    const Vector3 r = rotate(d, h(0), h(1), h(2), s * d[4], s * d[5], s * d[6]);
+    return Vector4(r(0), r(1), r(2), s);
+  }
+
+  /// Transforms a free vector (a direction, a velocity, a difference of points): R v. The
+  /// translation does not act on vectors.
+  template <class D>
+  Vector3 transform_vector(const Eigen::MatrixBase<D>& v) const noexcept {
+    static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1,
+                  "transform_vector takes a 3-vector");
+    return rotate(data(), v(0), v(1), v(2), T(0), T(0), T(0));
+  }
+
+  /// Transforms the points in the columns of a 3xN matrix: out.col(i) = R p_i + t. The pose is
+  /// converted once to [R, t], then each point costs 9 multiply-adds, written in scalars so
+  /// that the loop over points vectorises. Precondition: out is 3xN, like points (it may be
+  /// points itself: each column is read before it is written).
+  template <class DIn, class DOut>
+  void transform_points(const Eigen::MatrixBase<DIn>& points,
+                        Eigen::MatrixBase<DOut>& out) const noexcept {
+    static_assert(DIn::RowsAtCompileTime == 3 && DOut::RowsAtCompileTime == 3,
+                  "transform_points takes 3xN matrices");
+    const Matrix3x4 m = matrix3x4();
+    const T r00 = m(0, 0), r01 = m(0, 1), r02 = m(0, 2), t0 = m(0, 3);
+    const T r10 = m(1, 0), r11 = m(1, 1), r12 = m(1, 2), t1 = m(1, 3);
+    const T r20 = m(2, 0), r21 = m(2, 1), r22 = m(2, 2), t2 = m(2, 3);
+    const Eigen::Index n = points.cols();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const T x = points(0, i), y = points(1, i), z = points(2, i);
+      out(0, i) = r00 * x + r01 * y + r02 * z + t0;
+      out(1, i) = r10 * x + r11 * y + r12 * z + t1;
+      out(2, i) = r20 * x + r21 * y + r22 * z + t2;
+    }
+  }
+  /// Transforms the points in the columns of a 3xN matrix; returns the 3xN result.
+  template <class D>
+  Eigen::Matrix<T, 3, D::ColsAtCompileTime> transform_points(
+      const Eigen::MatrixBase<D>& points) const {
+    Eigen::Matrix<T, 3, D::ColsAtCompileTime> out(3, points.cols());
+    transform_points(points, out);
+    return out;
+  }
+
+  /// Adjoint matrix for the twist order (v, w): Ad_T = [[R, hat(t) R], [0, R]], so that
+  /// T exp(xi) T^-1 = exp(Ad_T xi) and Ad_T xi = vee(T hat(xi) T^-1).
+  Matrix6 adjoint() const noexcept {
+    const Matrix3 r = rotation().matrix();
+    Matrix6 m;
+    m << r, hat(translation()) * r, Matrix3::Zero(), r;
+    return m;
+  }
+  /// Ad_T xi = (R v + t x (R w), R w) for xi = (v, w), without forming the 6x6 matrix.
+  template <class D>
+  Tangent apply_adjoint(const Eigen::MatrixBase<D>& xi) const noexcept {
+    static_assert(D::RowsAtCompileTime == 6 && D::ColsAtCompileTime == 1,
+                  "apply_adjoint takes a 6-vector");
+    const Quaternion<T> q = quaternion();
+    const Vector3 rw = q.rotate(xi.template tail<3>());
+    Tangent out;
+    out << q.rotate(xi.template head<3>()) + Vector3(translation()).cross(rw), rw;
+    return out;
+  }
+
+  /// The same motion with scalar U.
+  template <class U>
+  SE3<U> cast() const noexcept {
+    return SE3<U>(Eigen::Matrix<U, 7, 1>(coeffs().template cast<U>()));
+  }
+
+  /// True when the rotations agree as SO3::is_approx(tol) does (quaternions equal up to sign
+  /// within tol) and |t_a - t_b| <= tol max(1, |t_a|, |t_b|) (absolute near the origin,
+  /// relative far from it).
+  template <class Other>
+  bool is_approx(const SE3Base<Other>& o, T tol = default_approx_tolerance<T>()) const noexcept {
+    using std::sqrt;
+    if (!rotation().is_approx(o.rotation(), tol)) return false;
+    const Vector3 ta = translation();
+    const Vector3 tb = o.translation();
+    T scale = T(1);
+    if (ta.squaredNorm() > scale) scale = ta.squaredNorm();
+    if (tb.squaredNorm() > scale) scale = tb.squaredNorm();
+    return (ta - tb).squaredNorm() <= tol * tol * scale;
+  }
+
+ protected:
+  const Derived& derived() const noexcept { return static_cast<const Derived&>(*this); }
+
+ private:
+  /// R p + (ox, oy, oz) for the unit quaternion q = (x, y, z, w) at d: R p = p + 2 (w c + u x c),
+  /// c = u x p, u = (x, y, z) (the sandwich q p q*). Written out in scalars, without Eigen
+  /// expressions (whose SSE packets on 3-vectors stop GCC's loop vectoriser), so that batch
+  /// loops over poses vectorise.
+  static Vector3 rotate(const T* d, T px, T py, T pz, T ox, T oy, T oz) noexcept {
+    return rotate(d[0], d[1], d[2], d[3], px, py, pz, ox, oy, oz);
+  }
+  static Vector3 rotate(T x, T y, T z, T w, T px, T py, T pz, T ox, T oy, T oz) noexcept {
+    const T cx = y * pz - z * py, cy = z * px - x * pz, cz = x * py - y * px;
+    const T ex = w * cx + (y * cz - z * cy);
+    const T ey = w * cy + (z * cx - x * cz);
+    const T ez = w * cz + (x * cy - y * cx);
+    return Vector3(px + T(2) * ex + ox, py + T(2) * ey + oy, pz + T(2) * ez + oz);
+  }
+};
+
+/// Operations that write to the storage (SE3<T> and Eigen::Map<SE3<T>>, not the const Map).
+template <class Derived>
+class SE3MutableBase : public SE3Base<Derived> {
+ public:
+  using typename SE3Base<Derived>::T;
+  using typename SE3Base<Derived>::Vector3;
+
+  using SE3Base<Derived>::data;
+  using SE3Base<Derived>::rotation;
+  using SE3Base<Derived>::translation;
+
+  /// Mutable pointer to the 7 stored scalars (qx, qy, qz, qw, tx, ty, tz); writes must keep
+  /// the quaternion unit.
+  T* data() noexcept { return mut().coeffs().data(); }
+  /// The rotation as a writable view into the storage: `pose.rotation() = SO3d::rot_z(a);`.
+  Eigen::Map<SO3<T>> rotation() noexcept { return Eigen::Map<SO3<T>>(data()); }
+  /// The translation as a writable view into the storage: `pose.translation() = t;`.
+  Eigen::Map<Vector3> translation() noexcept { return Eigen::Map<Vector3>(data() + 4); }
+
+  /// In-place composition *this = *this * o (o may alias *this).
+  template <class Other>
+  Derived& operator*=(const SE3Base<Other>& o) noexcept {
+    const SE3<T> r = *this * o;
+    mut().coeffs() = r.coeffs();
+    return mut();
+  }
+
+  /// Rescales the rotation's quaternion to unit norm (e.g. after writing raw coefficients).
+  void normalize() noexcept { rotation().normalize(); }
+
+ private:
+  Derived& mut() noexcept { return static_cast<Derived&>(*this); }
+};
+
+/// A rigid motion of 3-space (an element of SE(3)): T = (R, t), p -> R p + t, homogeneous
+/// [[R, t], [0, 1]]. Stored as 7 scalars: the unit quaternion (x, y, z, w) of R, then t
+/// (`data()`), followed by one scalar of zero padding (sizeof = 8 scalars); Eigen::Map<SE3<T>>
+/// views 7 scalars without padding.
+/// `T_a_b` maps coordinates in frame b to frame a and is at once the pose of b in a. Twists
+/// are ordered linear part first, xi = (v, w).
+template <class T>
+class SE3 : public SE3MutableBase<SE3<T>> {
+ public:
+  using Scalar = T;
+  using Vector3 = rigid::Vector3<T>;
+  using Vector6 = rigid::Vector6<T>;
+  using Matrix3 = rigid::Matrix3<T>;
+  using Matrix4 = rigid::Matrix4<T>;
+  using Matrix6 = rigid::Matrix6<T>;
+  using Tangent = Vector6;
+  using Coeffs = Eigen::Matrix<T, 7, 1>;
+
+  /// The identity motion.
+  SE3() noexcept : data_{T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(0)} {}
+  /// Copies any SE3 (including a Map).
+  template <class Other>
+  SE3(const SE3Base<Other>& o)
+  noexcept {  // NOLINT: implicit by design
+    set(o.coeffs());
+  }
+  /// The motion (R, t): p -> R p + t.
+  template <class OR, class D>
+  SE3(const SO3Base<OR>& r, const Eigen::MatrixBase<D>& t)
+  noexcept {
+    static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1,
+                  "the translation is a 3-vector");
+    const auto& q = r.coeffs();
+    data_[0] = q[0];
+    data_[1] = q[1];
+    data_[2] = q[2];
+    data_[3] = q[3];
+    data_[4] = t(0);
+    data_[5] = t(1);
+    data_[6] = t(2);
+    data_[7] = T(0);
+  }
+
+  /// The identity motion.
+  static SE3 identity() noexcept { return SE3(); }
+
+  /// exp(xi) = (exp(w), J_l(w) v) for xi = (v, w), the matrix exponential of hat(xi), with
+  /// J_l(w) v = v + ((1 - cos t)/t^2) w x v + ((t - sin t)/t^3) w x (w x v), t = |w|. All
+  /// coefficients come from one sine and cosine of t/2 and series where the closed forms
+  /// cancel, accurate to a few ulp for every xi.
+  template <class D>
+  static SE3 exp(const Eigen::MatrixBase<D>& xi) noexcept {
+    static_assert(D::RowsAtCompileTime == 6 && D::ColsAtCompileTime == 1, "exp takes a 6-vector");
+    const Vector3 v = xi.template head<3>();
+    const Vector3 w = xi.template tail<3>();
+    T cos_half, sinc_half, a, b;
+    detail::se3_exp_coefficients(w.squaredNorm(), cos_half, sinc_half, a, b);
+    const T k = sinc_half / T(2);
+    const Vector3 wxv = w.cross(v);
+    const Vector3 t = v + a * wxv + b * w.cross(wxv);
+    Coeffs c;
+    c << k * w(0), k * w(1), k * w(2), cos_half, t(0), t(1), t(2);
+    return SE3(c);
+  }
+
+  /// From a 4x4 homogeneous matrix [[R, t], [0, 0, 0, 1]]. Throws std::invalid_argument,
+  /// naming the failed test, unless every entry is finite, the bottom row is (0, 0, 0, 1)
+  /// within tol, and the rotation block passes SO3::from_matrix(R, tol) (orthonormal within
+  /// tol, det R > 0). Default tol: sqrt(epsilon) (double 1.5e-8, float 3.5e-4).
+  template <class D>
+  static SE3 from_matrix(const Eigen::MatrixBase<D>& m, T tol = default_tolerance<T>()) {
+    static_assert(D::RowsAtCompileTime == 4 && D::ColsAtCompileTime == 4,
+                  "from_matrix takes a 4x4 matrix");
+    using std::abs;
+    const Matrix4 a = m;
+    if (!a.allFinite())
+      throw std::invalid_argument(
+          "rigid::SE3::from_matrix: the matrix has a non-finite entry (NaN or inf); expected a "
+          "finite 4x4 homogeneous transform");
+    T err = abs(a(3, 3) - T(1));
+    for (int j = 0; j < 3; ++j)
+      if (abs(a(3, j)) > err) err = abs(a(3, j));
+    if (!(err <= tol)) {
+      std::ostringstream os;
+      os << "rigid::SE3::from_matrix: the bottom row is (" << a(3, 0) << ", " << a(3, 1) << ", "
+         << a(3, 2) << ", " << a(3, 3) << "); expected (0, 0, 0, 1) within " << tol;
+      throw std::invalid_argument(os.str());
+    }
+    return SE3(checked_rotation(a.template topLeftCorner<3, 3>(), tol, "from_matrix"),
+               a.template topRightCorner<3, 1>());
+  }
+
+  /// From a homogeneous matrix assumed valid (not checked; the bottom row is ignored).
+  template <class D>
+  static SE3 from_matrix_unchecked(const Eigen::MatrixBase<D>& m) noexcept {
+    return SE3(SO3<T>::from_matrix_unchecked(m.template topLeftCorner<3, 3>()),
+               m.template topRightCorner<3, 1>());
+  }
+
+  /// From an Eigen::Transform (Isometry3 or Affine3). Throws std::invalid_argument unless the
+  /// translation is finite and the linear part passes SO3::from_matrix(R, tol), since an
+  /// Isometry3 may hold a reflection or an unnormalised matrix.
+  template <int Mode, int Options>
+  static SE3 from_isometry(const Eigen::Transform<T, 3, Mode, Options>& iso,
+                           T tol = default_tolerance<T>()) {
+    const Vector3 t = iso.translation();
+    if (!t.allFinite())
+      throw std::invalid_argument(
+          "rigid::SE3::from_isometry: the translation has a non-finite entry (NaN or inf); "
+          "expected a finite translation");
+    return SE3(checked_rotation(Matrix3(iso.linear()), tol, "from_isometry"), t);
+  }
+
+  /// The pure translation (I, t): p -> p + t.
+  template <class D>
+  static SE3 from_translation(const Eigen::MatrixBase<D>& t) noexcept {
+    return SE3(SO3<T>(), t);
+  }
+  /// The pure rotation (R, 0).
+  template <class OR>
+  static SE3 from_rotation(const SO3Base<OR>& r) noexcept {
+    return SE3(r, Vector3::Zero());
+  }
+  /// Pure rotations about the coordinate axes: (Rot(x, t), 0), (Rot(y, t), 0), (Rot(z, t), 0).
+  static SE3 rot_x(T t) noexcept { return from_rotation(SO3<T>::rot_x(t)); }
+  static SE3 rot_y(T t) noexcept { return from_rotation(SO3<T>::rot_y(t)); }
+  static SE3 rot_z(T t) noexcept { return from_rotation(SO3<T>::rot_z(t)); }
+
+  /// A random motion: a uniformly distributed rotation (SO3::random) and a translation with
+  /// independent components uniform in [-translation_scale, translation_scale].
+  template <class URBG>
+  static SE3 random(URBG& gen, T translation_scale = T(1)) {
+    const SO3<T> r = SO3<T>::random(gen);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double x = u(gen), y = u(gen), z = u(gen);
+    return SE3(
+        r, Vector3(T(x) * translation_scale, T(y) * translation_scale, T(z) * translation_scale));
+  }
+
+  /// Left Jacobian of exp, exp(xi + d) ~ exp(J_l(xi) d) exp(xi), for xi = (v, w):
+  /// J_l = [[J_l(w), Q(v, w)], [0, J_l(w)]] with J_l(w) the SO3 left Jacobian and
+  /// Q = hat(v)/2 + b (W V + V W + W V W) + c (W W V + V W W - 3 W V W)
+  ///   + d (W V W W + W W V W),  V = hat(v), W = hat(w), t = |w|,
+  /// b = (t - sin t)/t^3, c = (t^2 + 2 cos t - 2)/(2 t^4), d = (2 t - 3 sin t + t cos t)/(2 t^5)
+  /// (Barfoot & Furgale 2014; Sola et al. 2018, eq. 180), coefficients without cancellation.
+  template <class D>
+  static Matrix6 left_jacobian(const Eigen::MatrixBase<D>& xi) noexcept {
+    static_assert(D::RowsAtCompileTime == 6 && D::ColsAtCompileTime == 1,
+                  "left_jacobian takes a 6-vector");
+    const Vector3 v = xi.template head<3>();
+    const Vector3 w = xi.template tail<3>();
+    const Matrix3 jl = SO3<T>::left_jacobian(w);
+    Matrix6 j;
+    j << jl, q_block(v, w), Matrix3::Zero(), jl;
+    return j;
+  }
+  /// J_l(xi)^-1 = [[J_l(w)^-1, -J_l(w)^-1 Q J_l(w)^-1], [0, J_l(w)^-1]], finite for |w| < 2 pi.
+  template <class D>
+  static Matrix6 left_jacobian_inverse(const Eigen::MatrixBase<D>& xi) noexcept {
+    static_assert(D::RowsAtCompileTime == 6 && D::ColsAtCompileTime == 1,
+                  "left_jacobian_inverse takes a 6-vector");
+    const Vector3 v = xi.template head<3>();
+    const Vector3 w = xi.template tail<3>();
+    const Matrix3 ji = SO3<T>::left_jacobian_inverse(w);
+    Matrix6 j;
+    j << ji, -ji * q_block(v, w) * ji, Matrix3::Zero(), ji;
+    return j;
+  }
+  /// Right Jacobian J_r(xi) = J_l(-xi): exp(xi + d) ~ exp(xi) exp(J_r(xi) d); the derivative of
+  /// exp in the sense of Sola et al. Also J_l(xi) = Ad_exp(xi) J_r(xi).
+  template <class D>
+  static Matrix6 right_jacobian(const Eigen::MatrixBase<D>& xi) noexcept {
+    return left_jacobian(Vector6(-xi));
+  }
+  /// J_r(xi)^-1 = J_l(-xi)^-1: log(exp(xi) exp(d)) ~ xi + J_r(xi)^-1 d.
+  template <class D>
+  static Matrix6 right_jacobian_inverse(const Eigen::MatrixBase<D>& xi) noexcept {
+    return left_jacobian_inverse(Vector6(-xi));
+  }
+
+  /// The 7 stored scalars: quaternion (x, y, z, w), then translation (x, y, z), as a view.
+  Eigen::Map<const Coeffs> coeffs() const noexcept { return Eigen::Map<const Coeffs>(data_); }
+  Eigen::Map<Coeffs> coeffs() noexcept { return Eigen::Map<Coeffs>(data_); }
+
+ private:
+  template <class>
+  friend class SE3Base;
+
+  explicit SE3(const Coeffs& c) noexcept { set(c); }
+  SE3(T qx, T qy, T qz, T qw, T tx, T ty, T tz)
+  noexcept : data_{qx, qy, qz, qw, tx, ty, tz, T(0)} {}
+
+  template <class D>
+  void set(const Eigen::MatrixBase<D>& c) noexcept {
+    for (int i = 0; i < 7; ++i) data_[i] = c[i];
+    data_[7] = T(0);
+  }
+
+  /// SO3::from_matrix(r, tol), its message prefixed with which SE3 factory failed.
+  static SO3<T> checked_rotation(const Matrix3& r, T tol, const char* factory) {
+    try {
+      return SO3<T>::from_matrix(r, tol);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("rigid::SE3::") + factory +
+                                  ": the rotation block is not a rotation (" + e.what() + ")");
+    }
+  }
+
+  static Matrix3 q_block(const Vector3& v, const Vector3& w) noexcept {
+    const T t2 = w.squaredNorm();
+    const Matrix3 vh = hat(v);
+    const Matrix3 wh = hat(w);
+    const Matrix3 wv = wh * vh;
+    const Matrix3 vw = vh * wh;
+    const Matrix3 wvw = wv * wh;
+    const T b = detail::t_minus_sin_over_t3(t2);
+    const T c = detail::t2_plus_2cos_minus_2_over_2t4(t2);
+    const T d = detail::two_t_minus_3sin_plus_tcos_over_2t5(t2);
+    return vh / T(2) + b * (wv + vw + wvw) + c * (wh * wv + vw * wh - T(3) * wvw) +
+           d * (wvw * wh + wh * wvw);
+  }
+
+  /// The 7 scalars (qx, qy, qz, qw, tx, ty, tz), then a zero. The padding gives arrays of
+  /// poses a power-of-two stride (64 bytes for double), which compilers vectorise batch loops
+  /// over: GCC 12 vectorises no loop over a stride of 7 scalars, and transforms points twice
+  /// as fast over a stride of 8.
+  T data_[8];
+};
+
+/// Geodesic interpolation a exp(t log(a^-1 b)): a at t = 0, b at t = 1, at constant body
+/// twist (a screw motion). At a relative half turn the arc is log's choice.
+template <class DA, class DB>
+SE3<typename DA::Scalar> interpolate(const SE3Base<DA>& a, const SE3Base<DB>& b,
+                                     typename DA::Scalar t) noexcept {
+  return a * SE3<typename DA::Scalar>::exp(t * (a.inverse() * b).log());
+}
+
+}  // namespace rigid
+
+namespace rigid::detail {
+template <class T, int Options>
+struct traits<Eigen::Map<rigid::SE3<T>, Options>> {
+  using Scalar = T;
+};
+template <class T, int Options>
+struct traits<Eigen::Map<const rigid::SE3<T>, Options>> {
+  using Scalar = T;
+};
+}  // namespace rigid::detail
+
+namespace Eigen {
+
+/// An SE3 view over 7 scalars (qx, qy, qz, qw, tx, ty, tz) in memory whose quaternion must be
+/// unit; writes through the Map (and through its rotation() and translation()) edit that
+/// memory.
+template <class T, int Options>
+class Map<rigid::SE3<T>, Options> : public rigid::SE3MutableBase<Map<rigid::SE3<T>, Options>> {
+ public:
+  using Scalar = T;
+  using Coeffs = Eigen::Map<Eigen::Matrix<T, 7, 1>, Options>;
+  explicit Map(T* data) noexcept : coeffs_(data) {}
+  Map(const Map&) = default;
+  /// Copies the motion into the mapped memory.
+  template <class Other>
+  Map& operator=(const rigid::SE3Base<Other>& o) noexcept {
+    coeffs_ = o.coeffs();
+    return *this;
+  }
+  Map& operator=(const Map& o) noexcept {
+    coeffs_ = o.coeffs();
+    return *this;
+  }
+  const Coeffs& coeffs() const noexcept { return coeffs_; }
+  Coeffs& coeffs() noexcept { return coeffs_; }
+
+ private:
+  Coeffs coeffs_;
+};
+
+/// A read-only SE3 view over 7 scalars (qx, qy, qz, qw, tx, ty, tz) with a unit quaternion.
+template <class T, int Options>
+class Map<const rigid::SE3<T>, Options> : public rigid::SE3Base<Map<const rigid::SE3<T>, Options>> {
+ public:
+  using Scalar = T;
+  using Coeffs = Eigen::Map<const Eigen::Matrix<T, 7, 1>, Options>;
+  explicit Map(const T* data) noexcept : coeffs_(data) {}
+  const Coeffs& coeffs() const noexcept { return coeffs_; }
+
+ private:
+  Coeffs coeffs_;
+};
+
+}  // namespace Eigen
