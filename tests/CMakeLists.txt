@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # All unit-test sources, compiled into one executable. To add a test file, append it here.
-set(RIGID_TEST_SOURCES test_quaternion.cpp test_so3.cpp test_se3.cpp)
+set(RIGID_TEST_SOURCES test_quaternion.cpp test_so3.cpp test_se3.cpp test_euler.cpp)
 
 # GoogleTest's TYPED_TEST_SUITE(Suite, Types) leaves its `...` empty, which clang's -Wpedantic
 # flags in C++17 (googletest issue #2271, left open: "turn the warning off"). The flag must come

@@ -3,6 +3,7 @@
 
 #include "rigid/chain.hpp"
 #include "rigid/common.hpp"
+#include "rigid/euler.hpp"
 #include "rigid/quaternion.hpp"
 #include "rigid/se3.hpp"
 #include "rigid/so3.hpp"

@@ -72,6 +72,43 @@ struct traits<SO3<T>> {
 };
 }  // namespace detail
 
+namespace detail {
+
+// Out of line so that the validating factories stay small enough to inline.
+template <class T>
+[[noreturn]] void throw_invalid_rotation_matrix(const Matrix3<T>& m, T tol, const char* who) {
+  std::ostringstream os;
+  os << who << ": ";
+  const T err = (m.transpose() * m - Matrix3<T>::Identity()).norm();
+  if (!m.allFinite())
+    os << "the matrix has a non-finite entry (NaN or inf); expected a finite rotation matrix";
+  else if (!(err <= tol))
+    os << "the matrix is not orthonormal: |R^T R - I| = " << err
+       << " (Frobenius) exceeds the tolerance " << tol << "; expected a rotation matrix";
+  else
+    os << "det R = " << m.determinant() << " (a reflection); expected a rotation with det R = +1";
+  throw std::invalid_argument(os.str());
+}
+
+/// The validation of every factory that takes a rotation matrix (SO3, SE3, Euler angles):
+/// throws std::invalid_argument, its message starting with `who` and naming the failed test
+/// (a non-finite entry, not orthonormal, or a reflection), unless R is within tol of a
+/// rotation: e^2 = (|r0|^2 - 1)^2 + (|r1|^2 - 1)^2 + 2 (r0.r1)^2 + |r2 - r0 x r1|^2 <= tol^2
+/// for the columns r0, r1, r2 (to first order the Frobenius norm of R^T R - I). R is a
+/// rotation exactly when its first two columns are orthonormal and the third is their cross
+/// product, which also rules out det R = -1. One branch for every test: a NaN or inf entry
+/// makes e^2 NaN or inf and fails too; which test failed is worked out only when throwing.
+template <class D>
+void check_rotation_matrix(const Eigen::MatrixBase<D>& m, typename D::Scalar tol, const char* who) {
+  using T = typename D::Scalar;
+  const Vector3<T> c0 = m.col(0), c1 = m.col(1);
+  const T d00 = c0.squaredNorm() - T(1), d11 = c1.squaredNorm() - T(1), d01 = c0.dot(c1);
+  const T e2 = d00 * d00 + d11 * d11 + T(2) * d01 * d01 + (m.col(2) - c0.cross(c1)).squaredNorm();
+  if (!(e2 <= tol * tol)) throw_invalid_rotation_matrix<T>(m, tol, who);
+}
+
+}  // namespace detail
+
 /// Storage-agnostic rotation operations shared by SO3<T>, Eigen::Map<SO3<T>> and
 /// Eigen::Map<const SO3<T>>. Derived provides `coeffs()`: the unit quaternion (x, y, z, w).
 /// The quaternion is kept unit by construction; products correct the norm to first
@@ -311,18 +348,10 @@ class SO3 : public SO3MutableBase<SO3<T>> {
   static SO3 from_matrix(const Eigen::MatrixBase<D>& r, T tol = default_tolerance<T>()) {
     static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 3,
                   "from_matrix takes a 3x3 matrix");
-    using std::abs;
     // A reference for a plain matrix (a copy here would stall the vector loads that
     // follow), a temporary for an expression.
     const auto& m = r.eval();
-    // R is a rotation exactly when its first two columns are orthonormal and the third is
-    // their cross product (that also rules out det R = -1). One branch for every test: a
-    // NaN or inf entry makes e2 NaN or inf and fails `e2 <= tol^2` too; which test failed
-    // is worked out only on the throwing path.
-    const Vector3 c0 = m.col(0), c1 = m.col(1);
-    const T d00 = c0.squaredNorm() - T(1), d11 = c1.squaredNorm() - T(1), d01 = c0.dot(c1);
-    const T e2 = d00 * d00 + d11 * d11 + T(2) * d01 * d01 + (m.col(2) - c0.cross(c1)).squaredNorm();
-    if (!(e2 <= tol * tol)) throw_invalid_matrix(m, tol);
+    detail::check_rotation_matrix(m, tol, "rigid::SO3::from_matrix");
     return SO3(shepperd(m));
   }
 
@@ -501,21 +530,6 @@ class SO3 : public SO3MutableBase<SO3<T>> {
     const T w = px ? a : py ? b : pz ? c : dw;
     const T k = T(1) / sqrt(x * x + y * y + z * z + w * w);
     return Vector4<T>(x * k, y * k, z * k, w * k);
-  }
-
-  // Out of line so that the validating factories stay small enough to inline.
-  [[noreturn]] static void throw_invalid_matrix(const Matrix3& m, T tol) {
-    std::ostringstream os;
-    os << "rigid::SO3::from_matrix: ";
-    const T err = (m.transpose() * m - Matrix3::Identity()).norm();
-    if (!m.allFinite())
-      os << "the matrix has a non-finite entry (NaN or inf); expected a finite rotation matrix";
-    else if (!(err <= tol))
-      os << "the matrix is not orthonormal: |R^T R - I| = " << err
-         << " (Frobenius) exceeds the tolerance " << tol << "; expected a rotation matrix";
-    else
-      os << "det R = " << m.determinant() << " (a reflection); expected a rotation with det R = +1";
-    throw std::invalid_argument(os.str());
   }
 
   static std::string describe(const Quaternion<T>& q) {
