@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # All unit-test sources, compiled into one executable. To add a test file, append it here.
-set(RIGID_TEST_SOURCES test_quaternion.cpp test_so3.cpp test_se3.cpp test_euler.cpp)
+set(RIGID_TEST_SOURCES test_quaternion.cpp test_so3.cpp test_euler.cpp test_se3.cpp test_kinematics.cpp)
 
 # GoogleTest's TYPED_TEST_SUITE(Suite, Types) leaves its `...` empty, which clang's -Wpedantic
 # flags in C++17 (googletest issue #2271, left open: "turn the warning off"). The flag must come
@@ -49,3 +49,17 @@ if(RIGID_INSTALL)
   set_tests_properties(package PROPERTIES LABELS package TIMEOUT 300)
 endif()
 
+# ---------------------------------------------------------------------------------------------
+# Every public header compiles on its own: one generated translation unit per header, which
+# includes nothing else, built as an object library (a missing #include fails the build).
+# ---------------------------------------------------------------------------------------------
+file(GLOB _rigid_public_headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/rigid/*.hpp")
+set(_rigid_header_check_sources)
+foreach(_header IN LISTS _rigid_public_headers)
+  get_filename_component(_name "${_header}" NAME_WE)
+  set(_source "${CMAKE_CURRENT_BINARY_DIR}/header_check/${_name}.cpp")
+  file(CONFIGURE OUTPUT "${_source}" CONTENT "#include \"rigid/${_name}.hpp\"\n")
+  list(APPEND _rigid_header_check_sources "${_source}")
+endforeach()
+add_library(rigid_header_check OBJECT ${_rigid_header_check_sources})
+target_link_libraries(rigid_header_check PRIVATE rigid::rigid rigid_warnings)

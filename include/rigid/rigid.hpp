@@ -4,6 +4,9 @@
 #include "rigid/chain.hpp"
 #include "rigid/common.hpp"
 #include "rigid/euler.hpp"
+#include "rigid/kinematics.hpp"
 #include "rigid/quaternion.hpp"
+#include "rigid/rigid_body.hpp"
 #include "rigid/se3.hpp"
 #include "rigid/so3.hpp"
+

@@ -1,0 +1,320 @@
+// rigid::RigidBody — mass properties and the Newton-Euler equations of a free rigid body,
+// with inertia-tensor helpers (rotation, parallel-axis shift, principal axes, validity).
+//
+// The state is (p_w, v_w, R_w_b, w_b): the centre of mass's position and velocity in world
+// axes, the orientation of the body frame b (origin at the centre of mass) in the world, and
+// the body angular velocity w_b = vee(R^T Rdot). The equations (the lecture notes'
+// Newton-Euler equations) are
+//   m p_ddot = F_w,   R_dot = R hat(w_b),   I w_b_dot + w_b x (I w_b) = M_b,
+// with I the inertia tensor about the centre of mass in body axes (any symmetric positive
+// definite tensor, not only a principal one), F_w the resultant force in world axes and M_b
+// the resultant moment about the centre of mass in body axes. SI units.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "rigid/common.hpp"
+#include "rigid/kinematics.hpp"
+#include "rigid/so3.hpp"
+
+namespace rigid {
+
+template <class T>
+class RigidBody;
+
+using RigidBodyd = RigidBody<double>;
+using RigidBodyf = RigidBody<float>;
+
+// ---------------------------------------------------------------------------------------------
+// Inertia helpers
+// ---------------------------------------------------------------------------------------------
+
+/// The same inertia tensor (about the same point) expressed in frame a: I_a = R_a_b I_b R_a_b^T,
+/// so that I_a (R w) = R (I_b w) and w^T I_b w = (R w)^T I_a (R w).
+template <class D, class DI>
+Matrix3<typename SO3Base<D>::Scalar> rotate_inertia(const SO3Base<D>& R_a_b,
+                                                    const Eigen::MatrixBase<DI>& I_b) noexcept {
+  using T = typename SO3Base<D>::Scalar;
+  const Matrix3<T> r = R_a_b.matrix();
+  return r * Matrix3<T>(I_b) * r.transpose();
+}
+
+/// Parallel-axis (Huygens-Steiner) theorem: the inertia about a point P of a body of mass
+/// `mass` whose inertia about its centre of mass is I_c, I_P = I_c + m (|d|^2 I - d d^T), where
+/// d is the offset between P and the centre of mass (either sign), all in the same axes. The
+/// shift only adds inertia: the centre of mass has the smallest tensor of all points.
+template <class DI, class DR>
+Matrix3<typename DI::Scalar> parallel_axis(const Eigen::MatrixBase<DI>& I_c,
+                                           typename DI::Scalar mass,
+                                           const Eigen::MatrixBase<DR>& d) noexcept {
+  using T = typename DI::Scalar;
+  static_assert(DR::RowsAtCompileTime == 3 && DR::ColsAtCompileTime == 1, "d is a 3-vector");
+  const Vector3<T> v = d;
+  return Matrix3<T>(I_c) + mass * (v.squaredNorm() * Matrix3<T>::Identity() - v * v.transpose());
+}
+
+/// Principal moments (ascending) and principal axes of an inertia tensor: I_b = R_b_p
+/// diag(moments) R_b_p^T, the columns of R_b_p being the principal axes in body axes, made
+/// right-handed (det = +1). For repeated moments the axes in that eigenspace are one valid
+/// choice among many.
+template <class T>
+struct PrincipalInertia {
+  Vector3<T> moments;
+  SO3<T> R_b_p;
+};
+
+namespace detail {
+
+/// Why the tensor is not an inertia tensor, or an empty string when it is one (tol as
+/// check_inertia).
+template <class T>
+std::string inertia_problem(const Matrix3<T>& I, T tol) {
+  using std::isfinite;
+  std::ostringstream os;
+  if (!I.allFinite()) return "it has a non-finite entry (NaN or inf); expected a finite matrix";
+  const T asym = (I - I.transpose()).norm();
+  if (!(asym <= tol * I.norm())) {
+    os << "it is not symmetric: |I - I^T| = " << asym << " exceeds tol |I| = " << tol * I.norm()
+       << "; expected a symmetric matrix";
+    return os.str();
+  }
+  const Matrix3<T> s = (I + I.transpose()) / T(2);
+  Eigen::SelfAdjointEigenSolver<Matrix3<T>> es(s, Eigen::EigenvaluesOnly);
+  const Vector3<T> m = es.eigenvalues();  // ascending
+  if (!(m(0) > tol * m(2))) {
+    os << "it is not positive definite: principal moments (" << m(0) << ", " << m(1) << ", " << m(2)
+       << "); expected every principal moment > 0 (above tol times the largest)";
+    return os.str();
+  }
+  if (!(m(0) + m(1) - m(2) >= -tol * m(2))) {
+    os << "it violates the triangle inequality: principal moments " << m(0) << " + " << m(1)
+       << " < " << m(2) << "; expected each principal moment <= the sum of the other two";
+    return os.str();
+  }
+  return {};
+}
+
+}  // namespace detail
+
+/// True when I is an inertia tensor: finite, symmetric (|I - I^T| <= tol |I|, Frobenius),
+/// positive definite (smallest principal moment > tol times the largest: Euler's equations
+/// need I invertible) and obeying the triangle inequality I_1 + I_2 >= I_3 (1 - tol) for the
+/// principal moments (equality is a lamina). Default tol sqrt(epsilon).
+template <class DI>
+bool is_valid_inertia(const Eigen::MatrixBase<DI>& I,
+                      typename DI::Scalar tol = default_tolerance<typename DI::Scalar>()) {
+  using T = typename DI::Scalar;
+  return detail::inertia_problem<T>(Matrix3<T>(I), tol).empty();
+}
+
+/// Throws std::invalid_argument, saying which test failed (non-finite, not symmetric, not
+/// positive definite, triangle inequality), unless is_valid_inertia(I, tol).
+template <class DI>
+void check_inertia(const Eigen::MatrixBase<DI>& I,
+                   typename DI::Scalar tol = default_tolerance<typename DI::Scalar>()) {
+  using T = typename DI::Scalar;
+  const std::string p = detail::inertia_problem<T>(Matrix3<T>(I), tol);
+  if (!p.empty())
+    throw std::invalid_argument("rigid::check_inertia: the matrix is not an inertia tensor: " + p);
+}
+
+/// Principal moments (ascending) and axes of the inertia tensor I_b by a symmetric
+/// eigen-decomposition (of (I + I^T)/2). Validates I_b as check_inertia and throws
+/// std::invalid_argument if it is not an inertia tensor.
+template <class DI>
+PrincipalInertia<typename DI::Scalar> principal_axes(
+    const Eigen::MatrixBase<DI>& I_b,
+    typename DI::Scalar tol = default_tolerance<typename DI::Scalar>()) {
+  using T = typename DI::Scalar;
+  const Matrix3<T> I = I_b;
+  const std::string p = detail::inertia_problem<T>(I, tol);
+  if (!p.empty())
+    throw std::invalid_argument("rigid::principal_axes: the matrix is not an inertia tensor: " + p);
+  Eigen::SelfAdjointEigenSolver<Matrix3<T>> es((I + I.transpose()) / T(2));
+  Matrix3<T> v = es.eigenvectors();
+  if (v.determinant() < T(0)) v.col(2) = -v.col(2);
+  return {es.eigenvalues(), SO3<T>::from_matrix_unchecked(v)};
+}
+
+// ---------------------------------------------------------------------------------------------
+// State, derivative, wrench
+// ---------------------------------------------------------------------------------------------
+
+/// The state of a free rigid body: the centre of mass's position p_w (m) and velocity v_w
+/// (m/s) in world axes, the orientation R_w_b of the body frame (origin at the centre of mass)
+/// and the body angular velocity w_b = vee(R^T Rdot) (rad/s, body axes).
+template <class T>
+struct RigidBodyState {
+  Vector3<T> p_w = Vector3<T>::Zero();
+  Vector3<T> v_w = Vector3<T>::Zero();
+  SO3<T> R_w_b = SO3<T>();
+  Vector3<T> w_b = Vector3<T>::Zero();
+};
+
+/// The time derivative of a RigidBodyState: p_w_dot = v_w, v_w_dot = F_w/m, the attitude rate
+/// as the body angular velocity (R_dot = R hat(w_b): see rotation_derivative_body) and w_b_dot
+/// from Euler's equations.
+template <class T>
+struct RigidBodyStateDerivative {
+  Vector3<T> p_w_dot = Vector3<T>::Zero();
+  Vector3<T> v_w_dot = Vector3<T>::Zero();
+  Vector3<T> w_b = Vector3<T>::Zero();
+  Vector3<T> w_b_dot = Vector3<T>::Zero();
+};
+
+/// A resultant force in world axes (N) and moment about the centre of mass in body axes (N m).
+template <class T>
+struct Wrench {
+  Vector3<T> force_w = Vector3<T>::Zero();
+  Vector3<T> moment_b = Vector3<T>::Zero();
+};
+
+// ---------------------------------------------------------------------------------------------
+// RigidBody
+// ---------------------------------------------------------------------------------------------
+
+/// A rigid body of mass m (kg) and inertia tensor I (kg m^2) about its centre of mass in body
+/// axes, with the Newton-Euler state derivative and a fourth-order Lie-group integrator
+/// (RKMK4, as rkmk4_step_body: the attitude advances by R exp(u), so it stays a rotation).
+template <class T>
+class RigidBody {
+ public:
+  using Scalar = T;
+  using Vector3 = rigid::Vector3<T>;
+  using Matrix3 = rigid::Matrix3<T>;
+  using State = RigidBodyState<T>;
+  using Derivative = RigidBodyStateDerivative<T>;
+
+  /// A body of the given mass and inertia about the centre of mass (body axes). The tensor is
+  /// stored symmetrised. Throws std::invalid_argument unless mass is finite and > 0 and the
+  /// tensor passes check_inertia(inertia_b, tol).
+  RigidBody(T mass, const Matrix3& inertia_b, T tol = default_tolerance<T>())
+      : mass_(checked_mass(mass)),
+        inertia_(checked_inertia(inertia_b, tol)),
+        inertia_inverse_(inertia_.inverse()) {}
+
+  /// Mass m (kg).
+  T mass() const noexcept { return mass_; }
+  /// Inertia tensor about the centre of mass, body axes (kg m^2).
+  const Matrix3& inertia() const noexcept { return inertia_; }
+  /// Its inverse, computed once.
+  const Matrix3& inertia_inverse() const noexcept { return inertia_inverse_; }
+
+  /// Euler's equations solved for the angular acceleration: w_b_dot = I^-1 (M_b - w_b x I w_b)
+  /// (body axes, rad/s^2). With principal I = diag(I1, I2, I3) this is the notes' component
+  /// form I1 w1_dot + (I3 - I2) w2 w3 = M1 (and cyclically).
+  Vector3 angular_acceleration(const Vector3& w_b, const Vector3& moment_b) const noexcept {
+    return inertia_inverse_ * (moment_b - w_b.cross(inertia_ * w_b));
+  }
+
+  /// State derivative under a resultant force F_w (world axes) and moment M_b about the
+  /// centre of mass (body axes).
+  Derivative derivative(const State& s, const Vector3& force_w,
+                        const Vector3& moment_b) const noexcept {
+    Derivative d;
+    d.p_w_dot = s.v_w;
+    d.v_w_dot = force_w / mass_;
+    d.w_b = s.w_b;
+    d.w_b_dot = angular_acceleration(s.w_b, moment_b);
+    return d;
+  }
+
+  /// State derivative under a force F_b given in body axes (applied at the centre of mass:
+  /// F_w = R F_b) and a body moment M_b.
+  Derivative derivative_body_force(const State& s, const Vector3& force_b,
+                                   const Vector3& moment_b) const noexcept {
+    return derivative(s, Vector3(s.R_w_b * force_b), moment_b);
+  }
+
+  /// Kinetic energy 1/2 m |v_w|^2 + 1/2 w_b^T I w_b (J).
+  T kinetic_energy(const State& s) const noexcept {
+    return (mass_ * s.v_w.squaredNorm() + s.w_b.dot(inertia_ * s.w_b)) / T(2);
+  }
+  /// Rotational kinetic energy 1/2 w_b^T I w_b (J).
+  T rotational_energy(const Vector3& w_b) const noexcept { return w_b.dot(inertia_ * w_b) / T(2); }
+  /// Linear momentum m v_w (world axes, kg m/s).
+  Vector3 linear_momentum(const State& s) const noexcept { return mass_ * s.v_w; }
+  /// Angular momentum about the centre of mass in body axes, I w_b (kg m^2/s).
+  Vector3 angular_momentum_body(const Vector3& w_b) const noexcept { return inertia_ * w_b; }
+  /// Angular momentum about the centre of mass in world axes, R I w_b: constant under
+  /// torque-free motion.
+  Vector3 angular_momentum_world(const State& s) const noexcept {
+    return s.R_w_b * Vector3(inertia_ * s.w_b);
+  }
+
+  /// One RKMK4 step of dt seconds from time t, the wrench given by `wrench(t, state)`
+  /// (returning a Wrench<T>) at each of the four stages. The translational part is classical
+  /// RK4; the attitude is R exp(u) at every stage, u from the stage rates through
+  /// J_r^-1(u) w = w + u x w/2 + u x (u x w)/12. Global error O(dt^4).
+  template <class F>
+  State step(const State& s, T t, T dt, F&& wrench) const {
+    const T h2 = dt / T(2);
+    auto f = [&](T ts, const State& x) {
+      const Wrench<T> w = wrench(ts, x);
+      return derivative(x, w.force_w, w.moment_b);
+    };
+    const Derivative k1 = f(t, s);
+    const Vector3 a1 = k1.w_b;
+    const Vector3 u2 = h2 * a1;
+    const Derivative k2 = f(t + h2, stage(s, k1, h2, u2));
+    const Vector3 a2 = detail::dexpinv_body(u2, k2.w_b);
+    const Vector3 u3 = h2 * a2;
+    const Derivative k3 = f(t + h2, stage(s, k2, h2, u3));
+    const Vector3 a3 = detail::dexpinv_body(u3, k3.w_b);
+    const Vector3 u4 = dt * a3;
+    const Derivative k4 = f(t + dt, stage(s, k3, dt, u4));
+    const Vector3 a4 = detail::dexpinv_body(u4, k4.w_b);
+    const T h6 = dt / T(6);
+    State out;
+    out.p_w = s.p_w + h6 * (k1.p_w_dot + T(2) * (k2.p_w_dot + k3.p_w_dot) + k4.p_w_dot);
+    out.v_w = s.v_w + h6 * (k1.v_w_dot + T(2) * (k2.v_w_dot + k3.v_w_dot) + k4.v_w_dot);
+    out.R_w_b = s.R_w_b * SO3<T>::exp(Vector3(h6 * (a1 + T(2) * (a2 + a3) + a4)));
+    out.w_b = s.w_b + h6 * (k1.w_b_dot + T(2) * (k2.w_b_dot + k3.w_b_dot) + k4.w_b_dot);
+    return out;
+  }
+
+  /// One RKMK4 step of dt seconds under a wrench held constant over the step: the force fixed
+  /// in world axes, the moment fixed in body axes (it turns with the body).
+  State step(const State& s, T dt, const Vector3& force_w, const Vector3& moment_b) const noexcept {
+    const Wrench<T> w{force_w, moment_b};
+    return step(s, T(0), dt, [&w](T, const State&) noexcept { return w; });
+  }
+
+ private:
+  static State stage(const State& s, const Derivative& k, T h, const Vector3& u) noexcept {
+    State x;
+    x.p_w = s.p_w + h * k.p_w_dot;
+    x.v_w = s.v_w + h * k.v_w_dot;
+    x.R_w_b = s.R_w_b * SO3<T>::exp(u);
+    x.w_b = s.w_b + h * k.w_b_dot;
+    return x;
+  }
+
+  static T checked_mass(T mass) {
+    using std::isfinite;
+    if (!isfinite(mass) || !(mass > T(0))) {
+      std::ostringstream os;
+      os << "rigid::RigidBody: the mass is " << mass << "; expected a finite mass > 0 (kg)";
+      throw std::invalid_argument(os.str());
+    }
+    return mass;
+  }
+
+  static Matrix3 checked_inertia(const Matrix3& I, T tol) {
+    const std::string p = detail::inertia_problem<T>(I, tol);
+    if (!p.empty())
+      throw std::invalid_argument("rigid::RigidBody: the inertia is not an inertia tensor: " + p);
+    return (I + I.transpose()) / T(2);
+  }
+
+  T mass_;
+  Matrix3 inertia_;
+  Matrix3 inertia_inverse_;
+};
+
+}  // namespace rigid
