@@ -72,23 +72,47 @@ T unit_norm_correction(T n2) {
 }
 
 /// Unit quaternion exp(pure(v)) = (cos|v|, sin|v| v/|v|), written into w and the factor
-/// `s = sin|v|/|v|` that multiplies v. Below |v|^2 < eps the series 1 - |v|^2/6 (and
-/// 1 - |v|^2/2 for cos) is exact to rounding: the next terms are below eps^2/100.
+/// `s = sin|v|/|v|` that multiplies v, from n2 = |v|^2. Both are even in |v|, so for
+/// |v| <= pi/2 (rotation angles up to pi) they are polynomials in n2: the Taylor series
+/// through n2^11, whose remainder at |v| = pi/2 is below 2e-17 (cos) and 1e-18 (sinc). That
+/// needs no square root, division or libm call, and loops over it vectorise. Near |v| = pi/2
+/// cos is small and keeps an absolute error of about eps, which the rotation (and log's
+/// atan) inherits as an absolute angle error of about 2 eps. Beyond, libm's sin and cos.
 template <class T>
 void unit_exp_coefficients(T n2, T& w, T& s) {
   using std::cos;
   using std::sin;
   using std::sqrt;
-  if (n2 < epsilon<T>()) {
-    w = T(1) - n2 / T(2);
-    s = T(1) - n2 / T(6);
+  if (n2 <= T(2.4674)) {  // (pi/2)^2 = 2.4674011...
+    // Horner in n2 of sum_k (-1)^k n2^k/(2k)! and sum_k (-1)^k n2^k/(2k+1)!.
+    static constexpr long double c[] = {-8.896791392450573286749e-22L,
+                                        4.110317623312164858478e-19L,
+                                        -1.561920696858622646222e-16L,
+                                        4.779477332387385297438e-14L,
+                                        -1.147074559772972471385e-11L,
+                                        2.087675698786809897921e-9L,
+                                        -2.755731922398589065256e-7L,
+                                        2.480158730158730158730e-5L,
+                                        -1.388888888888888888889e-3L,
+                                        4.166666666666666666667e-2L,
+                                        -0.5L,
+                                        1.0L};
+    static constexpr long double d[] = {
+        -3.868170170630684037717e-23L, 1.957294106339126123085e-20L,  -8.220635246624329716956e-18L,
+        2.811457254345520763199e-15L,  -7.647163731819816475901e-13L, 1.605904383682161459939e-10L,
+        -2.505210838544171877505e-8L,  2.755731922398589065256e-6L,   -1.984126984126984126984e-4L,
+        8.333333333333333333333e-3L,   -1.666666666666666666667e-1L,  1.0L};
+    T pc = T(c[0]), ps = T(d[0]);
+    for (int k = 1; k < 12; ++k) {
+      pc = T(c[k]) + n2 * pc;
+      ps = T(d[k]) + n2 * ps;
+    }
+    w = pc;
+    s = ps;
   } else {
     const T n = sqrt(n2);
-    // 1/n is formed while sin and cos are computed, off the critical path (one more
-    // rounding than sin(n)/n: half an ulp).
-    const T inv = T(1) / n;
     w = cos(n);
-    s = sin(n) * inv;
+    s = sin(n) / n;
   }
 }
 
