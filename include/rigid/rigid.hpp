@@ -9,4 +9,3 @@
 #include "rigid/rigid_body.hpp"
 #include "rigid/se3.hpp"
 #include "rigid/so3.hpp"
-
