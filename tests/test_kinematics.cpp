@@ -195,7 +195,7 @@ TYPED_TEST(KinematicsTest, CheckedAngularVelocityRejectsNonTangentDerivatives) {
   EXPECT_LE(max_abs_diff(rigid::body_angular_velocity(rm, bad_b), w), 16 * eps<T>() * w.norm());
   // R must be a rotation (a scaled R and a reflection are not), and entries finite.
   rigid_test::expect_throws_with<E>(
-      [&] { rigid::body_angular_velocity_checked(M3<T>(T(1.01) * rm), rd); }, "not a rotation");
+      [&] { rigid::body_angular_velocity_checked(M3<T>(T(1.01) * rm), rd); }, "not orthonormal");
   rigid_test::expect_throws_with<E>(
       [&] { rigid::spatial_angular_velocity_checked(M3<T>(-rm), rd); }, "det R");
   M3<T> nan_rd = rd;

@@ -237,8 +237,9 @@ TYPED_TEST(SO3Test, JacobiansAgainstNumericalDifferentiation) {
     points.push_back(rigid_test::random_unit<T>(g) * t);
   for (int n = 0; n < 20; ++n) points.push_back(rigid_test::random_vec<T, 3>(g, 1.8));
   const Ref h = rigid_test::ref_step();
-  // The reference derivative is taken in long double (error ~ eps_ld^(2/3) = 2e-13), so the
-  // analytic Jacobians are held to their own rounding: 64 eps of T relative to |J| ~ 1.
+  // The reference derivative is taken in long double (error ~ eps_ld^(2/3) = 2e-13, so 1e-11
+  // covers it 50 times), and the analytic Jacobians are held to their own rounding on top:
+  // 64 eps of T relative to |J| ~ 1.
   const T tol = 64 * eps<T>() + T(1e-11);
   for (const V3<T>& w : points) {
     const V3<Ref> wr = w.template cast<Ref>();

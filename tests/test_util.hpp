@@ -75,8 +75,8 @@ Eigen::Matrix<S, M, N> numeric_jacobian(F&& f, const Eigen::Matrix<S, N, 1>& x, 
 }
 
 /// Step of a long double central difference: cbrt(eps) balances the O(h^2) truncation and
-/// the O(eps/h) rounding, leaving an error near eps^(2/3) = 2e-13 — far below double's
-/// rounding, so analytic Jacobians in float and double can be held to their own epsilon.
+/// the O(eps/h) rounding, leaving an error near eps_ld^(2/3) = 2e-13 (about 1000 double
+/// eps): tolerances of tests that use it allow 1e-11 on top of the scalar's own rounding.
 inline Ref ref_step() { return std::cbrt(std::numeric_limits<Ref>::epsilon()); }
 
 }  // namespace rigid_test

@@ -59,25 +59,6 @@ void check_tangent(const Matrix3<T>& m, const Matrix3<T>& r_dot, T tol, const ch
   }
 }
 
-/// Throws std::invalid_argument unless R is finite and |R^T R - I| <= tol, det R > 0.
-template <class T>
-void check_rotation(const Matrix3<T>& r, T tol, const char* fn) {
-  using std::isfinite;
-  const T err = (r.transpose() * r - Matrix3<T>::Identity()).norm();
-  if (!r.allFinite() || !isfinite(err)) {
-    throw std::invalid_argument(std::string("rigid::") + fn +
-                                ": R has a non-finite entry (NaN or inf); expected a rotation "
-                                "matrix");
-  }
-  if (!(err <= tol) || !(r.determinant() > T(0))) {
-    std::ostringstream os;
-    os << "rigid::" << fn << ": R is not a rotation: |R^T R - I| = " << err
-       << ", det R = " << r.determinant() << "; expected R^T R = I within " << tol
-       << " and det R = +1";
-    throw std::invalid_argument(os.str());
-  }
-}
-
 /// u' = J_r(u)^-1 w for R(s) = R0 exp(u(s)) with body rate w, J_r(u)^-1 = I + hat(u)/2 +
 /// hat(u)^2/12 + O(|u|^4). The dropped terms are O(h^4) when u = O(h), so they change a step
 /// of a fourth-order scheme by O(h^5): the truncation keeps the order (Munthe-Kaas 1999:
@@ -157,7 +138,7 @@ Vector3<typename DR::Scalar> body_angular_velocity_checked(
   using T = typename DR::Scalar;
   const Matrix3<T> r = R_w_b;
   const Matrix3<T> rd = R_w_b_dot;
-  detail::check_rotation(r, tol, "body_angular_velocity_checked");
+  detail::check_rotation_matrix(r, tol, "rigid::body_angular_velocity_checked");
   const Matrix3<T> m = r.transpose() * rd;
   detail::check_tangent(m, rd, tol, "body_angular_velocity_checked", "R^T R_dot",
                         "R_dot = R hat(w_b)");
@@ -185,7 +166,7 @@ Vector3<typename DR::Scalar> spatial_angular_velocity_checked(
   using T = typename DR::Scalar;
   const Matrix3<T> r = R_w_b;
   const Matrix3<T> rd = R_w_b_dot;
-  detail::check_rotation(r, tol, "spatial_angular_velocity_checked");
+  detail::check_rotation_matrix(r, tol, "rigid::spatial_angular_velocity_checked");
   const Matrix3<T> m = rd * r.transpose();
   detail::check_tangent(m, rd, tol, "spatial_angular_velocity_checked", "R_dot R^T",
                         "R_dot = hat(w_s) R");
