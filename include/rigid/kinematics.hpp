@@ -343,30 +343,26 @@ Quaternion<T> integrate_spatial_rate(const Quaternion<T>& q_w_b, const Eigen::Ma
 }
 
 /// Exact step for a constant body twist xi_b = (v_b, w_b) over dt: T(t + dt) = T exp(xi_b dt)
-/// (a screw motion). Composed through SO3's product so the rotation's quaternion stays unit
-/// to a few ulp over any number of steps.
+/// (a screw motion). SE3's product corrects the quaternion's norm, so it stays unit to a few
+/// ulp over any number of steps.
 template <class D, class DX>
 SE3<typename SE3Base<D>::Scalar> integrate_body_twist(const SE3Base<D>& T_w_b,
                                                       const Eigen::MatrixBase<DX>& xi_b,
                                                       typename SE3Base<D>::Scalar dt) noexcept {
   using T = typename SE3Base<D>::Scalar;
   static_assert(DX::RowsAtCompileTime == 6 && DX::ColsAtCompileTime == 1, "xi_b is a 6-vector");
-  const SE3<T> e = SE3<T>::exp(Vector6<T>(xi_b * dt));
-  const SO3<T> r = T_w_b.rotation();
-  return SE3<T>(r * e.rotation(), Vector3<T>(r * e.translation() + T_w_b.translation()));
+  return T_w_b * SE3<T>::exp(Vector6<T>(xi_b * dt));
 }
 
 /// Exact step for a constant spatial twist xi_s = (v_s, w_s) over dt: T(t + dt) =
-/// exp(xi_s dt) T, with the rotation kept unit as in integrate_body_twist.
+/// exp(xi_s dt) T.
 template <class D, class DX>
 SE3<typename SE3Base<D>::Scalar> integrate_spatial_twist(const SE3Base<D>& T_w_b,
                                                          const Eigen::MatrixBase<DX>& xi_s,
                                                          typename SE3Base<D>::Scalar dt) noexcept {
   using T = typename SE3Base<D>::Scalar;
   static_assert(DX::RowsAtCompileTime == 6 && DX::ColsAtCompileTime == 1, "xi_s is a 6-vector");
-  const SE3<T> e = SE3<T>::exp(Vector6<T>(xi_s * dt));
-  const SO3<T> r = e.rotation();
-  return SE3<T>(r * T_w_b.rotation(), Vector3<T>(r * T_w_b.translation() + e.translation()));
+  return SE3<T>::exp(Vector6<T>(xi_s * dt)) * T_w_b;
 }
 
 /// One step of Runge-Kutta-Munthe-Kaas of order 4 (RKMK4) for Rdot = R hat(w_b(t, R)): the
