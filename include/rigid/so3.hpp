@@ -99,7 +99,10 @@ template <class T>
 /// product, which also rules out det R = -1. One branch for every test: a NaN or inf entry
 /// makes e^2 NaN or inf and fails too; which test failed is worked out only when throwing.
 template <class D>
-void check_rotation_matrix(const Eigen::MatrixBase<D>& m, typename D::Scalar tol, const char* who) {
+// Forced inline: GCC's unit-growth budget otherwise leaves it out of line in larger
+// translation units, which costs from_matrix 2.5x (measured in the benchmark suite).
+EIGEN_ALWAYS_INLINE void check_rotation_matrix(const Eigen::MatrixBase<D>& m,
+                                               typename D::Scalar tol, const char* who) {
   using T = typename D::Scalar;
   const Vector3<T> c0 = m.col(0), c1 = m.col(1);
   const T d00 = c0.squaredNorm() - T(1), d11 = c1.squaredNorm() - T(1), d01 = c0.dot(c1);
@@ -513,7 +516,7 @@ class SO3 : public SO3MutableBase<SO3<T>> {
   // is the pivot, so no component comes from cancellation; dividing that vector by its norm
   // gives q exactly normalised. Selects instead of branches: the pivot is unpredictable.
   template <class D>
-  static Vector4<T> shepperd(const Eigen::MatrixBase<D>& m) noexcept {
+  EIGEN_ALWAYS_INLINE static Vector4<T> shepperd(const Eigen::MatrixBase<D>& m) noexcept {
     using std::sqrt;
     const T dw = T(1) + m(0, 0) + m(1, 1) + m(2, 2);
     const T dx = T(1) + m(0, 0) - m(1, 1) - m(2, 2);
