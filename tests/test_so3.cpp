@@ -520,3 +520,27 @@ TEST(SO3AutoDiff, DerivativesThroughEveryBranch) {
     EXPECT_NEAR(f.b, double(df), 1e-11 * (1 + std::abs(double(df)))) << "|w| = " << mag;
   }
 }
+
+// Inputs at the ends of the floating-point range still give valid rotations: no overflow in
+// |w|^2, in sin/|axis| or in 1/|v|.
+TYPED_TEST(SO3Test, ExtremeMagnitudes) {
+  using T = TypeParam;
+  using R = rigid::SO3<T>;
+  const T huge = std::numeric_limits<T>::max() / T(4);
+  const T sub = std::numeric_limits<T>::denorm_min() * T(64);
+  // exp of a huge rotation vector: |w|^2 overflows; the result is a unit quaternion about w.
+  const R big = R::exp(V3<T>(huge, 0, 0));
+  EXPECT_TRUE(big.coeffs().allFinite());
+  EXPECT_NEAR(big.coeffs().norm(), T(1), 4 * eps<T>());
+  EXPECT_EQ(big.coeffs()[1], T(0));
+  EXPECT_EQ(big.coeffs()[2], T(0));
+  // A subnormal axis is still a direction.
+  const R a = R::from_axis_angle(V3<T>(0, sub, 0), T(0.5));
+  EXPECT_TRUE(a.is_approx(R::rot_y(T(0.5)), 4 * eps<T>()));
+  // A subnormal rotation angle keeps its axis.
+  const R tiny = R::from_quaternion_unchecked(rigid::Quaternion<T>::from_wxyz(1, 0, 0, -sub));
+  const auto aa = tiny.axis_angle();
+  EXPECT_EQ(aa.axis, V3<T>(0, 0, -1));
+  EXPECT_EQ(aa.angle, T(2) * sub);
+  EXPECT_EQ(tiny.log(), V3<T>(0, 0, T(-2) * sub));
+}

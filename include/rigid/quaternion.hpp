@@ -126,7 +126,7 @@ class Quaternion {
   Quaternion exp() const {
     using std::exp;
     T cw, s;
-    detail::unit_exp_coefficients(vec().squaredNorm(), cw, s);
+    detail::unit_exp_coefficients(vec().squaredNorm(), cw, s, x(), y(), z());
     const T ew = exp(w());
     return Quaternion(Vector4(ew * s * x(), ew * s * y(), ew * s * z(), ew * cw));
   }

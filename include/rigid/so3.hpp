@@ -184,8 +184,9 @@ class SO3Base {
     const auto& c = coeffs();
     const T n = detail::stable_norm3(c[0], c[1], c[2]);
     if (!(n > T(0))) return {Vector3::UnitX(), T(0)};
-    const T k = canonical_sign() / n;
-    return {Vector3(k * c[0], k * c[1], k * c[2]), T(2) * atan2(n, abs(c[3]))};
+    // Divide each component (1/n would overflow for a subnormal n).
+    const T sg = canonical_sign();
+    return {Vector3(sg * (c[0] / n), sg * (c[1] / n), sg * (c[2] / n)), T(2) * atan2(n, abs(c[3]))};
   }
 
   /// The inverse rotation R^-1 = R^T, the conjugate quaternion.
@@ -317,7 +318,7 @@ class SO3 : public SO3MutableBase<SO3<T>> {
     const T h2 = (w(0) * w(0) + w(1) * w(1) + w(2) * w(2)) / T(4);
     T cw;
     T s;
-    detail::unit_exp_coefficients(h2, cw, s);
+    detail::unit_exp_coefficients(h2, cw, s, w(0) / T(2), w(1) / T(2), w(2) / T(2));
     const T k = s / T(2);
     return SO3(Vector4<T>(k * w(0), k * w(1), k * w(2), cw));
   }
@@ -410,8 +411,11 @@ class SO3 : public SO3MutableBase<SO3<T>> {
       throw std::invalid_argument(
           "rigid::SO3::from_axis_angle: the angle is not finite; expected a finite angle in "
           "radians");
-    const T k = sin(angle / T(2)) / n;
-    return SO3(Vector4<T>(k * axis(0), k * axis(1), k * axis(2), cos(angle / T(2))));
+    // Unit axis first (each component over n is at most 1): sin/n would overflow for a
+    // subnormal axis.
+    const T k = sin(angle / T(2));
+    return SO3(Vector4<T>(k * (T(axis(0)) / n), k * (T(axis(1)) / n), k * (T(axis(2)) / n),
+                          cos(angle / T(2))));
   }
 
   /// Rot(x, t) = [[1, 0, 0], [0, c, -s], [0, s, c]].

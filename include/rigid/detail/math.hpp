@@ -77,9 +77,10 @@ T unit_norm_correction(T n2) {
 /// through n2^11, whose remainder at |v| = pi/2 is below 2e-17 (cos) and 1e-18 (sinc). That
 /// needs no square root, division or libm call, and loops over it vectorise. Near |v| = pi/2
 /// cos is small and keeps an absolute error of about eps, which the rotation (and log's
-/// atan) inherits as an absolute angle error of about 2 eps. Beyond, libm's sin and cos.
+/// atan) inherits as an absolute angle error of about 2 eps. Beyond, libm's sin and cos of
+/// |v| = stable_norm3(vx, vy, vz) (n2 itself overflows for |v| > 1e154).
 template <class T>
-void unit_exp_coefficients(T n2, T& w, T& s) {
+void unit_exp_coefficients(T n2, T& w, T& s, T vx, T vy, T vz) {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -110,7 +111,7 @@ void unit_exp_coefficients(T n2, T& w, T& s) {
     w = pc;
     s = ps;
   } else {
-    const T n = sqrt(n2);
+    const T n = stable_norm3(vx, vy, vz);
     w = cos(n);
     s = sin(n) / n;
   }
