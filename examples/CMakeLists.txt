@@ -4,6 +4,10 @@
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   cmake_minimum_required(VERSION 3.25)
   project(rigid_examples LANGUAGES CXX)
+  option(RIGID_BUILD_TESTS "Add the examples' CTest tests" ON)
+  if(RIGID_BUILD_TESTS)
+    enable_testing()
+  endif()
 endif()
 
 if(NOT TARGET rigid::rigid)
@@ -26,14 +30,61 @@ function(rigid_add_example name)
                                            "${RIGID_EXAMPLES_OUTPUT_DIRECTORY}")
 endfunction()
 
+# CLI11 from the system (Debian libcli11-dev installs its config under /usr/share/cmake/CLI11).
+find_package(CLI11 CONFIG REQUIRED)
+
 rigid_add_example(rigid-tour tour.cpp)
 
-# Later examples, e.g.:
-#   find_package(CLI11 REQUIRED)
-#   rigid_add_example(rigid-convert convert.cpp)
-#   target_link_libraries(rigid-convert PRIVATE CLI11::CLI11)
+rigid_add_example(rigid-convert convert.cpp)
+target_link_libraries(rigid-convert PRIVATE CLI11::CLI11)
+
+rigid_add_example(rigid-chain chain.cpp)
+target_link_libraries(rigid-chain PRIVATE CLI11::CLI11)
+
+rigid_add_example(quadrotor-sim quadrotor.cpp)
+target_link_libraries(quadrotor-sim PRIVATE CLI11::CLI11)
 
 if(RIGID_BUILD_TESTS)
-  add_test(NAME tour COMMAND rigid-tour)
-  set_tests_properties(tour PROPERTIES LABELS example)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  set(tests_dir "${CMAKE_CURRENT_SOURCE_DIR}/tests")
+
+  # The tour's printed numbers against the notes' values and closed forms.
+  add_test(NAME tour COMMAND Python3::Interpreter "${tests_dir}/check_tour.py"
+                             $<TARGET_FILE:rigid-tour>)
+
+  # The converter's number parser on its own (no Eigen, compiles in a moment).
+  add_executable(test_parse_numbers tests/test_parse_numbers.cpp)
+  if(TARGET rigid_warnings)
+    target_link_libraries(test_parse_numbers PRIVATE rigid_warnings)
+  endif()
+  target_compile_features(test_parse_numbers PRIVATE cxx_std_17)
+  add_test(NAME convert_parse_numbers COMMAND test_parse_numbers)
+  # Round trips of every pair, closed-form values, bad inputs, a 10^5-line stream.
+  add_test(NAME convert COMMAND Python3::Interpreter "${tests_dir}/check_convert.py"
+                                $<TARGET_FILE:rigid-convert>)
+
+  # The notes' revolute-prismatic T_03 and Jacobians in closed form; --joint and --file.
+  add_test(NAME chain COMMAND Python3::Interpreter "${tests_dir}/check_chain.py"
+                              $<TARGET_FILE:rigid-chain>)
+
+  # Hover holds, upsets and steps settle, the circle tracks (tolerances in the script).
+  add_test(NAME quadrotor COMMAND Python3::Interpreter "${tests_dir}/check_quadrotor.py"
+                                  $<TARGET_FILE:quadrotor-sim>)
+
+  # The plot script writes a PNG. It needs matplotlib (Debian python3-matplotlib), which a
+  # pyenv or venv interpreter found first may lack: fall back to the system's, else skip.
+  execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import matplotlib" RESULT_VARIABLE no_mpl
+                  OUTPUT_QUIET ERROR_QUIET)
+  set(plot_python "${Python3_EXECUTABLE}")
+  if(no_mpl AND EXISTS /usr/bin/python3)
+    set(plot_python /usr/bin/python3)
+  endif()
+  add_test(NAME quadrotor_plot
+           COMMAND "${plot_python}" "${tests_dir}/check_plot.py" $<TARGET_FILE:quadrotor-sim>
+                   "${CMAKE_CURRENT_SOURCE_DIR}/plot_quadrotor.py"
+                   "${CMAKE_CURRENT_BINARY_DIR}/quadrotor_plot")
+  set_tests_properties(quadrotor_plot PROPERTIES SKIP_RETURN_CODE 77)
+
+  set_tests_properties(tour convert_parse_numbers convert chain quadrotor quadrotor_plot
+                       PROPERTIES LABELS example)
 endif()
