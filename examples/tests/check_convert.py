@@ -177,13 +177,19 @@ bad = [
     (["--from", "rotvec", "--to", "euler:xx", "1", "2", "3"], "unknown Euler sequence"),
     (["--from", "bogus", "--to", "matrix", "1", "2", "3"], "unknown representation"),
     (["--from", "axis-angle", "--to", "matrix", "0", "0", "0", "1"], "the axis of axis-angle is zero"),
-    (["--from", "rotvec", "--to", "matrix", "1e200", "0", "0"], "too large"),
+    # exp of this twist rotates 1e308 translations: J_l(w) v overflows.
+    (["--from", "twist", "--to", "matrix", "1e308", "1e308", "0", "0", "0", "3"], "too large"),
     (["--from", "pose-matrix", "--to", "twist"] + "1 0 0 0 0 1 0 0 0 0 1 0 0 0 1 1".split(),
      "bottom row"),
     (["--from", "matrix", "--to", "rotvec", "--project"] + ["0"] * 9, "not a rotation"),
     (["--from", "pose-matrix", "--to", "all"] + "0 -1 0 1e308 1 0 0 1e308 0 0 1 0".split(),
      "too large to convert to twist"),
 ]
+# A huge rotation vector is still a rotation about its axis (x): finite, orthonormal.
+got = convert("rotvec", "matrix", (1e200, 0, 0))
+check(got[0] == 1 and got[1] == 0 and got[2] == 0 and all(math.isfinite(x) for x in got),
+      "huge rotvec: %s" % got)
+check(abs(got[4] ** 2 + got[7] ** 2 - 1) < 1e-15, "huge rotvec column: %s" % got)
 # A tiny but non-zero axis is still an axis.
 got = convert("axis-angle", "rotvec", (1e-320, 0, 0, 1))
 check(got == [1, 0, 0], "tiny axis: %s" % got)
