@@ -20,6 +20,7 @@
 
 #include "dual.hpp"
 #include "rigid/rigid.hpp"
+#include "test_util.hpp"
 
 // Explicit instantiation: every non-template member compiles for every scalar and storage.
 template class rigid::SE3<float>;
@@ -50,10 +51,7 @@ using Matrix6L = Eigen::Matrix<LD, 6, 6>;
 
 const LD kPi = 3.141592653589793238462643383279502884L;
 
-template <class T>
-T eps() {
-  return std::numeric_limits<T>::epsilon();
-}
+using rigid_test::eps;
 
 // ------------------------------------------------------------------------------------------
 // Independent long-double references.
@@ -170,13 +168,7 @@ constexpr LD kDiffError = 1e-14L;
 // Random inputs (fixed seeds).
 // ------------------------------------------------------------------------------------------
 
-Vector3L random_unit(std::mt19937& gen) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  Vector3L u;
-  do u = Vector3L(n(gen), n(gen), n(gen));
-  while (u.norm() < 1e-3L);
-  return u / u.norm();
-}
+Vector3L random_unit(std::mt19937& gen) { return rigid_test::random_unit<LD>(gen); }
 
 /// v uniform in [-1, 1]^3, w = angle u with u uniform on the sphere and angle uniform in
 /// [0, max_angle].

@@ -156,14 +156,8 @@ class ScrewChain {
   template <class D>
   Jacobian space_jacobian(const Eigen::MatrixBase<D>& q) const {
     check_joints(q, "space_jacobian");
-    Jacobian j(6, num_joints());
     SE3<T> t;
-    for (Eigen::Index i = 0; i < num_joints(); ++i) {
-      const Vector6 s = screws_.col(i);
-      j.col(i) = t.apply_adjoint(s);
-      t *= SE3<T>::exp(Vector6(s * T(q(i))));
-    }
-    return j;
+    return space_jacobian_and_product(q, t);
   }
 
   /// Body Jacobian J_b(q) = Ad_{T(q)^-1} J_s(q) (6 x n): vee(T^-1 Tdot) = J_b qdot, the twist
@@ -171,19 +165,28 @@ class ScrewChain {
   template <class D>
   Jacobian body_jacobian(const Eigen::MatrixBase<D>& q) const {
     check_joints(q, "body_jacobian");
-    Jacobian j(6, num_joints());
     SE3<T> t;
-    for (Eigen::Index i = 0; i < num_joints(); ++i) {
-      const Vector6 s = screws_.col(i);
-      j.col(i) = t.apply_adjoint(s);
-      t *= SE3<T>::exp(Vector6(s * T(q(i))));
-    }
+    Jacobian j = space_jacobian_and_product(q, t);
     const SE3<T> t_inv = (t * home_).inverse();
     for (Eigen::Index i = 0; i < num_joints(); ++i) j.col(i) = t_inv.apply_adjoint(j.col(i));
     return j;
   }
 
  private:
+  // J_s(q), and t = exp(S_1 q_1) ... exp(S_n q_n), which body_jacobian needs as well:
+  // column i is the i-th screw carried by the product of the joints before it.
+  template <class D>
+  Jacobian space_jacobian_and_product(const Eigen::MatrixBase<D>& q, SE3<T>& t) const {
+    Jacobian j(6, num_joints());
+    t = SE3<T>();
+    for (Eigen::Index i = 0; i < num_joints(); ++i) {
+      const Vector6 s = screws_.col(i);
+      j.col(i) = t.apply_adjoint(s);
+      t *= SE3<T>::exp(Vector6(s * T(q(i))));
+    }
+    return j;
+  }
+
   template <class D>
   static const Eigen::MatrixBase<D>& checked_rows(const Eigen::MatrixBase<D>& s) {
     static_assert(D::RowsAtCompileTime == 6 || D::RowsAtCompileTime == Eigen::Dynamic,

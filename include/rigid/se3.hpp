@@ -46,8 +46,7 @@ template <
 Vector6<typename Derived::Scalar> vee(const Eigen::MatrixBase<Derived>& m) noexcept {
   using T = typename Derived::Scalar;
   Vector6<T> xi;
-  xi << m(0, 3), m(1, 3), m(2, 3), (m(2, 1) - m(1, 2)) / T(2), (m(0, 2) - m(2, 0)) / T(2),
-      (m(1, 0) - m(0, 1)) / T(2);
+  xi << m.template topRightCorner<3, 1>(), vee(m.template topLeftCorner<3, 3>());
   return xi;
 }
 
