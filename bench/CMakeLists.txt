@@ -1,7 +1,14 @@
 find_package(benchmark REQUIRED)
 
 # All benchmark sources, compiled into one executable. To add a benchmark file, append it here.
-set(RIGID_BENCH_SOURCES bench_so3.cpp bench_euler.cpp bench_se3.cpp bench_kinematics.cpp)
+set(RIGID_BENCH_SOURCES
+    bench_so3.cpp
+    bench_euler.cpp
+    bench_se3.cpp
+    bench_kinematics.cpp
+    bench_jacobians_so3.cpp
+    bench_jacobians_se3.cpp
+    bench_batch.cpp)
 
 set(RIGID_BENCH_MIN_TIME
     "0.2"

@@ -2,7 +2,15 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # All unit-test sources, compiled into one executable. To add a test file, append it here.
-set(RIGID_TEST_SOURCES test_quaternion.cpp test_so3.cpp test_euler.cpp test_se3.cpp test_kinematics.cpp)
+set(RIGID_TEST_SOURCES
+    test_quaternion.cpp
+    test_so3.cpp
+    test_euler.cpp
+    test_se3.cpp
+    test_kinematics.cpp
+    test_jacobians_so3.cpp
+    test_jacobians_se3.cpp
+    test_batch.cpp)
 
 # GoogleTest's TYPED_TEST_SUITE(Suite, Types) leaves its `...` empty, which clang's -Wpedantic
 # flags in C++17 (googletest issue #2271, left open: "turn the warning off"). The flag must come
@@ -23,6 +31,9 @@ gtest_discover_tests(
   rigid_tests
   DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS unit)
+
+# The accuracy table: every kernel against a higher-precision reference (its own executable).
+add_subdirectory(accuracy)
 
 # ---------------------------------------------------------------------------------------------
 # Package test: install into a prefix inside the build tree, then configure, build and run the

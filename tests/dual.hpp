@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <ostream>
+#include <type_traits>
 
 namespace rigid_test {
 
@@ -16,6 +17,11 @@ struct Dual {
   double b = 0;  // derivative
   Dual() = default;
   Dual(double v) : a(v) {}  // NOLINT: implicit, as Jet's scalar constructor is used
+  // The library writes its constants as long double literals and casts them to T; for a
+  // double-based dual that cast must round, explicitly (-Wconversion).
+  explicit Dual(long double v) : a(static_cast<double>(v)) {}
+  template <class I, std::enable_if_t<std::is_integral<I>::value, int> = 0>
+  Dual(I v) : a(static_cast<double>(v)) {}  // NOLINT: implicit, like the double constructor
   Dual(double v, double d) : a(v), b(d) {}
   explicit operator double() const { return a; }
   explicit operator float() const { return float(a); }

@@ -2,8 +2,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cassert>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <type_traits>
 
 namespace rigid {
 
@@ -24,7 +27,7 @@ using Matrix6 = Eigen::Matrix<T, 6, 6>;
 /// pi rounded to the scalar type (long double literal keeps it exact for float and double).
 template <class T>
 inline T pi() {
-  return T(3.141592653589793238462643383279502884L);
+  return static_cast<T>(3.141592653589793238462643383279502884L);
 }
 
 /// Machine epsilon of T.
@@ -47,5 +50,61 @@ template <class T>
 inline T default_approx_tolerance() {
   return T(1000) * epsilon<T>();
 }
+
+/// An optional output argument for a Jacobian: empty (the default), or a writable view of
+/// a Rows x Cols column-major block with unit inner stride. Every operation that offers
+/// Jacobians takes them as trailing `OptionalJacobian` arguments defaulting to empty, so
+/// `X.log()` and `X.log(J)` are one function; when the call is inlined the emptiness test
+/// folds away and the call without Jacobians costs nothing extra.
+///
+/// It binds an `Eigen::Matrix<T, Rows, Cols>&`, a pointer to one (nullptr = empty), or a
+/// writable block of a larger column-major matrix, e.g. `H.template block<3, 3>(0, 6)` of a
+/// stacked problem Jacobian, so results land in place without a copy.
+template <class T, int Rows, int Cols>
+class OptionalJacobian {
+ public:
+  using Matrix = Eigen::Matrix<T, Rows, Cols>;
+  /// What `*J` is: a Rows x Cols map over the bound storage (a 1-row Matrix is row-major
+  /// in Eigen, so its column step is the inner stride).
+  using Stride = std::conditional_t<Rows == 1, Eigen::InnerStride<>, Eigen::OuterStride<>>;
+  using View = Eigen::Map<Matrix, Eigen::Unaligned, Stride>;
+
+  OptionalJacobian() noexcept = default;
+  OptionalJacobian(std::nullptr_t) noexcept {}               // NOLINT: implicit by design
+  OptionalJacobian(Matrix& m) noexcept : data_(m.data()) {}  // NOLINT: implicit by design
+  OptionalJacobian(Matrix* m) noexcept : data_(m ? m->data() : nullptr) {}  // NOLINT
+  /// A writable block (an lvalue, or the temporary `H.block<R, C>(i, j)` returns).
+  template <class D>
+  OptionalJacobian(Eigen::MatrixBase<D>& m) noexcept  // NOLINT: implicit by design
+      : data_(m.derived().data()), stride_(column_stride<D>(m)) {}
+  template <class D>
+  OptionalJacobian(Eigen::MatrixBase<D>&& m) noexcept  // NOLINT: implicit by design
+      : data_(m.derived().data()), stride_(column_stride<D>(m)) {}
+
+  /// True when a Jacobian was asked for.
+  explicit operator bool() const noexcept { return data_ != nullptr; }
+  /// The output; only valid when `*this` is true. Assign to it: `if (J) *J = ...;`.
+  View operator*() const noexcept { return View(data_, Rows, Cols, Stride(stride_)); }
+
+ private:
+  // The distance between columns of the bound block; entries down a column must be adjacent
+  // (a 1-row Jacobian may sit in a row of a column-major matrix: then only columns move).
+  template <class D>
+  static Eigen::Index column_stride(const Eigen::MatrixBase<D>& m) noexcept {
+    static_assert(bool(D::Flags & Eigen::LvalueBit) && bool(D::Flags & Eigen::DirectAccessBit),
+                  "OptionalJacobian: bind a writable matrix or block with direct access");
+    static_assert((D::RowsAtCompileTime == Eigen::Dynamic || D::RowsAtCompileTime == Rows) &&
+                      (D::ColsAtCompileTime == Eigen::Dynamic || D::ColsAtCompileTime == Cols),
+                  "OptionalJacobian: the block has the wrong size");
+    static_assert(Rows == 1 || Cols == 1 || !bool(D::Flags & Eigen::RowMajorBit),
+                  "OptionalJacobian: the block must be column-major");
+    assert(m.rows() == Rows && m.cols() == Cols && "OptionalJacobian: wrong block size");
+    assert((Rows == 1 || m.rowStride() == 1) && "OptionalJacobian: column entries not adjacent");
+    return Cols == 1 ? Eigen::Index(Rows == 1 ? 1 : Rows) : m.colStride();
+  }
+
+  T* data_ = nullptr;
+  Eigen::Index stride_ = Rows == 1 ? 1 : Rows;
+};
 
 }  // namespace rigid

@@ -103,10 +103,10 @@ void unit_exp_coefficients(T n2, T& w, T& s, T vx, T vy, T vz) {
         2.811457254345520763199e-15L,  -7.647163731819816475901e-13L, 1.605904383682161459939e-10L,
         -2.505210838544171877505e-8L,  2.755731922398589065256e-6L,   -1.984126984126984126984e-4L,
         8.333333333333333333333e-3L,   -1.666666666666666666667e-1L,  1.0L};
-    T pc = T(c[0]), ps = T(d[0]);
+    T pc = static_cast<T>(c[0]), ps = static_cast<T>(d[0]);
     for (int k = 1; k < 12; ++k) {
-      pc = T(c[k]) + n2 * pc;
-      ps = T(d[k]) + n2 * ps;
+      pc = static_cast<T>(c[k]) + n2 * pc;
+      ps = static_cast<T>(d[k]) + n2 * ps;
     }
     w = pc;
     s = ps;

@@ -1,0 +1,2 @@
+// test_batch: placeholder, filled in by the work on issue 7.
+#include <gtest/gtest.h>

@@ -1,0 +1,2 @@
+// test_jacobians_so3: placeholder, filled in by the work on issue 6.
+#include <gtest/gtest.h>
