@@ -16,6 +16,7 @@ option(RIGID_BUILD_EXAMPLES "Build the rigid examples" ${PROJECT_IS_TOP_LEVEL})
 option(RIGID_INSTALL "Generate the rigid install rules" ${PROJECT_IS_TOP_LEVEL})
 option(RIGID_BENCH_NATIVE "Compile the benchmarks (only them) with -march=native" OFF)
 option(RIGID_WARNINGS_AS_ERRORS "Add -Werror to the warnings of rigid's own targets" ON)
+option(RIGID_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (Clang only)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
@@ -34,17 +35,21 @@ target_link_libraries(rigid INTERFACE Eigen3::Eigen)
 # ---------------------------------------------------------------------------------------------
 if(RIGID_BUILD_TESTS
    OR RIGID_BUILD_BENCHMARKS
-   OR RIGID_BUILD_EXAMPLES)
+   OR RIGID_BUILD_EXAMPLES
+   OR RIGID_BUILD_FUZZERS)
   if(PROJECT_IS_TOP_LEVEL)
     # Plain -std=c++17 rather than gnu++17 for our own targets; consumers choose their own.
     set(CMAKE_CXX_EXTENSIONS OFF)
   endif()
 
-  # Warnings for rigid's own targets only: not installed, not exported.
+  # Warnings for rigid's own targets only: not installed, not exported. -Wshadow and
+  # -Wconversion hold every own target (tests, examples, benchmarks, header check) to explicit
+  # casts: the tests instantiate everything for float, double and a dual number, where an
+  # implicit double -> float or long double -> double conversion silently loses precision.
   add_library(rigid_warnings INTERFACE)
   target_compile_options(
     rigid_warnings
-    INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall;-Wextra;-Wpedantic>
+    INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall;-Wextra;-Wpedantic;-Wshadow;-Wconversion>
               $<$<AND:$<BOOL:${RIGID_WARNINGS_AS_ERRORS}>,$<CXX_COMPILER_ID:GNU,Clang,AppleClang>>:-Werror>)
 endif()
 
@@ -59,6 +64,10 @@ endif()
 
 if(RIGID_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+
+if(RIGID_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # ---------------------------------------------------------------------------------------------

@@ -64,13 +64,37 @@ endif()
 # Every public header compiles on its own: one generated translation unit per header, which
 # includes nothing else, built as an object library (a missing #include fails the build).
 # ---------------------------------------------------------------------------------------------
-file(GLOB _rigid_public_headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/rigid/*.hpp")
+# Public subfolders (rigid/batch/...) are included; detail/ is private and reached through them.
+file(
+  GLOB_RECURSE _rigid_public_headers CONFIGURE_DEPENDS
+  RELATIVE "${PROJECT_SOURCE_DIR}/include"
+  "${PROJECT_SOURCE_DIR}/include/rigid/*.hpp")
+list(FILTER _rigid_public_headers EXCLUDE REGEX "/detail/")
 set(_rigid_header_check_sources)
 foreach(_header IN LISTS _rigid_public_headers)
-  get_filename_component(_name "${_header}" NAME_WE)
+  # rigid/batch/so3.hpp -> header_check/batch_so3.cpp (unique per header).
+  string(REGEX REPLACE "^rigid/(.*)\\.hpp$" "\\1" _name "${_header}")
+  string(REPLACE "/" "_" _name "${_name}")
   set(_source "${CMAKE_CURRENT_BINARY_DIR}/header_check/${_name}.cpp")
-  file(CONFIGURE OUTPUT "${_source}" CONTENT "#include \"rigid/${_name}.hpp\"\n")
+  file(CONFIGURE OUTPUT "${_source}" CONTENT "#include \"${_header}\"\n")
   list(APPEND _rigid_header_check_sources "${_source}")
 endforeach()
 add_library(rigid_header_check OBJECT ${_rigid_header_check_sources})
 target_link_libraries(rigid_header_check PRIVATE rigid::rigid rigid_warnings)
+
+# ---------------------------------------------------------------------------------------------
+# rigid with -fno-exceptions: the try_ factories on good and bad input, and the documented
+# abort of a throwing factory (a contract violation there).
+# ---------------------------------------------------------------------------------------------
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_executable(rigid_no_exceptions no_exceptions/main.cpp)
+  target_link_libraries(rigid_no_exceptions PRIVATE rigid::rigid rigid_warnings)
+  target_compile_options(rigid_no_exceptions PRIVATE -fno-exceptions)
+  add_test(NAME no_exceptions COMMAND rigid_no_exceptions)
+  add_test(NAME no_exceptions_abort COMMAND rigid_no_exceptions abort)
+  set_tests_properties(no_exceptions no_exceptions_abort PROPERTIES LABELS no_exceptions)
+  set_tests_properties(
+    no_exceptions_abort
+    PROPERTIES PASS_REGULAR_EXPRESSION "contract violation [^:]*: rigid::SO3::from_matrix: det R"
+               FAIL_REGULAR_EXPRESSION "FAILED")
+endif()

@@ -201,10 +201,10 @@ std::vector<ScipyRow> load_scipy() {
     std::vector<double> v;
     while (std::getline(ss, tok, ',')) v.push_back(std::stod(tok));
     if (v.size() != 20) continue;
-    for (int n = 0; n < 3; ++n) row.a[n] = v[n];
-    for (int n = 0; n < 9; ++n) row.r[n] = v[3 + n];
-    for (int n = 0; n < 4; ++n) row.q[n] = v[12 + n];
-    for (int n = 0; n < 3; ++n) row.p[n] = v[16 + n];
+    for (std::size_t n = 0; n < 3; ++n) row.a[n] = v[n];
+    for (std::size_t n = 0; n < 9; ++n) row.r[n] = v[3 + n];
+    for (std::size_t n = 0; n < 4; ++n) row.q[n] = v[12 + n];
+    for (std::size_t n = 0; n < 3; ++n) row.p[n] = v[16 + n];
     row.near_lock = v[19] != 0;
     rows.push_back(row);
   }
@@ -366,7 +366,7 @@ TYPED_TEST(EulerTest, ExtrinsicFactoryComposesAboutFixedAxes) {
     EXPECT_EQ(e.to_extrinsic(), rigid::Vector3<T>(e0, e1, e2));
     const std::string name = E::name(), ext = E::extrinsic_name();
     ASSERT_EQ(ext.size(), 3U);
-    for (int n = 0; n < 3; ++n) EXPECT_EQ(ext[n], char(name[2 - n] - 'X' + 'x'));
+    for (std::size_t n = 0; n < 3; ++n) EXPECT_EQ(ext[n], char(name[2 - n] - 'X' + 'x'));
   });
 }
 
@@ -494,7 +494,7 @@ TYPED_TEST(EulerTest, ScipyPublishedZxyCases) {
   const auto& rows = scipy_rows();
   ASSERT_GE(rows.size(), 3U);
   for (int c = 0; c < 3; ++c) {
-    const ScipyRow& row = rows[rows.size() - 3 + c];
+    const ScipyRow& row = rows[rows.size() - 3 + std::size_t(c)];
     ASSERT_EQ(row.seq, "ZXY");
     for (int n = 0; n < 3; ++n) ASSERT_NEAR(row.a[n], cases[c][n] * deg, 1e-15);
     const rigid::EulerZXY<T> e(T(cases[c][0] * deg), T(cases[c][1] * deg), T(cases[c][2] * deg));
@@ -971,6 +971,64 @@ TYPED_TEST(EulerTest, NonFiniteOrInvalidInputThrowsInvalidArgument) {
   EXPECT_THROW(E::from_quaternion(Q::from_wxyz(nan, T(0), T(0), T(0))), std::invalid_argument);
   EXPECT_THROW(E::from_quaternion(Q::from_wxyz(T(1), T(0), inf, T(0))), std::invalid_argument);
   EXPECT_THROW(E::from_quaternion(Q::from_wxyz(T(1), T(0), T(0), -inf)), std::invalid_argument);
+}
+
+TYPED_TEST(EulerTest, TryFactoriesAgreeWithTheThrowingOnes) {
+  using T = TypeParam;
+  for_each_sequence<T>([](auto tag) {
+    using E = decltype(tag);
+    using Q = rigid::Quaternion<T>;
+    using M3 = rigid::Matrix3<T>;
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    const M3 good = E(T(0.3), T(1.2), T(-0.4)).matrix();
+    M3 with_nan = good;
+    with_nan(1, 1) = nan;
+    for (const M3& m : {good, M3(-good), M3(T(1.01) * good), with_nan}) {
+      bool threw = false;
+      rigid::Vector3<T> thrown = rigid::Vector3<T>::Zero();
+      try {
+        thrown = E::from_matrix(m).angles();
+      } catch (const std::invalid_argument&) {
+        threw = true;
+      }
+      const auto tried = E::try_from_matrix(m);
+      ASSERT_EQ(tried.has_value(), !threw) << E::name() << "\n" << m;
+      if (tried) {
+        EXPECT_EQ(tried->angles(), thrown) << E::name();
+      }
+    }
+    EXPECT_TRUE(E::try_from_matrix(good).has_value()) << E::name();
+    EXPECT_FALSE(E::try_from_matrix(M3(-good)).has_value()) << E::name();
+    const Q q = rigid::SO3<T>::from_matrix(good).quaternion();
+    const T big = std::numeric_limits<T>::max() / 2;
+    for (const Q& p : {q, Q(q * T(1e20)), Q::from_wxyz(0, big, big, 0), Q::from_wxyz(0, 0, 0, 0),
+                       Q::from_wxyz(0, nan, 0, 0)}) {
+      bool threw = false;
+      rigid::Vector3<T> thrown = rigid::Vector3<T>::Zero();
+      try {
+        thrown = E::from_quaternion(p).angles();
+      } catch (const std::invalid_argument&) {
+        threw = true;
+      }
+      const auto tried = E::try_from_quaternion(p);
+      ASSERT_EQ(tried.has_value(), !threw) << E::name() << " " << p;
+      if (tried) {
+        EXPECT_EQ(tried->angles(), thrown) << E::name();
+      }
+    }
+    EXPECT_TRUE(E::try_from_quaternion(q).has_value()) << E::name();
+    EXPECT_FALSE(E::try_from_quaternion(Q::from_wxyz(0, 0, 0, 0)).has_value()) << E::name();
+    // Finite components whose norm overflows (sqrt(2) max) are the rotation of (0, 1, 1, 0),
+    // the half turn about (x + y)/sqrt(2). Compared through the matrices (some sequences are
+    // locked here, where the angles are not unique): both reproduce the rotation to a few ulp,
+    // 16 eps relative in the Frobenius norm leaves room for the two roundings of each.
+    const T mx = std::numeric_limits<T>::max();
+    const auto huge = E::try_from_quaternion(Q::from_wxyz(0, mx, mx, 0));
+    const T h = std::sqrt(T(0.5));
+    const E unit = E::from_quaternion(Q::from_wxyz(0, h, h, 0));
+    ASSERT_TRUE(huge.has_value()) << E::name();
+    EXPECT_TRUE(huge->matrix().isApprox(unit.matrix(), T(16 * eps<T>()))) << E::name();
+  });
 }
 
 // ----------------------------------------------------------------------------------------

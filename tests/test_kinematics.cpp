@@ -245,16 +245,16 @@ TYPED_TEST(KinematicsTest, QuaternionKinematicsAndEulerParameters) {
     const T eta = q.w();
     const V3<T> e = q.vec();
     const M3<T> id = M3<T>::Identity();
-    EXPECT_NEAR(-e.dot(wb) / 2, qd(0), tol);
+    EXPECT_LE(std::abs(L(-e.dot(wb) / 2) - L(qd(0))), tol);
     EXPECT_LE(max_abs_diff(V3<T>((eta * id + rigid::hat(e)) * wb / 2), qd.template tail<3>()), tol);
-    EXPECT_NEAR(-e.dot(ws) / 2, qd(0), tol);
+    EXPECT_LE(std::abs(L(-e.dot(ws) / 2) - L(qd(0))), tol);
     EXPECT_LE(max_abs_diff(V3<T>((eta * id - rigid::hat(e)) * ws / 2), qd.template tail<3>()), tol);
 
     // Passivity: V = 2 (1 - eta) has V_dot = eps^T w (for w_b and w_s alike, as R eps = eps).
     const L v_dot =
         d1([](L s) { return Eigen::Matrix<L, 1, 1>(2 * (1 - composite_q(s).w())); }, t, kStep1)(0);
-    EXPECT_NEAR(e.dot(wb), v_dot, tol);
-    EXPECT_NEAR(e.dot(ws), v_dot, tol);
+    EXPECT_LE(std::abs(L(e.dot(wb)) - v_dot), tol);
+    EXPECT_LE(std::abs(L(e.dot(ws)) - v_dot), tol);
   }
 }
 
@@ -880,7 +880,7 @@ TYPED_TEST(RigidBodyTest, IntermediateAxisIsUnstable) {
         const L w1 = L(d) * ((1 - std::sqrt(L(3))) / 2 * std::exp(l * t) +
                              (1 + std::sqrt(L(3))) / 2 * std::exp(-l * t));
         // The linearisation holds to (|w1|/W)^2 ~ 1e-7 relative at these amplitudes (1e-4).
-        EXPECT_NEAR(L(s.w_b(0)) / w1, L(1), L(1e-3)) << "t = " << t;
+        EXPECT_LE(std::abs(L(s.w_b(0)) / w1 - L(1)), L(1e-3)) << "t = " << t;
       }
     }
     if (axis == 1) {
@@ -915,7 +915,7 @@ TYPED_TEST(RigidBodyTest, TimeVaryingWrenchAndFreeFall) {
   const L th = L(w0) * t + L(m0) / L(i3) * (1 - std::cos(t));
   // Simpson's rule on a smooth rate: error ~ dt^4 |f^(4)| t / 180, far under dt^4.
   const L trunc = std::pow(L(dt), 4);
-  EXPECT_NEAR(L(s.w_b(2)), wz, trunc + n * eps<T>());
+  EXPECT_LE(std::abs(L(s.w_b(2)) - wz), trunc + L(n) * eps<T>());
   EXPECT_EQ(s.w_b(0), T(0));
   EXPECT_EQ(s.w_b(1), T(0));
   EXPECT_LE(angle_between(s.R_w_b, SO3<L>::rot_z(th)), trunc + n * eps<T>());

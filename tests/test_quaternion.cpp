@@ -54,7 +54,7 @@ TYPED_TEST(QuaternionTest, ProductFormulaAndAccessors) {
     const Ref w = p0 * q0 - pv.dot(qv);
     const Eigen::Matrix<Ref, 3, 1> v = p0 * qv + q0 * pv + pv.cross(qv);
     const Q pq = p * q;
-    EXPECT_NEAR(pq.w(), w, 8 * eps<T>());
+    EXPECT_LE(std::abs(Ref(pq.w()) - w), 8 * eps<T>());
     EXPECT_LE(rigid_test::max_abs_diff(pq.vec(), v), 8 * eps<T>());
     // Norm is multiplicative; conjugation reverses products.
     EXPECT_NEAR(pq.norm(), p.norm() * q.norm(), 8 * eps<T>());

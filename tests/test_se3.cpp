@@ -344,7 +344,7 @@ TYPED_TEST(SE3Test, AdjointIdentities) {
     // Ad is a homomorphism, Ad_{T^-1} = Ad_T^-1, and T exp(xi) T^-1 = exp(Ad_T xi).
     EXPECT_LE(max_abs(wide((a * b).adjoint()) - wide(a.adjoint()) * wide(b.adjoint())), tol);
     EXPECT_LE(max_abs(wide(a.inverse().adjoint()) - Matrix6L(wide(a.adjoint()).inverse())), tol);
-    EXPECT_TRUE((a * G::exp(xi) * a.inverse()).is_approx(G::exp(a.apply_adjoint(xi)), tol));
+    EXPECT_TRUE((a * G::exp(xi) * a.inverse()).is_approx(G::exp(a.apply_adjoint(xi)), T(tol)));
     // exp(ad(xi)) = Ad_exp(xi), with the matrix exponential in long double.
     const Matrix6L ref = expm_ref<6>(ad_ref(wide(xi)));
     EXPECT_LE(max_abs(wide(G::exp(xi).adjoint()) - ref), tol);
@@ -539,6 +539,42 @@ TYPED_TEST(SE3Test, FromMatrixRejectsBadInput) {
   EXPECT_NO_THROW(G::from_matrix(near_ok));
 }
 
+TYPED_TEST(SE3Test, TryFromMatrixAgreesWithFromMatrix) {
+  using T = TypeParam;
+  using G = rigid::SE3<T>;
+  using M4 = rigid::Matrix4<T>;
+  M4 good = M4::Identity();
+  good.template topLeftCorner<3, 3>() = rigid::SO3<T>::rot_x(T(0.7)).matrix();
+  good.template topRightCorner<3, 1>() = rigid::Vector3<T>(T(1e30), T(-2), T(0.5));
+  M4 bottom = good, nan = good, reflection = good, near_ok = good;
+  bottom(3, 1) = T(0.5);
+  nan(1, 3) = std::numeric_limits<T>::quiet_NaN();
+  reflection.col(1) = -reflection.col(1);
+  reflection(3, 1) = T(0);  // only the rotation block is wrong
+  near_ok(3, 0) = rigid::default_tolerance<T>() / 2;
+  for (const M4& m : {good, bottom, nan, reflection, near_ok}) {
+    bool threw = false;
+    G thrown;
+    try {
+      thrown = G::from_matrix(m);
+    } catch (const std::invalid_argument&) {
+      threw = true;
+    }
+    const auto tried = G::try_from_matrix(m);
+    ASSERT_EQ(tried.has_value(), !threw) << m;
+    if (tried) {
+      EXPECT_EQ(tried->coeffs(), thrown.coeffs());
+    }
+  }
+  const auto g = G::try_from_matrix(good);
+  ASSERT_TRUE(g.has_value());
+  EXPECT_TRUE((g->translation() == good.template topRightCorner<3, 1>()));  // copied, exactly
+  EXPECT_FALSE(G::try_from_matrix(bottom).has_value());
+  EXPECT_TRUE(G::try_from_matrix(bottom, T(0.6)).has_value());
+  EXPECT_FALSE(G::try_from_matrix(reflection).has_value());
+  EXPECT_FALSE(G::try_from_matrix(nan).has_value());
+}
+
 TYPED_TEST(SE3Test, MapsEditTheMemoryTheyWrap) {
   using T = TypeParam;
   using G = rigid::SE3<T>;
@@ -548,8 +584,8 @@ TYPED_TEST(SE3Test, MapsEditTheMemoryTheyWrap) {
   buf.fill(T(-9));
   Eigen::Map<G> m(buf.data() + 7);
   m = a;
-  for (int i = 0; i < 7; ++i) EXPECT_EQ(buf[7 + i], a.coeffs()[i]);
-  for (int i = 0; i < 7; ++i) EXPECT_EQ(buf[i], T(-9));  // the neighbour is untouched
+  for (int i = 0; i < 7; ++i) EXPECT_EQ(buf[std::size_t(7 + i)], a.coeffs()[i]);
+  for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(buf[i], T(-9));  // the neighbour is untouched
   // Writes through the rotation and translation views.
   m.translation() = rigid::Vector3<T>(T(1), T(2), T(3));
   EXPECT_EQ(buf[11], T(1));

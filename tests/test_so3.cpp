@@ -143,7 +143,7 @@ TYPED_TEST(SO3Test, ExpLogRoundTrip) {
     EXPECT_LE(rigid_test::max_abs_diff(R::exp(w).matrix(), rodrigues_ref(w)), 8 * eps<T>());
   }
   // exp of a vector longer than pi wraps to the principal logarithm.
-  const V3<T> u = V3<T>(0, 0.6, 0.8);
+  const V3<T> u = V3<T>(0, T(0.6), T(0.8));
   const V3<T> l = R::exp(u * T(4)).log();
   EXPECT_LE(rigid_test::max_abs_diff(l, -u * (2 * rigid::pi<T>() - T(4))), 16 * eps<T>());
 }
@@ -330,7 +330,7 @@ TYPED_TEST(SO3Test, FromTwoVectors) {
   // Parallel gives the identity; antiparallel gives a half turn about a perpendicular axis.
   const V3<T> a(1, 2, 3);
   EXPECT_TRUE(R::from_two_vectors(a, T(2) * a).is_approx(R::identity(), 4 * eps<T>()));
-  for (const V3<T>& v : {V3<T>(1, 2, 3), V3<T>(0, 0, 1), V3<T>(-1, 0, 0), V3<T>(0, 1, 1e-9)}) {
+  for (const V3<T>& v : {V3<T>(1, 2, 3), V3<T>(0, 0, 1), V3<T>(-1, 0, 0), V3<T>(0, 1, T(1e-9))}) {
     const R r = R::from_two_vectors(v, V3<T>(-v));
     EXPECT_LE(rigid_test::max_abs_diff(r * v.normalized(), V3<T>(-v.normalized())), 8 * eps<T>());
     EXPECT_NEAR(r.angle(), rigid::pi<T>(), 8 * eps<T>());
@@ -357,7 +357,8 @@ TYPED_TEST(SO3Test, RandomIsUniform) {
   std::sort(angles.begin(), angles.end());
   double dmax = 0;
   for (int i = 0; i < n; ++i) {
-    const double f = (angles[i] - std::sin(angles[i])) / rigid::pi<double>();
+    const double a = angles[std::size_t(i)];
+    const double f = (a - std::sin(a)) / rigid::pi<double>();
     dmax = std::max({dmax, std::abs(f - double(i) / n), std::abs(f - double(i + 1) / n)});
   }
   EXPECT_LT(dmax, 1.95 / std::sqrt(double(n)));
@@ -375,7 +376,7 @@ TYPED_TEST(SO3Test, CompositionDrift) {
   R acc;
   T worst = 0;
   for (int i = 0; i < n; ++i) {
-    acc *= pool[(i * 37 + i / 64) % 64];
+    acc *= pool[std::size_t((i * 37 + i / 64) % 64)];
     worst = std::max(worst, std::abs(acc.coeffs().norm() - T(1)));
   }
   // Each product's Newton step maps |q| = 1 + d to 1 + O(d^2), so rounding errors do not
@@ -419,20 +420,20 @@ TYPED_TEST(SO3Test, MapEditsTheMemoryItWraps) {
 TYPED_TEST(SO3Test, CastAndIsApprox) {
   using T = TypeParam;
   using R = rigid::SO3<T>;
-  const R r = R::exp(V3<T>(0.1, -0.2, 0.3));
+  const R r = R::exp(V3<T>(T(0.1), T(-0.2), T(0.3)));
   const rigid::SO3<double> d = r.template cast<double>();
   for (int i = 0; i < 4; ++i) EXPECT_EQ(d.coeffs()[i], double(r.coeffs()[i]));
   // -q is the same rotation.
   const R neg = R::from_quaternion_unchecked(-r.quaternion());
   EXPECT_TRUE(r.is_approx(neg, 0));
-  EXPECT_FALSE(r.is_approx(R::exp(V3<T>(0.1, -0.2, 0.3001)), T(1e-6)));
-  EXPECT_TRUE(r.is_approx(R::exp(V3<T>(0.1, -0.2, T(0.3) + 8 * eps<T>())), 16 * eps<T>()));
+  EXPECT_FALSE(r.is_approx(R::exp(V3<T>(T(0.1), T(-0.2), T(0.3001))), T(1e-6)));
+  EXPECT_TRUE(r.is_approx(R::exp(V3<T>(T(0.1), T(-0.2), T(0.3) + 8 * eps<T>())), 16 * eps<T>()));
 }
 
 TYPED_TEST(SO3Test, FactoriesValidateTheirInput) {
   using T = TypeParam;
   using R = rigid::SO3<T>;
-  const M3<T> r = R::exp(V3<T>(0.3, 0.2, -0.1)).matrix();
+  const M3<T> r = R::exp(V3<T>(T(0.3), T(0.2), T(-0.1))).matrix();
   M3<T> reflection = r;
   reflection.col(2) = -reflection.col(2);
   rigid_test::expect_throws_with<std::invalid_argument>([&] { R::from_matrix(reflection); },
@@ -454,10 +455,86 @@ TYPED_TEST(SO3Test, FactoriesValidateTheirInput) {
       [] { R::from_axis_angle(V3<T>::UnitX(), std::numeric_limits<T>::infinity()); },
       "angle is not finite");
   // A valid rotation passes, perturbed within the tolerance too, and gives the same rotation.
-  EXPECT_TRUE(R::from_matrix(r).is_approx(R::exp(V3<T>(0.3, 0.2, -0.1)), 8 * eps<T>()));
+  EXPECT_TRUE(R::from_matrix(r).is_approx(R::exp(V3<T>(T(0.3), T(0.2), T(-0.1))), 8 * eps<T>()));
   const M3<T> perturbed = r + M3<T>::Constant(rigid::default_tolerance<T>() / 10);
   EXPECT_TRUE(
       R::from_matrix(perturbed).is_approx(R::from_matrix(r), rigid::default_tolerance<T>()));
+}
+
+TYPED_TEST(SO3Test, TryFactoriesAgreeWithTheThrowingOnes) {
+  using T = TypeParam;
+  using R = rigid::SO3<T>;
+  using Q = rigid::Quaternion<T>;
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  const T inf = std::numeric_limits<T>::infinity();
+  const M3<T> r = R::exp(V3<T>(T(0.3), T(0.2), T(-0.1))).matrix();
+  M3<T> reflection = r;
+  reflection.col(2) = -reflection.col(2);
+  M3<T> with_nan = r;
+  with_nan(2, 0) = nan;
+  // Adding c to every entry moves R^T R off I by about 2 c |R^T 1| ~ 1e-2 here: outside the
+  // default tolerance (float 3.5e-4, double 1.5e-8), inside tol = 0.1.
+  const M3<T> off = r + M3<T>::Constant(T(1e-3));
+  for (const M3<T>& m : {r, reflection, with_nan, M3<T>(T(2) * r), M3<T>(M3<T>::Zero()), off}) {
+    bool threw = false;
+    R thrown;
+    try {
+      thrown = R::from_matrix(m);
+    } catch (const std::invalid_argument&) {
+      threw = true;
+    }
+    const auto tried = R::try_from_matrix(m);
+    ASSERT_EQ(tried.has_value(), !threw) << m;
+    // Same validation, same conversion: bitwise the same rotation.
+    if (tried) {
+      EXPECT_EQ(tried->coeffs(), thrown.coeffs());
+    }
+  }
+  EXPECT_TRUE(R::try_from_matrix(r).has_value());
+  EXPECT_FALSE(R::try_from_matrix(reflection).has_value());
+  EXPECT_FALSE(R::try_from_matrix(off).has_value());
+  EXPECT_TRUE(R::try_from_matrix(off, T(0.1)).has_value());
+
+  // Quaternions: any non-zero finite q is normalised, including ones whose norm overflows
+  // (two components at max: |q| = sqrt(2) max) or is subnormal.
+  const T big = std::numeric_limits<T>::max();
+  const T tiny = std::numeric_limits<T>::denorm_min();
+  for (const Q& q :
+       {Q::from_wxyz(2, 0, 0, 0), Q::from_wxyz(big, big, 0, 0), Q::from_wxyz(0, 0, tiny, 0),
+        Q::from_wxyz(0, 0, 0, 0), Q::from_wxyz(nan, 0, 0, 0), Q::from_wxyz(1, inf, 0, 0)}) {
+    bool threw = false;
+    R thrown;
+    try {
+      thrown = R::from_quaternion(q);
+    } catch (const std::invalid_argument&) {
+      threw = true;
+    }
+    const auto tried = R::try_from_quaternion(q);
+    ASSERT_EQ(tried.has_value(), !threw) << q;
+    if (tried) {
+      EXPECT_EQ(tried->coeffs(), thrown.coeffs());
+    }
+  }
+  // (big, big, 0, 0) / |.| = (1, 1, 0, 0) / sqrt(2); the subnormal z gives (0, 0, 1, 0).
+  const auto half_turn = R::try_from_quaternion(Q::from_wxyz(big, big, 0, 0));
+  ASSERT_TRUE(half_turn.has_value());
+  EXPECT_NEAR(half_turn->coeffs()[0], std::sqrt(T(0.5)), 2 * eps<T>());
+  EXPECT_NEAR(half_turn->coeffs()[3], std::sqrt(T(0.5)), 2 * eps<T>());
+  const auto z_turn = R::try_from_quaternion(Q::from_wxyz(0, 0, 0, tiny));
+  ASSERT_TRUE(z_turn.has_value());
+  EXPECT_EQ(z_turn->coeffs(), rigid::Vector4<T>(0, 0, 1, 0));
+  EXPECT_FALSE(R::try_from_quaternion(Q::from_wxyz(0, 0, 0, 0)).has_value());
+  EXPECT_FALSE(R::try_from_quaternion(Q::from_wxyz(0, nan, 0, 0)).has_value());
+  // Found by fuzzing: q = (w, x) = (-1, 1208) denorm_min has a norm that rounds at the
+  // subnormal spacing (1208.0004 -> 1208 units), which left the result 3e-7 off unit. The
+  // expected value is q / |q| in long double; one division by the largest component and one
+  // normalisation: 4 eps.
+  const T dm = std::numeric_limits<T>::denorm_min();
+  const R sub = R::from_quaternion(Q::from_wxyz(-dm, T(1208) * dm, 0, 0));
+  const long double n = std::sqrt(1208.0L * 1208.0L + 1.0L);
+  EXPECT_NEAR(double(sub.coeffs()[0]), double(1208.0L / n), 4 * eps<T>());
+  EXPECT_NEAR(double(sub.coeffs()[3]), double(-1.0L / n), 4 * eps<T>());
+  EXPECT_LE(std::abs(sub.coeffs().template cast<long double>().norm() - 1.0L), 4 * eps<T>());
 }
 
 TYPED_TEST(SO3Test, ProjectGivesTheNearestRotation) {
@@ -477,7 +554,7 @@ TYPED_TEST(SO3Test, ProjectGivesTheNearestRotation) {
     }
   }
   // A scaled rotation projects to the rotation itself.
-  const R r = R::exp(V3<T>(0.4, -0.1, 1.1));
+  const R r = R::exp(V3<T>(T(0.4), T(-0.1), T(1.1)));
   EXPECT_TRUE(R::project(M3<T>(3 * r.matrix())).is_approx(r, 16 * eps<T>()));
   rigid_test::expect_throws_with<std::invalid_argument>(
       [] { R::project(M3<T>(V3<T>(1, 1, 0).asDiagonal())); }, "rank-deficient");

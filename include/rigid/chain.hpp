@@ -28,9 +28,10 @@ Vector3<typename D::Scalar> unit_axis(const Eigen::MatrixBase<D>& axis, const ch
   static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1, "the axis is a 3-vector");
   const T n = stable_norm3(T(axis(0)), T(axis(1)), T(axis(2)));
   if (!isfinite(n) || !(n > T(0)))
-    throw std::invalid_argument(std::string("rigid::") + fn +
-                                ": the axis is zero or not finite; expected a non-zero finite "
-                                "3-vector");
+    RIGID_THROW(std::invalid_argument,
+                std::string("rigid::") + fn +
+                    ": the axis is zero or not finite; expected a non-zero finite "
+                    "3-vector");
   return axis / n;
 }
 }  // namespace detail
@@ -49,7 +50,8 @@ Vector6<typename DA::Scalar> revolute_screw(const Eigen::MatrixBase<DA>& axis,
   const Vector3<T> u = detail::unit_axis(axis, "revolute_screw");
   const Vector3<T> q = point;
   if (!q.allFinite())
-    throw std::invalid_argument(
+    RIGID_THROW(
+        std::invalid_argument,
         "rigid::revolute_screw: the point has a non-finite entry; expected a finite point on the "
         "joint axis");
   Vector6<T> s;
@@ -77,7 +79,8 @@ Vector6<typename DA::Scalar> helical_screw(const Eigen::MatrixBase<DA>& axis,
                                            typename DA::Scalar pitch) {
   using std::isfinite;
   if (!isfinite(pitch))
-    throw std::invalid_argument(
+    RIGID_THROW(
+        std::invalid_argument,
         "rigid::helical_screw: the pitch is not finite; expected a finite pitch (length per "
         "radian)");
   Vector6<typename DA::Scalar> s = revolute_screw(axis, point);
@@ -195,7 +198,7 @@ class ScrewChain {
       std::ostringstream os;
       os << "rigid::ScrewChain: the screw matrix is " << s.rows() << "x" << s.cols()
          << "; expected 6 rows (one screw axis (v, w) per column)";
-      throw std::invalid_argument(os.str());
+      RIGID_THROW(std::invalid_argument, os.str());
     }
     return s;
   }
@@ -206,7 +209,7 @@ class ScrewChain {
         std::ostringstream os;
         os << "rigid::ScrewChain: screw " << i
            << " has a non-finite entry (NaN or inf); expected a finite twist (v, w)";
-        throw std::invalid_argument(os.str());
+        RIGID_THROW(std::invalid_argument, os.str());
       }
   }
 
@@ -216,7 +219,7 @@ class ScrewChain {
       std::ostringstream os;
       os << "rigid::ScrewChain::" << fn << ": got " << q.rows() << "x" << q.cols()
          << " joint values; expected a vector of " << num_joints() << " (one per joint)";
-      throw std::invalid_argument(os.str());
+      RIGID_THROW(std::invalid_argument, os.str());
     }
   }
 

@@ -5,10 +5,47 @@
 #include <cassert>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 
+/// 1 when the translation unit is compiled with exceptions (the default), 0 under
+/// -fno-exceptions (GCC and Clang define __cpp_exceptions / __EXCEPTIONS, MSVC _CPPUNWIND).
+#ifndef RIGID_HAS_EXCEPTIONS
+#if defined(__cpp_exceptions) || defined(__EXCEPTIONS) || defined(_CPPUNWIND)
+#define RIGID_HAS_EXCEPTIONS 1
+#else
+#define RIGID_HAS_EXCEPTIONS 0
+#endif
+#endif
+
+/// Every error of rigid goes through here: RIGID_THROW(std::invalid_argument, message) throws
+/// the exception with the message. Without exceptions (-fno-exceptions) a failed validation
+/// is a contract violation: the message is written to stderr and the program aborts. Code
+/// built that way validates with the non-throwing `try_` factories, which return an empty
+/// std::optional instead.
+// Variadic so that a message expression with unparenthesised commas (a template argument
+// list) passes through as one argument.
+#define RIGID_THROW(Exception, ...) ::rigid::detail::raise<Exception>(__VA_ARGS__)
+
 namespace rigid {
+
+namespace detail {
+/// See RIGID_THROW. Never inlined: the error path stays out of the factories that validate.
+template <class Exception>
+[[noreturn]] EIGEN_DONT_INLINE void raise(const std::string& message) {
+#if RIGID_HAS_EXCEPTIONS
+  throw Exception(message);
+#else
+  std::fprintf(stderr, "rigid: contract violation (built without exceptions): %s\n",
+               message.c_str());
+  std::abort();
+#endif
+}
+}  // namespace detail
 
 /// Column vectors and matrices over the scalar T (Eigen fixed-size types).
 template <class T>

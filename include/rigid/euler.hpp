@@ -22,6 +22,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -335,6 +336,17 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
     detail::check_rotation_matrix(m, tol, Axes::from_matrix_name);
     return from_matrix_unchecked(m);
   }
+  /// As from_matrix without exceptions: the principal angles, or an empty optional when R
+  /// fails the test of from_matrix (non-finite, not orthonormal within tol, a reflection).
+  template <class D>
+  static std::optional<Euler> try_from_matrix(const Eigen::MatrixBase<D>& r,
+                                              T tol = default_tolerance<T>()) noexcept {
+    static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 3,
+                  "try_from_matrix takes a 3x3 matrix");
+    const auto& m = r.eval();
+    if (!detail::is_rotation_matrix(m, tol)) return std::nullopt;
+    return from_matrix_unchecked(m);
+  }
 
   /// The principal angles of a matrix assumed to be a rotation (not checked; noexcept).
   /// With M = P^T R P (R in the reference sequence's axes, see the header comment) and
@@ -394,6 +406,15 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   /// reproduce the rotation to a few ulp up to the lock; the lock itself (be within
   /// lock_tolerance()) gives ga = 0. Throws std::invalid_argument for a zero or non-finite q.
   static Euler from_quaternion(const Quaternion<T>& q) {
+    if (auto e = try_from_quaternion(q)) return *e;
+    std::ostringstream os;
+    os << "rigid::Euler" << name()
+       << "::from_quaternion: expected a non-zero finite quaternion, got " << q;
+    RIGID_THROW(std::invalid_argument, os.str());
+  }
+  /// As from_quaternion without exceptions: the principal angles, or an empty optional for a
+  /// zero or non-finite quaternion (where from_quaternion throws).
+  static std::optional<Euler> try_from_quaternion(const Quaternion<T>& q) noexcept {
     using std::isfinite;
     const T n2 = q.squared_norm();
     const T lo = std::numeric_limits<T>::min() / epsilon<T>();
@@ -401,13 +422,14 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
     if (n2 > lo && n2 < hi) return from_unit_quaternion(q);
     // Zero, non-finite, or so large or small that squares would over- or underflow.
     if (!isfinite(q.w()) || !isfinite(q.x()) || !isfinite(q.y()) || !isfinite(q.z()) ||
-        !(q.norm() > T(0))) {
-      std::ostringstream os;
-      os << "rigid::Euler" << name()
-         << "::from_quaternion: expected a non-zero finite quaternion, got " << q;
-      throw std::invalid_argument(os.str());
-    }
-    return from_unit_quaternion(q / q.norm());
+        !(q.norm() > T(0)))
+      return std::nullopt;
+    const T n = q.norm();
+    if (isfinite(n)) return from_unit_quaternion(q / n);
+    // Finite components whose norm overflows (up to 2 max): a quarter of q is exact for such
+    // large components and has a finite norm.
+    const Quaternion<T> h = q / T(4);
+    return from_unit_quaternion(h / h.norm());
   }
   /// From Eigen's quaternion; as from_quaternion(rigid::Quaternion).
   static Euler from_quaternion(const Eigen::Quaternion<T>& q) {
@@ -418,6 +440,23 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   template <class D>
   static Euler from_so3(const SO3Base<D>& r) noexcept {
     return from_unit_quaternion(r.quaternion());
+  }
+
+  /// from_so3 with its Jacobian J = d angles(R exp(d)) / d d at d = 0 (right perturbation, d
+  /// the SO3 tangent): E_b^-1 at the returned angles (`body_rate_matrix_inverse`). It does
+  /// not exist at gimbal lock: throws std::domain_error naming the sequence when the returned
+  /// angles have lock_distance() <= tol (default lock_tolerance(), 4 epsilon), as
+  /// angle_rates_from_body does; beyond, J is finite and grows as 1/lock_distance(). An empty
+  /// J skips the Jacobian and the check.
+  template <class D>
+  static Euler from_so3(const SO3Base<D>& r, OptionalJacobian<T, 3, 3> J,
+                        T tol = lock_tolerance()) {
+    const Euler e = from_unit_quaternion(r.quaternion());
+    if (J) {
+      e.check_rate_singularity("from_so3", tol);
+      *J = e.body_rate_matrix_inverse_unchecked();
+    }
+    return e;
   }
 
   /// The angles (al, be, ga) in sequence order.
@@ -498,7 +537,12 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   }
 
   /// The rotation as an SO3 (from `to_quaternion()`, unit to rounding).
-  SO3<T> to_so3() const noexcept { return SO3<T>::from_quaternion_unchecked(to_quaternion()); }
+  /// J = d(to_so3(a + da) (-) to_so3(a)) / d da = E_b, the body rate matrix (R^T dR =
+  /// hat(E_b da)); it exists everywhere, also at gimbal lock (where it has rank 2).
+  SO3<T> to_so3(OptionalJacobian<T, 3, 3> J = {}) const noexcept {
+    if (J) *J = body_rate_matrix();
+    return SO3<T>::from_quaternion_unchecked(to_quaternion());
+  }
 
   /// The other solution for the same rotation: Tait-Bryan (al + pi, pi - be, ga + pi),
   /// proper (al + pi, -be, ga + pi), each wrapped into (-pi, pi]. Away from the lock every
@@ -565,6 +609,14 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
       e[2][0] = T(0), e[2][1] = sa, e[2][2] = ca * cb;
     }
     return rate_matrix_from_reference(e);
+  }
+
+  /// E_b^-1: rates = E_b^-1 w_b (the matrix of angle_rates_from_body), which is also the
+  /// Jacobian of the angles w.r.t. the SO3 tangent (see from_so3 with J). Throws
+  /// std::domain_error when E_b is singular within tol, as angle_rates_from_body.
+  Matrix3 body_rate_matrix_inverse(T tol = lock_tolerance()) const {
+    check_rate_singularity("body_rate_matrix_inverse", tol);
+    return body_rate_matrix_inverse_unchecked();
   }
 
   /// Body angular velocity w_b = E_b * rates, rates = (al_dot, be_dot, ga_dot) in rad/s.
@@ -774,7 +826,35 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
     std::ostringstream os;
     os << "rigid::Euler" << name() << "::" << what << ": the angles (" << a[0] << ", " << a[1]
        << ", " << a[2] << ") are not all finite; expected finite radians";
-    throw std::invalid_argument(os.str());
+    RIGID_THROW(std::invalid_argument, os.str());
+  }
+
+  /// E_b^-1 by its closed form (the matrix of angle_rates_from_body); finite when
+  /// lock_distance() > 0. With M the reference-sequence matrix of the header comment, entry
+  /// (r, p[c]) is third(r) s[c] M(r, c).
+  Matrix3 body_rate_matrix_inverse_unchecked() const noexcept {
+    T sa, ca, sb, cb, sc, cc;
+    sin_cos(T(1), sa, ca, sb, cb, sc, cc);
+    T m[3][3];
+    if constexpr (is_proper) {
+      const T ib = T(1) / sb;
+      m[0][0] = T(0), m[0][1] = sc * ib, m[0][2] = cc * ib;
+      m[1][0] = T(0), m[1][1] = cc, m[1][2] = -sc;
+      m[2][0] = T(1), m[2][1] = -cb * (sc * ib), m[2][2] = -cb * (cc * ib);
+    } else {
+      const T ib = T(1) / cb;
+      m[0][0] = cc * ib, m[0][1] = -sc * ib, m[0][2] = T(0);
+      m[1][0] = sc, m[1][1] = cc, m[1][2] = T(0);
+      m[2][0] = -sb * (cc * ib), m[2][1] = sb * (sc * ib), m[2][2] = T(1);
+    }
+    Matrix3 out;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        const int sign = Axes::s[c] * (r == 2 ? third_sign_ : 1);
+        out(r, Axes::p[c]) = sign > 0 ? m[r][c] : T(-m[r][c]);
+      }
+    }
+    return out;
   }
 
   void check_rate_singularity(const char* what, T tol) const {
@@ -785,7 +865,7 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
        << ": the rate matrix is singular (gimbal lock): the middle angle " << middle_name() << " = "
        << angles_[1] << " rad has " << (is_proper ? "|sin| = " : "|cos| = ") << lock_distance()
        << " <= tolerance " << tol << "; the angle rates are not determined there";
-    throw std::domain_error(os.str());
+    RIGID_THROW(std::domain_error, os.str());
   }
 
   static std::string middle_name() {

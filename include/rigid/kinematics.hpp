@@ -46,16 +46,17 @@ void check_tangent(const Matrix3<T>& m, const Matrix3<T>& r_dot, T tol, const ch
   const T sym = (m + m.transpose()).norm() / T(2);
   const T scale = r_dot.norm();
   if (!isfinite(scale) || !isfinite(sym)) {
-    throw std::invalid_argument(std::string("rigid::") + fn +
-                                ": R_dot has a non-finite entry (NaN or inf); expected a finite "
-                                "3x3 matrix");
+    RIGID_THROW(std::invalid_argument,
+                std::string("rigid::") + fn +
+                    ": R_dot has a non-finite entry (NaN or inf); expected a finite "
+                    "3x3 matrix");
   }
   if (!(sym <= tol * scale)) {
     std::ostringstream os;
     os << "rigid::" << fn << ": R_dot is not tangent to SO3 at R: the symmetric part of " << product
        << " has norm " << sym << ", above tol |R_dot| = " << tol * scale << "; expected "
        << expected;
-    throw std::invalid_argument(os.str());
+    RIGID_THROW(std::invalid_argument, os.str());
   }
 }
 

@@ -150,11 +150,53 @@ class Quaternion {
 
   /// Rotates v by the unit quaternion q: v' = q v q* (active rotation). Precondition: |q| = 1
   /// (a non-unit q scales by |q|^2). Uses v + 2w (u x v) + 2 u x (u x v), 15 multiplications.
+  /// Optional Jacobians (see OptionalJacobian; the result is the same with or without them):
+  /// - J_tangent (3x3) w.r.t. the SO3 tangent d of a right perturbation q (x) exp(d),
+  ///   exp(d) = (cos(|d|/2), sin(|d|/2) d/|d|): -R hat(v); assumes |q| = 1.
+  /// - J_v (3x3): R = I + 2w hat(u) + 2 hat(u)^2, the formula's matrix (the rotation for |q| = 1).
+  /// - J_coeffs (3x4, columns in the stored order x, y, z, w): the derivative of the formula
+  ///   as written, [-2w hat(v) + 2((u.v) I + u v^T - 2 v u^T) | 2 u x v], for any q. At a unit q
+  ///   it is the derivative of the rotation along the unit sphere (dq.q = 0), what a Ceres-style
+  ///   4-parameter problem with a unit-quaternion manifold needs (its plus stays on the sphere);
+  ///   along q itself (a change of norm) the formula moves by 2 (R v - v), not by 0.
   template <class Derived>
-  Vector3 rotate(const Eigen::MatrixBase<Derived>& v) const noexcept {
+  Vector3 rotate(const Eigen::MatrixBase<Derived>& v, OptionalJacobian<T, 3, 3> J_tangent = {},
+                 OptionalJacobian<T, 3, 3> J_v = {},
+                 OptionalJacobian<T, 3, 4> J_coeffs = {}) const noexcept {
     const Vector3 u = vec();
     const Vector3 t = T(2) * u.cross(v);
-    return v + w() * t + u.cross(t);
+    const Vector3 out = v + w() * t + u.cross(t);
+    if (J_tangent || J_v) {
+      const T x2 = T(2) * x(), y2 = T(2) * y(), z2 = T(2) * z();
+      const T d = T(1) - (x2 * x() + y2 * y() + z2 * z());
+      const T wx = w() * x2, wy = w() * y2, wz = w() * z2;
+      Eigen::Matrix<T, 3, 3> r;
+      r << d + x2 * x(), x2 * y() - wz, x2 * z() + wy,  //
+          x2 * y() + wz, d + y2 * y(), y2 * z() - wx,   //
+          x2 * z() - wy, y2 * z() + wx, d + z2 * z();
+      if (J_tangent) {
+        // -R hat(v) e_i = -(R v) x (R e_i).
+        auto j = *J_tangent;
+        j.col(0) = r.col(0).cross(out);
+        j.col(1) = r.col(1).cross(out);
+        j.col(2) = r.col(2).cross(out);
+      }
+      if (J_v) *J_v = r;
+    }
+    if (J_coeffs) {
+      const Vector3 vv = v;
+      const T uv = u.dot(vv);
+      auto j = *J_coeffs;
+      // -2w hat(v) + 2 (u.v) I + 2 u v^T - 4 v u^T.
+      j.template leftCols<3>() = T(2) * (u * vv.transpose()) - T(4) * (vv * u.transpose());
+      j(0, 0) += T(2) * uv, j(1, 1) += T(2) * uv, j(2, 2) += T(2) * uv;
+      const T w2 = T(2) * w();
+      j(0, 1) += w2 * vv(2), j(0, 2) -= w2 * vv(1);
+      j(1, 0) -= w2 * vv(2), j(1, 2) += w2 * vv(0);
+      j(2, 0) += w2 * vv(1), j(2, 1) -= w2 * vv(0);
+      j.col(3) = t;
+    }
+    return out;
   }
 
   /// True when |a - b| <= tol max(|a|, |b|) on the coefficients (no sign folding: use
@@ -209,8 +251,8 @@ class Quaternion {
     using std::isfinite;
     const T n = norm();
     if (!(n > T(0)) || !isfinite(n))
-      throw std::domain_error(std::string("rigid::Quaternion::") + what +
-                              ": the quaternion must be non-zero and finite");
+      RIGID_THROW(std::domain_error, std::string("rigid::Quaternion::") + what +
+                                         ": the quaternion must be non-zero and finite");
     return n;
   }
 

@@ -120,7 +120,8 @@ void check_inertia(const Eigen::MatrixBase<DI>& I,
   using T = typename DI::Scalar;
   const std::string p = detail::inertia_problem<T>(Matrix3<T>(I), tol);
   if (!p.empty())
-    throw std::invalid_argument("rigid::check_inertia: the matrix is not an inertia tensor: " + p);
+    RIGID_THROW(std::invalid_argument,
+                "rigid::check_inertia: the matrix is not an inertia tensor: " + p);
 }
 
 /// Principal moments (ascending) and axes of the inertia tensor I_b by a symmetric
@@ -134,7 +135,8 @@ PrincipalInertia<typename DI::Scalar> principal_axes(
   const Matrix3<T> I = I_b;
   const std::string p = detail::inertia_problem<T>(I, tol);
   if (!p.empty())
-    throw std::invalid_argument("rigid::principal_axes: the matrix is not an inertia tensor: " + p);
+    RIGID_THROW(std::invalid_argument,
+                "rigid::principal_axes: the matrix is not an inertia tensor: " + p);
   Eigen::SelfAdjointEigenSolver<Matrix3<T>> es((I + I.transpose()) / T(2));
   Matrix3<T> v = es.eigenvectors();
   if (v.determinant() < T(0)) v.col(2) = -v.col(2);
@@ -300,7 +302,7 @@ class RigidBody {
     if (!isfinite(mass) || !(mass > T(0))) {
       std::ostringstream os;
       os << "rigid::RigidBody: the mass is " << mass << "; expected a finite mass > 0 (kg)";
-      throw std::invalid_argument(os.str());
+      RIGID_THROW(std::invalid_argument, os.str());
     }
     return mass;
   }
@@ -308,7 +310,8 @@ class RigidBody {
   static Matrix3 checked_inertia(const Matrix3& I, T tol) {
     const std::string p = detail::inertia_problem<T>(I, tol);
     if (!p.empty())
-      throw std::invalid_argument("rigid::RigidBody: the inertia is not an inertia tensor: " + p);
+      RIGID_THROW(std::invalid_argument,
+                  "rigid::RigidBody: the inertia is not an inertia tensor: " + p);
     return (I + I.transpose()) / T(2);
   }
 

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -82,6 +83,74 @@ template <class T>
 struct traits<SE3<T>> {
   using Scalar = T;
 };
+
+/// Writes the 6x6 matrix [[G(w), DG(w)[v]], [0, G(w)]] for a twist (v, w), where
+/// G(w) = I + alpha W + beta W^2 (W = hat(w), alpha and beta functions of s = |w|^2) and
+/// DG(w)[v] = alpha V + 2 alpha' (w.v) W + beta (W V + V W) + 2 beta' (w.v) W^2 (V = hat(v),
+/// ' = d/ds) is its derivative along v. Every SE3 Jacobian of exp and log has this form: for an
+/// analytic f, f([[W, V], [0, W]]) = [[f(W), Df(W)[V]], [0, f(W)]] (the Frechet derivative in
+/// the corner), and ad(xi) = [[W, V], [0, W]]. J_r(xi): alpha = -a, beta = b (a, b of exp);
+/// J_r^-1(xi): alpha = 1/2, beta = c (the inverse SO3 coefficient); J_l^-1(xi): alpha = -1/2.
+/// Uses W^2 = w w^T - s I and W V + V W = w v^T + v w^T - 2 (w.v) I, entry by entry in
+/// scalars: no 3x3 products, and no Eigen 3x3 temporaries (whose odd size GCC handles badly).
+template <class T, class D>
+// Forced inline: GCC 12 otherwise emits a call from log and exp, passing the coefficients
+// through memory.
+EIGEN_ALWAYS_INLINE void se3_jacobian_blocks(const Vector3<T>& v, const Vector3<T>& w, T alpha,
+                                             T beta, T dalpha, T dbeta,
+                                             const Eigen::MatrixBase<D>& out_const) noexcept {
+  auto& out = const_cast<Eigen::MatrixBase<D>&>(out_const);  // Eigen's idiom for a view
+  const T w0 = w(0), w1 = w(1), w2 = w(2), v0 = v(0), v1 = v(1), v2 = v(2);
+  const T s = w0 * w0 + w1 * w1 + w2 * w2;
+  const T wv = w0 * v0 + w1 * v1 + w2 * v2;
+  // G = (1 - beta s) I + beta w w^T + alpha hat(w).
+  const T gd = T(1) - beta * s;
+  const T a0 = alpha * w0, a1 = alpha * w1, a2 = alpha * w2;
+  const T b00 = beta * w0 * w0, b11 = beta * w1 * w1, b22 = beta * w2 * w2;
+  const T b01 = beta * w0 * w1, b02 = beta * w0 * w2, b12 = beta * w1 * w2;
+  // DG = -m I + beta (w v^T + v w^T) + k w w^T + hat(u), u = alpha v + 2 alpha' (w.v) w,
+  // k = 2 beta' (w.v), m = 2 beta (w.v) + k s.
+  const T k = T(2) * dbeta * wv;
+  const T m = T(2) * beta * wv + k * s;
+  const T du = T(2) * dalpha * wv;
+  const T u0 = alpha * v0 + du * w0, u1 = alpha * v1 + du * w1, u2 = alpha * v2 + du * w2;
+  const T bw0 = beta * w0, bw1 = beta * w1, bw2 = beta * w2;
+  const T kw0 = k * w0, kw1 = k * w1, kw2 = k * w2;
+  const T s01 = bw0 * v1 + bw1 * v0 + kw0 * w1;
+  const T s02 = bw0 * v2 + bw2 * v0 + kw0 * w2;
+  const T s12 = bw1 * v2 + bw2 * v1 + kw1 * w2;
+  for (int o = 0; o < 6; o += 3) {  // the two diagonal blocks
+    out(o + 0, o + 0) = gd + b00;
+    out(o + 0, o + 1) = b01 - a2;
+    out(o + 0, o + 2) = b02 + a1;
+    out(o + 1, o + 0) = b01 + a2;
+    out(o + 1, o + 1) = gd + b11;
+    out(o + 1, o + 2) = b12 - a0;
+    out(o + 2, o + 0) = b02 - a1;
+    out(o + 2, o + 1) = b12 + a0;
+    out(o + 2, o + 2) = gd + b22;
+  }
+  out(0, 3) = T(2) * bw0 * v0 + kw0 * w0 - m;
+  out(0, 4) = s01 - u2;
+  out(0, 5) = s02 + u1;
+  out(1, 3) = s01 + u2;
+  out(1, 4) = T(2) * bw1 * v1 + kw1 * w1 - m;
+  out(1, 5) = s12 - u0;
+  out(2, 3) = s02 - u1;
+  out(2, 4) = s12 + u0;
+  out(2, 5) = T(2) * bw2 * v2 + kw2 * w2 - m;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 3; i < 6; ++i) out(i, j) = T(0);
+}
+
+/// Ad_{X^-1} = [[R^T, -R^T hat(t)], [0, R^T]] for X = (R, t), without inverting X first.
+template <class T>
+Matrix6<T> se3_inverse_adjoint(const Matrix3<T>& r, const Vector3<T>& t) noexcept {
+  const Matrix3<T> rt = r.transpose();
+  Matrix6<T> m;
+  m << rt, rt * hat(Vector3<T>(-t)), Matrix3<T>::Zero(), rt;
+  return m;
+}
 }  // namespace detail
 
 /// Storage-agnostic rigid-motion operations shared by SE3<T>, Eigen::Map<SE3<T>> and
@@ -133,11 +202,25 @@ class SE3Base {
     m.row(3) << T(0), T(0), T(0), T(1);
     return m;
   }
-  /// The top three rows [R, t] of the homogeneous matrix.
-  Matrix3x4 matrix3x4() const noexcept {
+  /// The top three rows [R, t] of the homogeneous matrix. J (12x6): the derivative of
+  /// vec([R, t]) (column-major: the columns of R, then t) under X -> X exp(tau), tau = (v, w):
+  /// d(R e_j)/dw = -R hat(e_j), dt/dv = R, the other blocks zero.
+  Matrix3x4 matrix3x4(OptionalJacobian<T, 12, 6> J = {}) const noexcept {
     Matrix3x4 m;
     m.template leftCols<3>() = rotation().matrix();
     m.col(3) = translation();
+    if (J) {
+      auto j = *J;
+      j.setZero();
+      // Column j of R hat(dw) is R (dw x e_j): d/dw_k = R (e_k x e_j) = +-(another column).
+      j.template block<3, 1>(0, 4) = -m.col(2);
+      j.template block<3, 1>(0, 5) = m.col(1);
+      j.template block<3, 1>(3, 3) = m.col(2);
+      j.template block<3, 1>(3, 5) = -m.col(0);
+      j.template block<3, 1>(6, 3) = -m.col(1);
+      j.template block<3, 1>(6, 4) = m.col(0);
+      j.template block<3, 3>(9, 0) = m.template leftCols<3>();
+    }
     return m;
   }
   /// The same motion as an Eigen::Isometry3 (a 4x4 matrix [[R, t], [0, 1]]).
@@ -152,7 +235,11 @@ class SE3Base {
   /// J_l(w)^-1 = I - hat(w)/2 + ((1 - (t/2) cot(t/2))/t^2) hat(w)^2. The coefficient is a series
   /// below |w| < 2 and, above, h cot h (h = |w|/2) is read off the quaternion as
   /// h w_q/|v_q|, so that it stays accurate up to pi without dividing by sin|w|.
-  Tangent log() const noexcept {
+  /// J = J_r(xi)^-1 = [[A, B], [0, A]] (d log(X exp(tau))/d tau at 0), with
+  /// A = J_r(w)^-1 = I + hat(w)/2 + c hat(w)^2 (c the coefficient above) and B its derivative
+  /// along v, V/2 + c (W V + V W) + 2 c' (w.v) W^2 (equal to -A Q(-v, -w) A); c' also comes
+  /// from the quaternion, so the Jacobian calls no trigonometric function. Finite at 0 and pi.
+  Tangent log(OptionalJacobian<T, 6, 6> J = {}) const noexcept {
     using std::abs;
     const T* d = data();
     const T x = d[0], y = d[1], z = d[2], qw = d[3];
@@ -166,13 +253,18 @@ class SE3Base {
     const Vector3 wxp = w.cross(p);
     Tangent xi;
     xi << p - wxp / T(2) + cinv * w.cross(wxp), w;
+    if (J) {
+      const T dc = detail::inverse_jacobian_coefficient_derivative(w.squaredNorm(), c, c * aw);
+      detail::se3_jacobian_blocks(Vector3(xi.template head<3>()), w, T(0.5), cinv, T(0), dc, *J);
+    }
     return xi;
   }
 
-  /// The inverse T^-1 = (R^T, -R^T t).
-  Plain inverse() const noexcept {
+  /// The inverse T^-1 = (R^T, -R^T t). J = -Ad_T.
+  Plain inverse(OptionalJacobian<T, 6, 6> J = {}) const noexcept {
     const T* d = data();
     const Vector3 t = rotate(-d[0], -d[1], -d[2], d[3], d[4], d[5], d[6], T(0), T(0), T(0));
+    if (J) *J = -adjoint();
     return Plain(-d[0], -d[1], -d[2], d[3], -t(0), -t(1), -t(2));
   }
 
@@ -212,6 +304,114 @@ class SE3Base {
     const T s = h(3);
     const Vector3 r = rotate(d, h(0), h(1), h(2), s * d[4], s * d[5], s * d[6]);
     return Vector4(r(0), r(1), r(2), s);
+  }
+
+  /// Composition X Y, the same value as `*this * Y`. J_this = Ad_{Y^-1}
+  /// = [[R_Y^T, -R_Y^T hat(t_Y)], [0, R_Y^T]], J_other = I.
+  template <class Other>
+  Plain compose(const SE3Base<Other>& o, OptionalJacobian<T, 6, 6> J_this = {},
+                OptionalJacobian<T, 6, 6> J_other = {}) const noexcept {
+    const Plain r = *this * o;
+    if (J_this) *J_this = detail::se3_inverse_adjoint<T>(o.rotation().matrix(), o.translation());
+    if (J_other) (*J_other).setIdentity();
+    return r;
+  }
+
+  /// Transforms a point, R p + t (the same value as `*this * p`). J_this (3x6, tau = (v, w)):
+  /// [R, -R hat(p)], since X exp(tau) p = R (p + w x p + v) + t to first order; J_point = R.
+  template <class D,
+            std::enable_if_t<D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1, int> = 0>
+  Vector3 act(const Eigen::MatrixBase<D>& p, OptionalJacobian<T, 3, 6> J_this = {},
+              OptionalJacobian<T, 3, 3> J_point = {}) const noexcept {
+    const Vector3 r = *this * p;
+    if (J_this || J_point) {
+      const Matrix3 m = rotation().matrix();
+      if (J_this) {
+        auto j = *J_this;
+        j.template leftCols<3>() = m;
+        j.template rightCols<3>() = m * hat(Vector3(-p));
+      }
+      if (J_point) *J_point = m;
+    }
+    return r;
+  }
+
+  /// Transforms homogeneous coordinates (x, s) to (R x + s t, s) (the same value as
+  /// `*this * h`). J_this (4x6) = [[s R, -R hat(x)], [0, 0]]; J_point (4x4) = matrix().
+  template <class D,
+            std::enable_if_t<D::RowsAtCompileTime == 4 && D::ColsAtCompileTime == 1, int> = 0>
+  Vector4 act(const Eigen::MatrixBase<D>& h, OptionalJacobian<T, 4, 6> J_this = {},
+              OptionalJacobian<T, 4, 4> J_point = {}) const noexcept {
+    const Vector4 r = *this * h;
+    if (J_this) {
+      const Matrix3 m = rotation().matrix();
+      auto j = *J_this;
+      j.template topLeftCorner<3, 3>() = h(3) * m;
+      j.template topRightCorner<3, 3>() = m * hat(Vector3(-h.template head<3>()));
+      j.row(3).setZero();
+    }
+    if (J_point) *J_point = matrix();
+    return r;
+  }
+
+  /// Right plus X (+) tau = X exp(tau). J_this = Ad_{exp(tau)}^-1, J_tau = J_r(tau).
+  template <class D>
+  Plain plus(const Eigen::MatrixBase<D>& tau, OptionalJacobian<T, 6, 6> J_this = {},
+             OptionalJacobian<T, 6, 6> J_tau = {}) const noexcept {
+    return compose(Plain::exp(tau, J_tau), J_this);
+  }
+
+  /// Right minus this (-) X = log(X^-1 this) = d. J_this = J_r^-1(d), J_other = -J_l^-1(d)
+  /// = ad(d) - J_r^-1(d) (J_l^-1 = J_r^-1 - ad: the two differ by the odd part of x/(e^x - 1)).
+  template <class Other>
+  Tangent minus(const SE3Base<Other>& o, OptionalJacobian<T, 6, 6> J_this = {},
+                OptionalJacobian<T, 6, 6> J_other = {}) const noexcept {
+    const Plain e = o.inverse() * *this;
+    if (!J_other) return e.log(J_this);
+    Matrix6 jr;
+    const Tangent d = e.log(jr);
+    if (J_this) *J_this = jr;
+    *J_other = rigid::ad(d) - jr;
+    return d;
+  }
+
+  /// this^-1 Y (the same value as `inverse() * Y`). J_this = -Ad_{(this^-1 Y)^-1}, J_other = I.
+  template <class Other>
+  Plain between(const SE3Base<Other>& o, OptionalJacobian<T, 6, 6> J_this = {},
+                OptionalJacobian<T, 6, 6> J_other = {}) const noexcept {
+    const Plain r = inverse() * o;
+    if (J_this) *J_this = -detail::se3_inverse_adjoint<T>(r.rotation().matrix(), r.translation());
+    if (J_other) (*J_other).setIdentity();
+    return r;
+  }
+
+  /// Left plus exp(tau) X. Jacobians in the right convention: J_this = I (exp(tau) X exp(d)),
+  /// J_tau = Ad_X^-1 J_r(tau). Recipe: exp(tau) X = X exp(Ad_X^-1 tau).
+  template <class D>
+  Plain lplus(const Eigen::MatrixBase<D>& tau, OptionalJacobian<T, 6, 6> J_this = {},
+              OptionalJacobian<T, 6, 6> J_tau = {}) const noexcept {
+    if (J_this) (*J_this).setIdentity();
+    if (!J_tau) return Plain::exp(tau) * *this;
+    Matrix6 jr;
+    const Plain r = Plain::exp(tau, jr) * *this;
+    *J_tau = detail::se3_inverse_adjoint<T>(rotation().matrix(), translation()) * jr;
+    return r;
+  }
+
+  /// Left minus log(this X^-1) = d. Jacobians in the right convention (perturbations
+  /// this exp(e), X exp(e)): J_this = J_r^-1(d) Ad_X, J_other = -J_r^-1(d) Ad_X. Recipe:
+  /// log(this X^-1) = Ad_X (this (-) X).
+  template <class Other>
+  Tangent lminus(const SE3Base<Other>& o, OptionalJacobian<T, 6, 6> J_this = {},
+                 OptionalJacobian<T, 6, 6> J_other = {}) const noexcept {
+    const Plain e = *this * o.inverse();
+    if (!J_this && !J_other) return e.log();
+    Matrix6 jr;
+    const Tangent d = e.log(jr);
+    const Matrix6 m = jr * o.adjoint();
+    if (J_this) *J_this = m;
+    if (J_other) *J_other = -m;
+    return d;
   }
 
   /// Transforms a free vector (a direction, a velocity, a difference of points): R v. The
@@ -262,14 +462,22 @@ class SE3Base {
     return m;
   }
   /// Ad_T xi = (R v + t x (R w), R w) for xi = (v, w), without forming the 6x6 matrix.
+  /// J_this = -Ad_T ad(xi) (Ad_{T exp(e)} xi = Ad_T (xi - ad(xi) e) to first order),
+  /// J_tau = Ad_T.
   template <class D>
-  Tangent apply_adjoint(const Eigen::MatrixBase<D>& xi) const noexcept {
+  Tangent apply_adjoint(const Eigen::MatrixBase<D>& xi, OptionalJacobian<T, 6, 6> J_this = {},
+                        OptionalJacobian<T, 6, 6> J_tau = {}) const noexcept {
     static_assert(D::RowsAtCompileTime == 6 && D::ColsAtCompileTime == 1,
                   "apply_adjoint takes a 6-vector");
     const Quaternion<T> q = quaternion();
     const Vector3 rw = q.rotate(xi.template tail<3>());
     Tangent out;
     out << q.rotate(xi.template head<3>()) + Vector3(translation()).cross(rw), rw;
+    if (J_this || J_tau) {
+      const Matrix6 a = adjoint();
+      if (J_this) *J_this = -a * rigid::ad(Vector6(xi));
+      if (J_tau) *J_tau = a;
+    }
     return out;
   }
 
@@ -398,18 +606,28 @@ class SE3 : public SE3MutableBase<SE3<T>> {
   /// J_l(w) v = v + ((1 - cos t)/t^2) w x v + ((t - sin t)/t^3) w x (w x v), t = |w|. All
   /// coefficients come from one sine and cosine of t/2 and series where the closed forms
   /// cancel, accurate to a few ulp for every xi.
+  /// J = J_r(xi) = [[J_r(w), B], [0, J_r(w)]] (d exp(xi + d) (-) exp(xi) / d d), with
+  /// J_r(w) = I - a hat(w) + b hat(w)^2 (a, b as above) and B its derivative along v,
+  /// -a V - 2 a' (w.v) W + b (W V + V W) + 2 b' (w.v) W^2 (equal to Q(-v, -w); ' = d/d|w|^2),
+  /// from the same a, b and series: no further trigonometric call.
   template <class D>
-  static SE3 exp(const Eigen::MatrixBase<D>& xi) noexcept {
+  static SE3 exp(const Eigen::MatrixBase<D>& xi, OptionalJacobian<T, 6, 6> J = {}) noexcept {
     static_assert(D::RowsAtCompileTime == 6 && D::ColsAtCompileTime == 1, "exp takes a 6-vector");
     const Vector3 v = xi.template head<3>();
     const Vector3 w = xi.template tail<3>();
+    const T t2 = w.squaredNorm();
     T cos_half, sinc_half, a, b;
-    detail::se3_exp_coefficients(w.squaredNorm(), cos_half, sinc_half, a, b);
+    detail::se3_exp_coefficients(t2, cos_half, sinc_half, a, b);
     const T k = sinc_half / T(2);
     const Vector3 wxv = w.cross(v);
     const Vector3 t = v + a * wxv + b * w.cross(wxv);
     Coeffs c;
     c << k * w(0), k * w(1), k * w(2), cos_half, t(0), t(1), t(2);
+    if (J) {
+      T da, db;
+      detail::se3_exp_coefficient_derivatives(t2, a, b, da, db);
+      detail::se3_jacobian_blocks(v, w, -a, b, -da, db, *J);
+    }
     return SE3(c);
   }
 
@@ -421,22 +639,32 @@ class SE3 : public SE3MutableBase<SE3<T>> {
   static SE3 from_matrix(const Eigen::MatrixBase<D>& m, T tol = default_tolerance<T>()) {
     static_assert(D::RowsAtCompileTime == 4 && D::ColsAtCompileTime == 4,
                   "from_matrix takes a 4x4 matrix");
-    using std::abs;
     const Matrix4 a = m;
     if (!a.allFinite())
-      throw std::invalid_argument(
-          "rigid::SE3::from_matrix: the matrix has a non-finite entry (NaN or inf); expected a "
-          "finite 4x4 homogeneous transform");
-    T err = abs(a(3, 3) - T(1));
-    for (int j = 0; j < 3; ++j)
-      if (abs(a(3, j)) > err) err = abs(a(3, j));
-    if (!(err <= tol)) {
+      RIGID_THROW(std::invalid_argument,
+                  "rigid::SE3::from_matrix: the matrix has a non-finite entry (NaN or inf); "
+                  "expected a finite 4x4 homogeneous transform");
+    if (!(bottom_row_error(a) <= tol)) {
       std::ostringstream os;
       os << "rigid::SE3::from_matrix: the bottom row is (" << a(3, 0) << ", " << a(3, 1) << ", "
          << a(3, 2) << ", " << a(3, 3) << "); expected (0, 0, 0, 1) within " << tol;
-      throw std::invalid_argument(os.str());
+      RIGID_THROW(std::invalid_argument, os.str());
     }
     return SE3(checked_rotation(a.template topLeftCorner<3, 3>(), tol, "from_matrix"),
+               a.template topRightCorner<3, 1>());
+  }
+  /// As from_matrix without exceptions: the transform, or an empty optional when the matrix
+  /// fails a test of from_matrix (a non-finite entry, the bottom row, the rotation block).
+  template <class D>
+  static std::optional<SE3> try_from_matrix(const Eigen::MatrixBase<D>& m,
+                                            T tol = default_tolerance<T>()) noexcept {
+    static_assert(D::RowsAtCompileTime == 4 && D::ColsAtCompileTime == 4,
+                  "try_from_matrix takes a 4x4 matrix");
+    const Matrix4 a = m;
+    if (!a.allFinite() || !(bottom_row_error(a) <= tol) ||
+        !detail::is_rotation_matrix(a.template topLeftCorner<3, 3>(), tol))
+      return std::nullopt;
+    return SE3(SO3<T>::from_matrix_unchecked(a.template topLeftCorner<3, 3>()),
                a.template topRightCorner<3, 1>());
   }
 
@@ -455,9 +683,9 @@ class SE3 : public SE3MutableBase<SE3<T>> {
                            T tol = default_tolerance<T>()) {
     const Vector3 t = iso.translation();
     if (!t.allFinite())
-      throw std::invalid_argument(
-          "rigid::SE3::from_isometry: the translation has a non-finite entry (NaN or inf); "
-          "expected a finite translation");
+      RIGID_THROW(std::invalid_argument,
+                  "rigid::SE3::from_isometry: the translation has a non-finite entry (NaN or inf); "
+                  "expected a finite translation");
     return SE3(checked_rotation(Matrix3(iso.linear()), tol, "from_isometry"), t);
   }
 
@@ -548,12 +776,21 @@ class SE3 : public SE3MutableBase<SE3<T>> {
 
   /// SO3::from_matrix(r, tol), its message prefixed with which SE3 factory failed.
   static SO3<T> checked_rotation(const Matrix3& r, T tol, const char* factory) {
-    try {
-      return SO3<T>::from_matrix(r, tol);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string("rigid::SE3::") + factory +
-                                  ": the rotation block is not a rotation (" + e.what() + ")");
-    }
+    if (!detail::is_rotation_matrix(r, tol))
+      detail::throw_invalid_rotation_matrix<T>(
+          r, tol,
+          (std::string("rigid::SE3::") + factory + ": the rotation block is not a rotation")
+              .c_str());
+    return SO3<T>::from_matrix_unchecked(r);
+  }
+
+  /// max(|a30|, |a31|, |a32|, |a33 - 1|): how far the bottom row is from (0, 0, 0, 1).
+  static T bottom_row_error(const Matrix4& a) noexcept {
+    using std::abs;
+    T err = abs(a(3, 3) - T(1));
+    for (int j = 0; j < 3; ++j)
+      if (abs(a(3, j)) > err) err = abs(a(3, j));
+    return err;
   }
 
   static Matrix3 q_block(const Vector3& v, const Vector3& w) noexcept {
@@ -579,10 +816,24 @@ class SE3 : public SE3MutableBase<SE3<T>> {
 
 /// Geodesic interpolation a exp(t log(a^-1 b)): a at t = 0, b at t = 1, at constant body
 /// twist (a screw motion). At a relative half turn the arc is log's choice.
+/// With D = a^-1 b, d = log(D), E = exp(t d): J_b = t J_r(t d) J_r^-1(d) and
+/// J_a = Ad_E^-1 - t J_r(t d) J_l^-1(d) (J_l^-1(d) = J_r^-1(d) Ad_D^-1 = J_r^-1(d) - ad(d)).
 template <class DA, class DB>
-SE3<typename DA::Scalar> interpolate(const SE3Base<DA>& a, const SE3Base<DB>& b,
-                                     typename DA::Scalar t) noexcept {
-  return a * SE3<typename DA::Scalar>::exp(t * (a.inverse() * b).log());
+SE3<typename DA::Scalar> interpolate(
+    const SE3Base<DA>& a, const SE3Base<DB>& b, typename DA::Scalar t,
+    OptionalJacobian<typename DA::Scalar, 6, 6> J_a = {},
+    OptionalJacobian<typename DA::Scalar, 6, 6> J_b = {}) noexcept {
+  using S = typename DA::Scalar;
+  if (!J_a && !J_b) return a * SE3<S>::exp(t * (a.inverse() * b).log());
+  Matrix6<S> jlog, jexp;
+  const Vector6<S> d = (a.inverse() * b).log(jlog);
+  const SE3<S> e = SE3<S>::exp(t * d, jexp);
+  const Matrix6<S> tj = t * jexp;
+  if (J_b) *J_b = tj * jlog;
+  if (J_a)
+    *J_a = detail::se3_inverse_adjoint<S>(e.rotation().matrix(), e.translation()) -
+           tj * (jlog - ad(d));
+  return a * e;
 }
 
 }  // namespace rigid

@@ -6,6 +6,8 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -87,7 +89,20 @@ template <class T>
        << " (Frobenius) exceeds the tolerance " << tol << "; expected a rotation matrix";
   else
     os << "det R = " << m.determinant() << " (a reflection); expected a rotation with det R = +1";
-  throw std::invalid_argument(os.str());
+  RIGID_THROW(std::invalid_argument, os.str());
+}
+
+/// The test of check_rotation_matrix (below) without the error: true when R is within tol
+/// of a rotation, false for anything else, NaN and inf included. Shared by the throwing
+/// factories and their `try_` counterparts.
+template <class D>
+EIGEN_ALWAYS_INLINE bool is_rotation_matrix(const Eigen::MatrixBase<D>& m,
+                                            typename D::Scalar tol) noexcept {
+  using T = typename D::Scalar;
+  const Vector3<T> c0 = m.col(0), c1 = m.col(1);
+  const T d00 = c0.squaredNorm() - T(1), d11 = c1.squaredNorm() - T(1), d01 = c0.dot(c1);
+  const T e2 = d00 * d00 + d11 * d11 + T(2) * d01 * d01 + (m.col(2) - c0.cross(c1)).squaredNorm();
+  return e2 <= tol * tol;
 }
 
 /// The validation of every factory that takes a rotation matrix (SO3, SE3, Euler angles):
@@ -104,10 +119,31 @@ template <class D>
 EIGEN_ALWAYS_INLINE void check_rotation_matrix(const Eigen::MatrixBase<D>& m,
                                                typename D::Scalar tol, const char* who) {
   using T = typename D::Scalar;
+  // The test of is_rotation_matrix, spelled out again on purpose: with the bool-returning
+  // call GCC 12 schedules the loops of users worse, and the validated from_matrix ran 2.4x
+  // slower in bench/bench_so3.cpp (14.5 vs 6.1 us per 1024). tests/test_so3.cpp checks that
+  // both forms accept and reject the same matrices.
   const Vector3<T> c0 = m.col(0), c1 = m.col(1);
   const T d00 = c0.squaredNorm() - T(1), d11 = c1.squaredNorm() - T(1), d01 = c0.dot(c1);
   const T e2 = d00 * d00 + d11 * d11 + T(2) * d01 * d01 + (m.col(2) - c0.cross(c1)).squaredNorm();
   if (!(e2 <= tol * tol)) throw_invalid_rotation_matrix<T>(m, tol, who);
+}
+
+/// d I + m u u^T + a hat(v) for v = (x, y, z), u u^T = v v^T r with r = 1/|v|^2 (0 for
+/// v = 0). The SO3 Jacobians I + alpha hat(w) + beta hat(w)^2 take this form through
+/// hat(w)^2 = t^2 (u u^T - I): d = 1 - beta t^2, m = beta t^2, e.g. J_r(w)^-1 has
+/// d = (t/2) cot(t/2). 21 operations (the log's Jacobian is benchmarked against the log).
+template <class T>
+Matrix3<T> so3_jacobian(T x, T y, T z, T r, T d, T m, T a) noexcept {
+  const T mr = m * r;
+  const T mx = mr * x, my = mr * y, mz = mr * z;
+  const T mxy = mx * y, mxz = mx * z, myz = my * z;
+  const T ax = a * x, ay = a * y, az = a * z;
+  Matrix3<T> j;
+  j << d + mx * x, mxy - az, mxz + ay,  //
+      mxy + az, d + my * y, myz - ax,   //
+      mxz - ay, myz + ax, d + mz * z;
+  return j;
 }
 
 }  // namespace detail
@@ -141,8 +177,9 @@ class SO3Base {
   }
 
   /// The rotation matrix R(q), with R p = q p q* (active), R_ab maps frame-b coordinates
-  /// into frame a.
-  Matrix3 matrix() const noexcept {
+  /// into frame a. J (9x3) = d vec(R exp(d))/d d at d = 0, vec column-major: column i is
+  /// vec(R hat(e_i)), whose j-th 3-block is R (e_i x e_j).
+  Matrix3 matrix(OptionalJacobian<T, 9, 3> J = {}) const noexcept {
     const auto& c = coeffs();
     const T x = c[0], y = c[1], z = c[2], w = c[3];
     const T tx = T(2) * x, ty = T(2) * y, tz = T(2) * z;
@@ -153,19 +190,46 @@ class SO3Base {
     r << T(1) - (tyy + tzz), txy - twz, txz + twy,  //
         txy + twz, T(1) - (txx + tzz), tyz - twx,   //
         txz - twy, tyz + twx, T(1) - (txx + tyy);
+    if (J) {
+      auto j = *J;
+      j.template block<3, 1>(0, 0).setZero();
+      j.template block<3, 1>(3, 0) = r.col(2);
+      j.template block<3, 1>(6, 0) = -r.col(1);
+      j.template block<3, 1>(0, 1) = -r.col(2);
+      j.template block<3, 1>(3, 1).setZero();
+      j.template block<3, 1>(6, 1) = r.col(0);
+      j.template block<3, 1>(0, 2) = r.col(1);
+      j.template block<3, 1>(3, 2) = -r.col(0);
+      j.template block<3, 1>(6, 2).setZero();
+    }
     return r;
   }
 
   /// Logarithm: the rotation vector w = angle * axis with |w| in [0, pi], so exp(log R) = R.
   /// The angle comes from atan(|v|/|w|) of the canonical (w >= 0) quaternion, accurate to a
   /// few ulp everywhere. At exactly pi (w = 0) the axis sign is chosen so that its first
-  /// non-zero component is positive.
-  Tangent log() const noexcept {
+  /// non-zero component is positive. J = J_r^-1(w) = I + hat(w)/2 + ((1 - (t/2) cot(t/2))/t^2)
+  /// hat(w)^2 (t = |w|), finite at t = pi, where the derivative is one-sided: log jumps from
+  /// w to -w across the half turn.
+  Tangent log(OptionalJacobian<T, 3, 3> J = {}) const noexcept {
     using std::abs;
     const auto& c = coeffs();
     const T n2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
-    const T k = T(2) * canonical_sign() * detail::unit_log_coefficient(n2, abs(c[3]));
-    return Tangent(k * c[0], k * c[1], k * c[2]);
+    const T h = detail::unit_log_coefficient(n2, abs(c[3]));
+    const T k = T(2) * canonical_sign() * h;
+    const Tangent w(k * c[0], k * c[1], k * c[2]);
+    if (J) {
+      // J_r^-1 = (t/2) cot(t/2) I + (1 - (t/2) cot(t/2)) u u^T + hat(w)/2, u = v/|v| the axis.
+      // h = (t/2)/sin(t/2) = (t/2)/|v| for the unit quaternion (cos(t/2), sin(t/2) u), so
+      // (t/2) cot(t/2) = h |w_q|: no trigonometric call, no division by sin t. The closed form
+      // 1 - h |w_q| cancels for small t, but J inherits only its absolute error (a few eps) at
+      // every t; the series of inverse_jacobian_coefficient would add a data-dependent branch
+      // (mispredicted for random rotations) and 16 multiply-adds. 1/n2 needs no atan.
+      const T r = n2 > std::numeric_limits<T>::min() ? T(1) / n2 : T(0);
+      const T d = h * abs(c[3]);
+      *J = detail::so3_jacobian(T(c[0]), T(c[1]), T(c[2]), r, d, T(T(1) - d), T(T(0.5) * k));
+    }
+    return w;
   }
 
   /// Rotation angle in [0, pi]: 2 atan2(|v|, |w|).
@@ -189,9 +253,10 @@ class SO3Base {
     return {Vector3(sg * (c[0] / n), sg * (c[1] / n), sg * (c[2] / n)), T(2) * atan2(n, abs(c[3]))};
   }
 
-  /// The inverse rotation R^-1 = R^T, the conjugate quaternion.
-  Plain inverse() const noexcept {
+  /// The inverse rotation R^-1 = R^T, the conjugate quaternion. J = -Ad_R = -R.
+  Plain inverse(OptionalJacobian<T, 3, 3> J = {}) const noexcept {
     const auto& c = coeffs();
+    if (J) *J = -matrix();
     return Plain::from_quaternion_unchecked(Quaternion<T>::from_xyzw(-c[0], -c[1], -c[2], c[3]));
   }
 
@@ -231,6 +296,115 @@ class SO3Base {
 
   /// Adjoint matrix Ad_R = R: R exp(w) R^-1 = exp(Ad_R w).
   Matrix3 adjoint() const noexcept { return matrix(); }
+
+  // ------------------------------------------------------------------------------------------
+  // Operations with optional Jacobians. Convention (Sola, Deray & Atchuthan 2018): right
+  // Jacobians J = d(f(X (+) d) (-) f(X))/d d at d = 0, X (+) d = X exp(d), Y (-) X =
+  // log(X^-1 Y); for vector arguments and results the plain derivative. Pass a Matrix3&, a
+  // pointer, a block of a larger matrix, or nothing (see OptionalJacobian).
+  // ------------------------------------------------------------------------------------------
+
+  /// Composition R Y, the same result as operator*. J_this = Ad_Y^-1 = R_Y^T, J_other = I.
+  template <class Other>
+  Plain compose(const SO3Base<Other>& o, OptionalJacobian<T, 3, 3> J_this = {},
+                OptionalJacobian<T, 3, 3> J_other = {}) const noexcept {
+    if (J_this) *J_this = o.matrix().transpose();
+    if (J_other) *J_other = Matrix3::Identity();
+    return *this * o;
+  }
+
+  /// Rotates a point: R p, the same result as operator*. J_this = -R hat(p) (computed as
+  /// the columns r_i x (R p)), J_point = R.
+  template <class D,
+            std::enable_if_t<D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1, int> = 0>
+  Vector3 act(const Eigen::MatrixBase<D>& p, OptionalJacobian<T, 3, 3> J_this = {},
+              OptionalJacobian<T, 3, 3> J_point = {}) const noexcept {
+    const Vector3 out = *this * p;
+    if (J_this || J_point) {
+      const Matrix3 r = matrix();
+      // -R hat(p) e_i = -(R p) x (R e_i).
+      if (J_this) {
+        auto j = *J_this;
+        j.col(0) = r.col(0).cross(out);
+        j.col(1) = r.col(1).cross(out);
+        j.col(2) = r.col(2).cross(out);
+      }
+      if (J_point) *J_point = r;
+    }
+    return out;
+  }
+
+  /// Right plus R (+) tau = R exp(tau). J_this = Ad_exp(tau)^-1 = exp(tau)^T, J_tau = J_r(tau).
+  template <class D>
+  Plain plus(const Eigen::MatrixBase<D>& tau, OptionalJacobian<T, 3, 3> J_this = {},
+             OptionalJacobian<T, 3, 3> J_tau = {}) const noexcept {
+    const Plain e = Plain::exp(tau, J_tau);
+    if (J_this) *J_this = e.matrix().transpose();
+    return *this * e;
+  }
+
+  /// Right minus this (-) X = log(X^-1 this) = tau. J_this = J_r^-1(tau),
+  /// J_other = -J_l^-1(tau) = -J_r^-1(tau)^T.
+  template <class Other>
+  Tangent minus(const SO3Base<Other>& x, OptionalJacobian<T, 3, 3> J_this = {},
+                OptionalJacobian<T, 3, 3> J_other = {}) const noexcept {
+    const Plain d = x.inverse() * *this;
+    if (!J_this && !J_other) return d.log();
+    Matrix3 jinv;
+    const Tangent tau = d.log(jinv);
+    if (J_this) *J_this = jinv;
+    if (J_other) *J_other = -jinv.transpose();
+    return tau;
+  }
+
+  /// this^-1 Y = Z. J_this = -Ad_Z^-1 = -R_Z^T, J_other = I.
+  template <class Other>
+  Plain between(const SO3Base<Other>& y, OptionalJacobian<T, 3, 3> J_this = {},
+                OptionalJacobian<T, 3, 3> J_other = {}) const noexcept {
+    const Plain z = inverse() * y;
+    if (J_this) *J_this = -z.matrix().transpose();
+    if (J_other) *J_other = Matrix3::Identity();
+    return z;
+  }
+
+  /// The adjoint action Ad_R tau = R tau (for SO3 the rotation of tau, so the same call as
+  /// act). J_this = -R hat(tau), J_tau = R.
+  template <class D,
+            std::enable_if_t<D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1, int> = 0>
+  Tangent apply_adjoint(const Eigen::MatrixBase<D>& tau, OptionalJacobian<T, 3, 3> J_this = {},
+                        OptionalJacobian<T, 3, 3> J_tau = {}) const noexcept {
+    return act(tau, J_this, J_tau);
+  }
+
+  /// Left plus exp(tau) R = R exp(R^T tau). Jacobians in the right convention (w.r.t. a right
+  /// perturbation R exp(d) of this, and tau + d): J_this = I (exp(tau) R exp(d) is the result
+  /// perturbed by d), J_tau = Ad_Z^-1 J_l(tau) = R^T J_r(tau) with Z = exp(tau) R.
+  template <class D>
+  Plain lplus(const Eigen::MatrixBase<D>& tau, OptionalJacobian<T, 3, 3> J_this = {},
+              OptionalJacobian<T, 3, 3> J_tau = {}) const noexcept {
+    if (J_this) *J_this = Matrix3::Identity();
+    if (!J_tau) return Plain::exp(tau) * *this;
+    Matrix3 jr;
+    const Plain e = Plain::exp(tau, jr);
+    *J_tau = matrix().transpose() * jr;
+    return e * *this;
+  }
+
+  /// Left minus log(this X^-1) = tau, so this = exp(tau) X. Jacobians in the right convention
+  /// (w.r.t. right perturbations of this and of X): J_this = J_r^-1(tau) R_X,
+  /// J_other = -J_r^-1(tau) R_X. Recipe via the adjoint: log(this X^-1) = Ad_X (this (-) X).
+  template <class Other>
+  Tangent lminus(const SO3Base<Other>& x, OptionalJacobian<T, 3, 3> J_this = {},
+                 OptionalJacobian<T, 3, 3> J_other = {}) const noexcept {
+    const Plain d = *this * x.inverse();
+    if (!J_this && !J_other) return d.log();
+    Matrix3 jinv;
+    const Tangent tau = d.log(jinv);
+    const Matrix3 m = jinv * x.matrix();
+    if (J_this) *J_this = m;
+    if (J_other) *J_other = -m;
+    return tau;
+  }
 
   /// The same rotation with scalar U.
   template <class U>
@@ -312,27 +486,54 @@ class SO3 : public SO3MutableBase<SO3<T>> {
 
   /// exp(w) = I + (sin t/t) hat(w) + ((1 - cos t)/t^2) hat(w)^2 with t = |w| (Rodrigues),
   /// built as the quaternion (cos(t/2), sin(t/2) w/t). Accurate to a few ulp for every w.
+  /// J = J_r(w) = I - ((1 - cos t)/t^2) hat(w) + ((t - sin t)/t^3) hat(w)^2.
   template <class D>
-  static SO3 exp(const Eigen::MatrixBase<D>& w) noexcept {
+  static SO3 exp(const Eigen::MatrixBase<D>& w, OptionalJacobian<T, 3, 3> J = {}) noexcept {
     static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1, "exp takes a 3-vector");
     const T h2 = (w(0) * w(0) + w(1) * w(1) + w(2) * w(2)) / T(4);
     T cw;
     T s;
     detail::unit_exp_coefficients(h2, cw, s, w(0) / T(2), w(1) / T(2), w(2) / T(2));
     const T k = s / T(2);
+    if (J) {
+      // J_r = (sin t/t) I + (1 - sin t/t) u u^T - ((1 - cos t)/t^2) hat(w), u = w/t, from the
+      // half-angle pair exp already has: sin t/t = s cw, (1 - cos t)/t^2 = s^2/2. 1 - sin t/t
+      // cancels for small t, but J inherits only its absolute error (a few eps), as in log.
+      // For t^2 below overflow (|w| < 1e154 in double).
+      const T t2 = T(4) * h2;
+      const T r = t2 > std::numeric_limits<T>::min() ? T(1) / t2 : T(0);
+      const T d = s * cw;
+      *J = detail::so3_jacobian(T(w(0)), T(w(1)), T(w(2)), r, d, T(T(1) - d), T(-(s * s) / T(2)));
+    }
     return SO3(Vector4<T>(k * w(0), k * w(1), k * w(2), cw));
   }
 
-  /// From a quaternion of any non-zero finite norm, normalised (without overflow or
+  /// From any non-zero quaternion with finite components, normalised (without overflow or
   /// underflow). Throws std::invalid_argument for a zero or non-finite quaternion.
   static SO3 from_quaternion(const Quaternion<T>& q) {
+    if (auto r = try_from_quaternion(q)) return *r;
+    RIGID_THROW(
+        std::invalid_argument,
+        std::string("rigid::SO3::from_quaternion: expected a non-zero finite quaternion, got ") +
+            describe(q));
+  }
+  /// As from_quaternion without exceptions: the rotation, or an empty optional for a zero or
+  /// non-finite quaternion (where from_quaternion throws).
+  static std::optional<SO3> try_from_quaternion(const Quaternion<T>& q) noexcept {
+    using std::abs;
     using std::isfinite;
     const T n = q.norm();
-    if (!isfinite(n) || !(n > T(0)))
-      throw std::invalid_argument(
-          std::string("rigid::SO3::from_quaternion: expected a non-zero finite quaternion, got ") +
-          describe(q));
-    return SO3(Vector4<T>(q.xyzw() / n));
+    // Below min/eps the norm itself rounds at the subnormal spacing (found by fuzzing:
+    // (-4.9e-324, 6e-321, 0, 0) came out 3e-7 off unit).
+    if (isfinite(n) && n >= std::numeric_limits<T>::min() / epsilon<T>())
+      return SO3(Vector4<T>(q.xyzw() / n));
+    if (!(n > T(0)) || !q.xyzw().allFinite()) return std::nullopt;  // zero, or NaN / inf
+    // A tiny norm, or finite components whose norm overflows (up to 2 max): divided by its
+    // largest component (one rounding each), q has a norm in [1, 2].
+    T big = abs(q.w());
+    for (const T c : {q.x(), q.y(), q.z()}) big = abs(c) > big ? abs(c) : big;
+    const Vector4<T> h = q.xyzw() / big;
+    return SO3(Vector4<T>(h / h.norm()));
   }
   /// From Eigen's quaternion; as from_quaternion(rigid::Quaternion).
   static SO3 from_quaternion(const Eigen::Quaternion<T>& q) {
@@ -358,6 +559,17 @@ class SO3 : public SO3MutableBase<SO3<T>> {
     detail::check_rotation_matrix(m, tol, "rigid::SO3::from_matrix");
     return SO3(shepperd(m));
   }
+  /// As from_matrix without exceptions: the rotation, or an empty optional when R fails the
+  /// test of from_matrix (non-finite, not orthonormal within tol, or a reflection).
+  template <class D>
+  static std::optional<SO3> try_from_matrix(const Eigen::MatrixBase<D>& r,
+                                            T tol = default_tolerance<T>()) noexcept {
+    static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 3,
+                  "try_from_matrix takes a 3x3 matrix");
+    const auto& m = r.eval();
+    if (!detail::is_rotation_matrix(m, tol)) return std::nullopt;
+    return SO3(shepperd(m));
+  }
 
   /// From a matrix assumed to be a rotation (not checked): the largest-pivot (Shepperd)
   /// method, accurate to a few ulp near 0 and near pi alike, normalised.
@@ -374,17 +586,19 @@ class SO3 : public SO3MutableBase<SO3<T>> {
   static SO3 project(const Eigen::MatrixBase<D>& mat) {
     const Matrix3 m = mat;
     if (!m.allFinite())
-      throw std::invalid_argument(
-          "rigid::SO3::project: the matrix has a non-finite entry (NaN or inf); expected a "
-          "finite 3x3 matrix");
+      RIGID_THROW(std::invalid_argument,
+                  "rigid::SO3::project: the matrix has a non-finite entry (NaN or inf); expected a "
+                  "finite 3x3 matrix");
     Eigen::JacobiSVD<Matrix3> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
     if (svd.info() != Eigen::Success)
-      throw std::invalid_argument(
+      RIGID_THROW(
+          std::invalid_argument,
           "rigid::SO3::project: the SVD of the matrix did not converge; expected a finite 3x3 "
           "matrix");
     const auto& sv = svd.singularValues();
     if (!(sv(2) > T(3) * epsilon<T>() * sv(0)))
-      throw std::invalid_argument(
+      RIGID_THROW(
+          std::invalid_argument,
           "rigid::SO3::project: the matrix is rank-deficient (smallest singular value is zero "
           "to rounding); expected a matrix of full rank");
     Matrix3 u = svd.matrixU();
@@ -404,11 +618,13 @@ class SO3 : public SO3MutableBase<SO3<T>> {
     using std::sin;
     const T n = detail::stable_norm3(T(axis(0)), T(axis(1)), T(axis(2)));
     if (!isfinite(n) || !(n > T(0)))
-      throw std::invalid_argument(
+      RIGID_THROW(
+          std::invalid_argument,
           "rigid::SO3::from_axis_angle: the axis is zero or not finite; expected a non-zero "
           "finite axis");
     if (!isfinite(angle))
-      throw std::invalid_argument(
+      RIGID_THROW(
+          std::invalid_argument,
           "rigid::SO3::from_axis_angle: the angle is not finite; expected a finite angle in "
           "radians");
     // Unit axis first (each component over n is at most 1): sin/n would overflow for a
@@ -436,7 +652,8 @@ class SO3 : public SO3MutableBase<SO3<T>> {
     const T na = detail::stable_norm3(T(a(0)), T(a(1)), T(a(2)));
     const T nb = detail::stable_norm3(T(b(0)), T(b(1)), T(b(2)));
     if (!isfinite(na) || !isfinite(nb) || !(na > T(0)) || !(nb > T(0)))
-      throw std::invalid_argument(
+      RIGID_THROW(
+          std::invalid_argument,
           "rigid::SO3::from_two_vectors: a vector is zero or not finite; expected two non-zero "
           "finite vectors");
     const Vector3 ua = a / na;
@@ -556,10 +773,22 @@ typename DA::Scalar distance(const SO3Base<DA>& a, const SO3Base<DB>& b) noexcep
 
 /// Geodesic interpolation a exp(t log(a^-1 b)): a at t = 0, b at t = 1, along the shorter
 /// arc, at constant angular rate. At exactly a half turn apart the arc is log's choice.
+/// Right Jacobians, with tau = b (-) a: J_b = t J_r(t tau) J_r^-1(tau),
+/// J_a = exp(t tau)^T - t J_r(t tau) J_l^-1(tau). The result is the same with or without them.
 template <class DA, class DB>
-SO3<typename DA::Scalar> interpolate(const SO3Base<DA>& a, const SO3Base<DB>& b,
-                                     typename DA::Scalar t) noexcept {
-  return a * SO3<typename DA::Scalar>::exp(t * (a.inverse() * b).log());
+SO3<typename DA::Scalar> interpolate(
+    const SO3Base<DA>& a, const SO3Base<DB>& b, typename DA::Scalar t,
+    OptionalJacobian<typename DA::Scalar, 3, 3> J_a = {},
+    OptionalJacobian<typename DA::Scalar, 3, 3> J_b = {}) noexcept {
+  using S = typename DA::Scalar;
+  if (!J_a && !J_b) return a * SO3<S>::exp(t * (a.inverse() * b).log());
+  Matrix3<S> jinv, jr;
+  const Vector3<S> tau = (a.inverse() * b).log(jinv);
+  const SO3<S> e = SO3<S>::exp(t * tau, jr);
+  const Matrix3<S> tjr = t * jr;
+  if (J_a) *J_a = e.matrix().transpose() - tjr * jinv.transpose();
+  if (J_b) *J_b = tjr * jinv;
+  return a * e;
 }
 
 }  // namespace rigid

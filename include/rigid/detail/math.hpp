@@ -79,37 +79,46 @@ T unit_norm_correction(T n2) {
 /// cos is small and keeps an absolute error of about eps, which the rotation (and log's
 /// atan) inherits as an absolute angle error of about 2 eps. Beyond, libm's sin and cos of
 /// |v| = stable_norm3(vx, vy, vz) (n2 itself overflows for |v| > 1e154).
+/// The branch-free part of `unit_exp_coefficients` for n2 <= (pi/2)^2: w = cos|v| and
+/// s = sin|v|/|v| as the Taylor polynomials in n2 (see there for the error bound). Pure
+/// arithmetic, so loops over it vectorise (rigid/batch.hpp).
+template <class T>
+void unit_exp_series(T n2, T& w, T& s) {
+  // Horner in n2 of sum_k (-1)^k n2^k/(2k)! and sum_k (-1)^k n2^k/(2k+1)!.
+  static constexpr long double c[] = {-8.896791392450573286749e-22L,
+                                      4.110317623312164858478e-19L,
+                                      -1.561920696858622646222e-16L,
+                                      4.779477332387385297438e-14L,
+                                      -1.147074559772972471385e-11L,
+                                      2.087675698786809897921e-9L,
+                                      -2.755731922398589065256e-7L,
+                                      2.480158730158730158730e-5L,
+                                      -1.388888888888888888889e-3L,
+                                      4.166666666666666666667e-2L,
+                                      -0.5L,
+                                      1.0L};
+  static constexpr long double d[] = {
+      -3.868170170630684037717e-23L, 1.957294106339126123085e-20L,  -8.220635246624329716956e-18L,
+      2.811457254345520763199e-15L,  -7.647163731819816475901e-13L, 1.605904383682161459939e-10L,
+      -2.505210838544171877505e-8L,  2.755731922398589065256e-6L,   -1.984126984126984126984e-4L,
+      8.333333333333333333333e-3L,   -1.666666666666666666667e-1L,  1.0L};
+  T pc = static_cast<T>(c[0]), ps = static_cast<T>(d[0]);
+#pragma GCC unroll 16  // straight-line code, so that loops over it vectorise even at -O2
+  for (int k = 1; k < 12; ++k) {
+    pc = static_cast<T>(c[k]) + n2 * pc;
+    ps = static_cast<T>(d[k]) + n2 * ps;
+  }
+  w = pc;
+  s = ps;
+}
+
 template <class T>
 void unit_exp_coefficients(T n2, T& w, T& s, T vx, T vy, T vz) {
   using std::cos;
   using std::sin;
   using std::sqrt;
   if (n2 <= T(2.4674)) {  // (pi/2)^2 = 2.4674011...
-    // Horner in n2 of sum_k (-1)^k n2^k/(2k)! and sum_k (-1)^k n2^k/(2k+1)!.
-    static constexpr long double c[] = {-8.896791392450573286749e-22L,
-                                        4.110317623312164858478e-19L,
-                                        -1.561920696858622646222e-16L,
-                                        4.779477332387385297438e-14L,
-                                        -1.147074559772972471385e-11L,
-                                        2.087675698786809897921e-9L,
-                                        -2.755731922398589065256e-7L,
-                                        2.480158730158730158730e-5L,
-                                        -1.388888888888888888889e-3L,
-                                        4.166666666666666666667e-2L,
-                                        -0.5L,
-                                        1.0L};
-    static constexpr long double d[] = {
-        -3.868170170630684037717e-23L, 1.957294106339126123085e-20L,  -8.220635246624329716956e-18L,
-        2.811457254345520763199e-15L,  -7.647163731819816475901e-13L, 1.605904383682161459939e-10L,
-        -2.505210838544171877505e-8L,  2.755731922398589065256e-6L,   -1.984126984126984126984e-4L,
-        8.333333333333333333333e-3L,   -1.666666666666666666667e-1L,  1.0L};
-    T pc = static_cast<T>(c[0]), ps = static_cast<T>(d[0]);
-    for (int k = 1; k < 12; ++k) {
-      pc = static_cast<T>(c[k]) + n2 * pc;
-      ps = static_cast<T>(d[k]) + n2 * ps;
-    }
-    w = pc;
-    s = ps;
+    unit_exp_series(n2, w, s);
   } else {
     const T n = stable_norm3(vx, vy, vz);
     w = cos(n);
@@ -165,6 +174,23 @@ T t_minus_sin_over_t3(T t2) {
   return (t - sin(t)) / (t2 * t);
 }
 
+/// The series branch of `inverse_jacobian_coefficient`, for t^2 < 4 (precondition): pure
+/// arithmetic, so loops over it vectorise (rigid/batch.hpp).
+template <class T>
+T inverse_jacobian_series(T t2) {
+  static constexpr long double c[] = {
+      1.455172475614864901866e-27L, 5.744790668872202445264e-26L, 2.267952452337683060311e-24L,
+      8.953517427037546850403e-23L, 3.534707039629467471693e-21L, 1.395446468581252334071e-19L,
+      5.509002828360229515203e-18L, 2.174868698558061873042e-16L, 8.586062056277844564136e-15L,
+      3.389680296322582866830e-13L, 1.338253653068467883283e-11L, 5.284190138687493184848e-10L,
+      2.087675698786809897921e-8L,  8.267195767195767195767e-7L,  3.306878306878306878307e-5L,
+      1.388888888888888888889e-3L};
+  T r = T(c[0]);
+#pragma GCC unroll 16  // straight-line code, so that loops over it vectorise even at -O2
+  for (int i = 1; i < 16; ++i) r = T(c[i]) + t2 * r;
+  return T(1) / T(12) + t2 * r;
+}
+
 /// (1 - (t/2) cot(t/2))/t^2 from t^2: the hat(w)^2 coefficient of the inverse SO3 Jacobian,
 /// finite on t < 2 pi (at t = pi it is 1/pi^2). Its Taylor series is
 /// sum_n |B_2n| t^(2n-2)/(2n)! (Bernoulli numbers), whose terms shrink by t^2/(4 pi^2); for
@@ -175,18 +201,7 @@ T inverse_jacobian_coefficient(T t2) {
   using std::cos;
   using std::sin;
   using std::sqrt;
-  if (t2 < T(4)) {
-    static constexpr long double c[] = {
-        1.455172475614864901866e-27L, 5.744790668872202445264e-26L, 2.267952452337683060311e-24L,
-        8.953517427037546850403e-23L, 3.534707039629467471693e-21L, 1.395446468581252334071e-19L,
-        5.509002828360229515203e-18L, 2.174868698558061873042e-16L, 8.586062056277844564136e-15L,
-        3.389680296322582866830e-13L, 1.338253653068467883283e-11L, 5.284190138687493184848e-10L,
-        2.087675698786809897921e-8L,  8.267195767195767195767e-7L,  3.306878306878306878307e-5L,
-        1.388888888888888888889e-3L};
-    T r = T(c[0]);
-    for (int i = 1; i < 16; ++i) r = T(c[i]) + t2 * r;
-    return T(1) / T(12) + t2 * r;
-  }
+  if (t2 < T(4)) return inverse_jacobian_series(t2);
   const T h = sqrt(t2) / T(2);
   return (T(1) - h * cos(h) / sin(h)) / t2;
 }
@@ -197,6 +212,23 @@ T inverse_jacobian_coefficient(T t2) {
 // SE3: the coefficients of exp, log and the Jacobians' Q(rho, theta) block.
 // ---------------------------------------------------------------------------------------------
 namespace rigid::detail {
+
+/// (t - sin t)/t^3 for t^2 < 4 (precondition) by its series through t^24 (the b of
+/// `se3_exp_coefficients`, which states the error bound): pure arithmetic, so loops over it
+/// vectorise (rigid/batch.hpp).
+template <class T>
+T t_minus_sin_over_t3_series(T t2) {
+  // Horner in t^2 of sum_k (-1)^k t^(2k) / (2k+3)!, k = 0..12.
+  static constexpr long double c[] = {
+      9.183689863795546148426e-29L, 6.446950284384473396195e-26L, 3.868170170630684037717e-23L,
+      1.957294106339126123085e-20L, 8.220635246624329716956e-18L, 2.811457254345520763199e-15L,
+      7.647163731819816475901e-13L, 1.605904383682161459939e-10L, 2.505210838544171877505e-8L,
+      2.755731922398589065256e-6L,  1.984126984126984126984e-4L,  8.333333333333333333333e-3L};
+  T r = T(c[0]);
+#pragma GCC unroll 16  // straight-line code, so that loops over it vectorise even at -O2
+  for (int i = 1; i < 12; ++i) r = T(c[i]) - t2 * r;
+  return T(1) / T(6) - t2 * r;
+}
 
 /// Every coefficient of SE3's exp from one sine-cosine pair of the half angle h = t/2, given
 /// t^2 = |w|^2: cos_half = cos h, sinc_half = sin(h)/h (the quaternion is (cos h, sinc_half
@@ -222,15 +254,7 @@ void se3_exp_coefficients(T t2, T& cos_half, T& sinc_half, T& a, T& b) {
   }
   a = sinc_half * sinc_half / T(2);
   if (t2 < T(4)) {
-    // Horner in t^2 of sum_k (-1)^k t^(2k) / (2k+3)!, k = 0..12.
-    static constexpr long double c[] = {
-        9.183689863795546148426e-29L, 6.446950284384473396195e-26L, 3.868170170630684037717e-23L,
-        1.957294106339126123085e-20L, 8.220635246624329716956e-18L, 2.811457254345520763199e-15L,
-        7.647163731819816475901e-13L, 1.605904383682161459939e-10L, 2.505210838544171877505e-8L,
-        2.755731922398589065256e-6L,  1.984126984126984126984e-4L,  8.333333333333333333333e-3L};
-    T r = T(c[0]);
-    for (int i = 1; i < 12; ++i) r = T(c[i]) - t2 * r;
-    b = T(1) / T(6) - t2 * r;
+    b = t_minus_sin_over_t3_series(t2);
   } else {
     const T t = sqrt(t2);
     const T h = t / T(2);
@@ -288,6 +312,65 @@ T two_t_minus_3sin_plus_tcos_over_2t5(T t2) {
     return T(1) / T(120) - t2 * r;
   }
   return (T(3) * t_minus_sin_over_t3(t2) - one_minus_cos_over_t2(t2)) / (T(2) * t2);
+}
+
+}  // namespace rigid::detail
+
+// ---------------------------------------------------------------------------------------------
+// SE3 Jacobians: derivatives with respect to t^2 of the coefficients above. The off-diagonal
+// block of an SE3 Jacobian is the derivative of the SO3 block along v (see se3.hpp), so it
+// needs d/d(t^2) of each coefficient.
+// ---------------------------------------------------------------------------------------------
+namespace rigid::detail {
+
+/// c'(t^2) = d/d(t^2) of c = (1 - h cot h)/t^2 (`inverse_jacobian_coefficient`, h = t/2):
+/// c' = (h^2/(2 sin^2 h) + (h cot h)/2 - 1)/t^4, 1/720 at 0, given h/sin h and h cot h
+/// (from a unit quaternion (cos h, sin h u): h/|v| and h w/|v|, as SE3::log has them), so
+/// that no trigonometric function is called. For t^2 < 4 the Taylor series
+/// sum_{n>=2} (n-1) |B_2n| t^(2n-4)/(2n)! (Bernoulli numbers) through n = 19: terms shrink by
+/// t^2/(4 pi^2) < 0.11 and the remainder is < 2^-54 relative. Above, the closed form cancels
+/// by at most a factor 37 (at t = 2; 5.3 at t = pi), i.e. about 5 bits.
+template <class T>
+T inverse_jacobian_coefficient_derivative(T t2, T h_over_sin_h, T h_cot_h) {
+  if (t2 < T(4)) {
+    static constexpr long double c[] = {
+        1.680612166277108040966e-29L, 6.266191399131027302909e-28L, 2.328275960983783842986e-26L,
+        8.617186003308303667896e-25L, 3.175133433272756284435e-23L, 1.163957265514881090552e-21L,
+        4.241648447555360966032e-20L, 1.534991115439377567478e-18L, 5.509002828360229515203e-17L,
+        1.957381828702255685737e-15L, 6.868849645022275651309e-14L, 2.372776207425808006781e-12L,
+        8.029521918410807299696e-11L, 2.642095069343746592424e-9L,  8.350702795147239591684e-8L,
+        2.480158730158730158730e-6L,  6.613756613756613756614e-5L};
+    T r = T(c[0]);
+    for (int i = 1; i < 17; ++i) r = T(c[i]) + t2 * r;
+    return T(1) / T(720) + t2 * r;
+  }
+  return (h_over_sin_h * h_over_sin_h / T(2) + h_cot_h / T(2) - T(1)) / (t2 * t2);
+}
+
+/// The derivatives with respect to t^2 of SE3's exp coefficients a = (1 - cos t)/t^2 and
+/// b = (t - sin t)/t^3 (`se3_exp_coefficients`), given a and b: a' = (1 - 2a - t^2 b)/(2 t^2)
+/// (-1/24 at 0) and b' = (a - 3b)/(2 t^2) (-1/120 at 0). For t^2 < 10 (all of t <= pi) a' is
+/// the series sum_{k>=1} (-1)^k k t^(2k-2)/(2k+2)! through k = 15 (remainder < 2^-64
+/// relative) and b' is minus `two_t_minus_3sin_plus_tcos_over_2t5`'s series. Above, the
+/// closed forms: they cancel by a factor 6 (a') and 3 (b') near t = pi and keep an absolute
+/// error of a few eps/t^2 beyond (a' vanishes at t = 2 pi, so not a relative one there).
+template <class T>
+void se3_exp_coefficient_derivatives(T t2, T a, T b, T& da, T& db) {
+  if (t2 < T(10)) {
+    static constexpr long double c[] = {
+        5.700586132282115388891e-35L, 5.277982680342267901394e-32L, 4.263856008190789283198e-29L,
+        2.975515515869756952090e-26L, 1.772911328205730183954e-23L, 8.896791392450573286749e-21L,
+        3.699285860980948372630e-18L, 1.249536557486898116977e-15L, 3.345634132671169708207e-13L,
+        6.882447358637834828311e-11L, 1.043837849393404948961e-8L,  1.102292768959435626102e-6L,
+        7.440476190476190476190e-5L,  2.777777777777777777778e-3L};
+    T r = T(c[0]);
+    for (int i = 1; i < 14; ++i) r = T(c[i]) - t2 * r;
+    da = t2 * r - T(1) / T(24);
+    db = -two_t_minus_3sin_plus_tcos_over_2t5(t2);
+    return;
+  }
+  da = (T(1) - T(2) * a - t2 * b) / (T(2) * t2);
+  db = (a - T(3) * b) / (T(2) * t2);
 }
 
 }  // namespace rigid::detail
