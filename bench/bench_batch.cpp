@@ -1,2 +1,455 @@
-// bench_batch: placeholder, filled in by the work on issue 7.
-#include <benchmark/benchmark.h>
+// The batch kernels (rigid/batch.hpp) against Eigen's scalar code for the same job in a loop
+// over the same 1024 elements: GROUP/KERNEL_batch/rigid next to GROUP/KERNEL_batch/eigen.
+// Each iteration maps the whole batch; items/s count elements. The targets (double) are the
+// throughput ratios of issue 7; kernels it gives none carry none. Where Eigen has no such
+// kernel (SE3 exp and log) the baseline is the documented stand-in of bench_se3.cpp: Eigen's
+// SO3 part of the job alone (`eigen_so3_exp`, `eigen_so3_log`), a lower bound on what a full
+// SE3 exp or log would cost.
+// GCC 12 with AVX-512 (-march=native here) flags _mm512_undefined_ps() inside the intrinsics
+// that Eigen's float AngleAxis baselines inline as -Wmaybe-uninitialized (GCC bug 105593, fixed
+// in GCC 13); before any include so that it covers the intrinsic headers.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "common.hpp"
+#include "rigid/batch.hpp"
+
+namespace {
+
+using rigid_bench::add;
+using rigid_bench::group;
+using rigid_bench::kBatch;
+using rigid_bench::target_for;
+
+template <class T, int K>
+using Mat = Eigen::Matrix<T, K, Eigen::Dynamic>;
+constexpr auto kN = static_cast<Eigen::Index>(kBatch);
+
+/// Runs `f()` (which maps the whole batch into `out`) every iteration; records kN items.
+template <class Out, class F>
+void run_batch(benchmark::State& state, Out& out, F&& f, Eigen::Index n = kN) {
+  for (auto _ : state) {
+    f();
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(n));
+}
+
+template <class T>
+const Mat<T, 4>& quats(int which) {
+  static const Mat<T, 4> q[2] = {[] {
+                                   Mat<T, 4> m(4, kN);
+                                   std::mt19937_64 g(1);
+                                   for (Eigen::Index i = 0; i < kN; ++i)
+                                     m.col(i) = rigid::SO3<T>::random(g).coeffs();
+                                   return m;
+                                 }(),
+                                 [] {
+                                   Mat<T, 4> m(4, kN);
+                                   std::mt19937_64 g(2);
+                                   for (Eigen::Index i = 0; i < kN; ++i)
+                                     m.col(i) = rigid::SO3<T>::random(g).coeffs();
+                                   return m;
+                                 }()};
+  return q[which];
+}
+template <class T>
+std::vector<Eigen::Quaternion<T>> eigen_quats(int which) {
+  const Mat<T, 4>& m = quats<T>(which);
+  std::vector<Eigen::Quaternion<T>> v;
+  for (Eigen::Index i = 0; i < m.cols(); ++i) v.emplace_back(m(3, i), m(0, i), m(1, i), m(2, i));
+  return v;
+}
+/// Rotation vectors: the logs of the random rotations (|w| uniform in angle up to pi).
+template <class T>
+const Mat<T, 3>& rotvecs() {
+  static const Mat<T, 3> w = [] {
+    Mat<T, 3> m(3, kN);
+    rigid::batch::log<rigid::SO3<T>>(quats<T>(0), m);
+    return m;
+  }();
+  return w;
+}
+template <class T>
+Mat<T, 3> cloud(Eigen::Index n) {
+  std::mt19937_64 g(3);
+  std::uniform_real_distribution<double> u(-10, 10);
+  Mat<T, 3> m(3, n);
+  for (Eigen::Index i = 0; i < n; ++i) m.col(i) = rigid::Vector3<T>(T(u(g)), T(u(g)), T(u(g)));
+  return m;
+}
+template <class T>
+Mat<T, 7> poses(int which) {
+  Mat<T, 7> m(7, kN);
+  m.topRows(4) = quats<T>(which);
+  m.bottomRows(3) = cloud<T>(kN) / T(2);
+  return m;
+}
+template <class T>
+std::vector<Eigen::Transform<T, 3, Eigen::Isometry>> isometries(int which) {
+  const Mat<T, 7> p = poses<T>(which);
+  std::vector<Eigen::Transform<T, 3, Eigen::Isometry>> v;
+  for (Eigen::Index i = 0; i < kN; ++i)
+    v.push_back(Eigen::Map<const rigid::SE3<T>>(p.col(i).data()).to_isometry());
+  return v;
+}
+/// Z-X-Y angles (yaw, roll, pitch) uniform in (-pi, pi) x (-pi/2, pi/2) x (-pi, pi).
+template <class T>
+Mat<T, 3> zxy_angles() {
+  std::mt19937_64 g(4);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double p = rigid::pi<double>();
+  Mat<T, 3> m(3, kN);
+  for (Eigen::Index i = 0; i < kN; ++i)
+    m.col(i) = rigid::Vector3<T>(T(p * u(g)), T(0.5 * p * u(g)), T(p * u(g)));
+  return m;
+}
+template <class T>
+Mat<T, 9> matrices() {
+  Mat<T, 9> m(9, kN);
+  rigid::batch::to_matrix<rigid::SO3<T>>(quats<T>(0), m);
+  return m;
+}
+
+template <class T>
+void register_batch() {
+  using S = rigid::SO3<T>;
+  using P = rigid::SE3<T>;
+  using E = rigid::EulerZXY<T>;
+  using EQ = Eigen::Quaternion<T>;
+  using V3 = Eigen::Matrix<T, 3, 1>;
+  using M3 = Eigen::Matrix<T, 3, 3>;
+  const std::string so3 = group<T>("so3"), se3 = group<T>("se3"), euler = group<T>("euler");
+
+  // ---- SO3 exp / log ----
+  add(
+      so3 + "/exp_batch/rigid",
+      [](benchmark::State& s) {
+        Mat<T, 4> out(4, kN);
+        run_batch(s, out, [&] { rigid::batch::exp<S>(rotvecs<T>(), out); });
+      },
+      target_for<T>(3.0));
+  add(so3 + "/exp_batch/eigen", [](benchmark::State& s) {
+    const Mat<T, 3>& w = rotvecs<T>();
+    std::vector<EQ> out(kBatch);
+    run_batch(s, out, [&] {
+      for (Eigen::Index i = 0; i < kN; ++i) {
+        const V3 v = w.col(i);
+        const T t = v.norm();
+        out[std::size_t(i)] = EQ(Eigen::AngleAxis<T>(t, v / t));
+      }
+    });
+  });
+  add(
+      so3 + "/log_batch/rigid",
+      [](benchmark::State& s) {
+        Mat<T, 3> out(3, kN);
+        run_batch(s, out, [&] { rigid::batch::log<S>(quats<T>(0), out); });
+      },
+      target_for<T>(3.0));
+  add(so3 + "/log_batch/eigen", [](benchmark::State& s) {
+    const auto q = eigen_quats<T>(0);
+    Mat<T, 3> out(3, kN);
+    run_batch(s, out, [&] {
+      for (Eigen::Index i = 0; i < kN; ++i) {
+        const Eigen::AngleAxis<T> aa(q[std::size_t(i)]);
+        out.col(i) = aa.angle() * aa.axis();
+      }
+    });
+  });
+
+  // ---- quaternion <-> matrix ----
+  add(
+      so3 + "/to_matrix_batch/rigid",
+      [](benchmark::State& s) {
+        Mat<T, 9> out(9, kN);
+        run_batch(s, out, [&] { rigid::batch::to_matrix<S>(quats<T>(0), out); });
+      },
+      target_for<T>(1.5));
+  add(so3 + "/to_matrix_batch/eigen", [](benchmark::State& s) {
+    const auto q = eigen_quats<T>(0);
+    std::vector<M3> out(kBatch);
+    run_batch(s, out, [&] {
+      for (std::size_t i = 0; i < kBatch; ++i) out[i] = q[i].toRotationMatrix();
+    });
+  });
+  add(
+      so3 + "/from_matrix_batch/rigid",
+      [](benchmark::State& s) {
+        const Mat<T, 9> m = matrices<T>();
+        Mat<T, 4> out(4, kN);
+        run_batch(s, out, [&] { rigid::batch::from_matrix<S>(m, out); });
+      },
+      target_for<T>(1.5));
+  add(so3 + "/from_matrix_batch/eigen", [](benchmark::State& s) {
+    const Mat<T, 9> m = matrices<T>();
+    std::vector<EQ> out(kBatch);
+    run_batch(s, out, [&] {
+      for (Eigen::Index i = 0; i < kN; ++i)
+        out[std::size_t(i)] = EQ(Eigen::Map<const M3>(m.col(i).data()));
+    });
+  });
+  add(
+      so3 + "/from_matrix_unchecked_batch/rigid",
+      [](benchmark::State& s) {
+        const Mat<T, 9> m = matrices<T>();
+        Mat<T, 4> out(4, kN);
+        run_batch(s, out, [&] { rigid::batch::from_matrix_unchecked<S>(m, out); });
+      },
+      target_for<T>(1.5));
+  add(so3 + "/from_matrix_unchecked_batch/eigen", [](benchmark::State& s) {
+    const Mat<T, 9> m = matrices<T>();
+    std::vector<EQ> out(kBatch);
+    run_batch(s, out, [&] {
+      for (Eigen::Index i = 0; i < kN; ++i)
+        out[std::size_t(i)] = EQ(Eigen::Map<const M3>(m.col(i).data()));
+    });
+  });
+
+  // ---- products, inverse, normalise, rotations ----
+  add(
+      so3 + "/compose_batch/rigid",
+      [](benchmark::State& s) {
+        Mat<T, 4> out(4, kN);
+        run_batch(s, out, [&] { rigid::batch::compose<S>(quats<T>(0), quats<T>(1), out); });
+      },
+      target_for<T>(1.0));
+  add(so3 + "/compose_batch/eigen", [](benchmark::State& s) {
+    const auto a = eigen_quats<T>(0), b = eigen_quats<T>(1);
+    std::vector<EQ> out(kBatch);
+    run_batch(s, out, [&] {
+      for (std::size_t i = 0; i < kBatch; ++i) out[i] = a[i] * b[i];
+    });
+  });
+  add(
+      so3 + "/compose_one_batch/rigid",
+      [](benchmark::State& s) {
+        const S one = S::exp(V3(T(0.1), T(0.2), T(0.3)));
+        Mat<T, 4> out(4, kN);
+        run_batch(s, out, [&] { rigid::batch::compose(one, quats<T>(1), out); });
+      },
+      target_for<T>(1.0));
+  add(so3 + "/compose_one_batch/eigen", [](benchmark::State& s) {
+    const EQ one = S::exp(V3(T(0.1), T(0.2), T(0.3))).quaternion().to_eigen();
+    const auto b = eigen_quats<T>(1);
+    std::vector<EQ> out(kBatch);
+    run_batch(s, out, [&] {
+      for (std::size_t i = 0; i < kBatch; ++i) out[i] = one * b[i];
+    });
+  });
+  add(so3 + "/inverse_batch/rigid", [](benchmark::State& s) {
+    Mat<T, 4> out(4, kN);
+    run_batch(s, out, [&] { rigid::batch::inverse<S>(quats<T>(0), out); });
+  });
+  add(so3 + "/inverse_batch/eigen", [](benchmark::State& s) {
+    const auto a = eigen_quats<T>(0);
+    std::vector<EQ> out(kBatch);
+    run_batch(s, out, [&] {
+      for (std::size_t i = 0; i < kBatch; ++i) out[i] = a[i].conjugate();
+    });
+  });
+  add(so3 + "/normalize_batch/rigid", [](benchmark::State& s) {
+    Mat<T, 4> q = quats<T>(0);
+    run_batch(s, q, [&] { rigid::batch::normalize<S>(q); });
+  });
+  add(so3 + "/normalize_batch/eigen", [](benchmark::State& s) {
+    auto a = eigen_quats<T>(0);
+    run_batch(s, a, [&] {
+      for (auto& q : a) q.normalize();
+    });
+  });
+  add(so3 + "/rotate_batch/rigid", [](benchmark::State& s) {
+    const Mat<T, 3> p = cloud<T>(kN);
+    Mat<T, 3> out(3, kN);
+    run_batch(s, out, [&] { rigid::batch::rotate<S>(quats<T>(0), p, out); });
+  });
+  add(so3 + "/rotate_batch/eigen", [](benchmark::State& s) {
+    const auto q = eigen_quats<T>(0);
+    const Mat<T, 3> p = cloud<T>(kN);
+    Mat<T, 3> out(3, kN);
+    run_batch(s, out, [&] {
+      for (Eigen::Index i = 0; i < kN; ++i) out.col(i) = q[std::size_t(i)] * V3(p.col(i));
+    });
+  });
+  add(so3 + "/rotate_one_batch/rigid", [](benchmark::State& s) {
+    const S r = S::exp(V3(T(0.1), T(0.2), T(0.3)));
+    const Mat<T, 3> p = cloud<T>(10000);
+    Mat<T, 3> out(3, p.cols());
+    run_batch(
+        s, out, [&] { rigid::batch::rotate(r, p, out); }, p.cols());
+  });
+  add(so3 + "/rotate_one_batch/eigen", [](benchmark::State& s) {
+    const M3 r = S::exp(V3(T(0.1), T(0.2), T(0.3))).matrix();
+    const Mat<T, 3> p = cloud<T>(10000);
+    Mat<T, 3> out(3, p.cols());
+    run_batch(
+        s, out, [&] { out.noalias() = r * p; }, p.cols());
+  });
+
+  // ---- SE3 ----
+  add(
+      se3 + "/compose_batch/rigid",
+      [](benchmark::State& s) {
+        const Mat<T, 7> a = poses<T>(0), b = poses<T>(1);
+        Mat<T, 7> out(7, kN);
+        run_batch(s, out, [&] { rigid::batch::compose<P>(a, b, out); });
+      },
+      target_for<T>(1.0));
+  add(se3 + "/compose_batch/eigen", [](benchmark::State& s) {
+    const auto a = isometries<T>(0), b = isometries<T>(1);
+    std::vector<Eigen::Transform<T, 3, Eigen::Isometry>> out(kBatch);
+    run_batch(s, out, [&] {
+      for (std::size_t i = 0; i < kBatch; ++i) out[i] = a[i] * b[i];
+    });
+  });
+  add(se3 + "/transform_batch/rigid", [](benchmark::State& s) {
+    const Mat<T, 7> a = poses<T>(0);
+    const Mat<T, 3> p = cloud<T>(kN);
+    Mat<T, 3> out(3, kN);
+    run_batch(s, out, [&] { rigid::batch::transform<P>(a, p, out); });
+  });
+  add(se3 + "/transform_batch/eigen", [](benchmark::State& s) {
+    const auto a = isometries<T>(0);
+    const Mat<T, 3> p = cloud<T>(kN);
+    Mat<T, 3> out(3, kN);
+    run_batch(s, out, [&] {
+      for (Eigen::Index i = 0; i < kN; ++i) out.col(i) = a[std::size_t(i)] * V3(p.col(i));
+    });
+  });
+  // One pose applied to 10^4 points, against Eigen's Matrix3 * Matrix3X plus the translation.
+  add(
+      se3 + "/transform_one_batch/rigid",
+      [](benchmark::State& s) {
+        const P pose =
+            P::exp((rigid::Vector6<T>() << T(1), T(2), T(3), T(0.1), T(0.2), T(0.3)).finished());
+        const Mat<T, 3> p = cloud<T>(10000);
+        Mat<T, 3> out(3, p.cols());
+        run_batch(
+            s, out, [&] { rigid::batch::transform(pose, p, out); }, p.cols());
+      },
+      target_for<T>(1.0));
+  add(se3 + "/transform_one_batch/eigen", [](benchmark::State& s) {
+    const P pose =
+        P::exp((rigid::Vector6<T>() << T(1), T(2), T(3), T(0.1), T(0.2), T(0.3)).finished());
+    const M3 r = pose.rotation().matrix();
+    const V3 t = pose.translation();
+    const Mat<T, 3> p = cloud<T>(10000);
+    Mat<T, 3> out(3, p.cols());
+    run_batch(
+        s, out, [&] { out.noalias() = (r * p).colwise() + t; }, p.cols());
+  });
+  add(se3 + "/exp_batch/rigid", [](benchmark::State& s) {
+    Mat<T, 6> xi(6, kN);
+    xi.topRows(3) = cloud<T>(kN);
+    xi.bottomRows(3) = rotvecs<T>();
+    Mat<T, 7> out(7, kN);
+    run_batch(s, out, [&] { rigid::batch::exp<P>(xi, out); });
+  });
+  add(se3 + "/exp_batch/eigen_so3_exp", [](benchmark::State& s) {
+    const Mat<T, 3>& w = rotvecs<T>();
+    std::vector<EQ> out(kBatch);
+    run_batch(s, out, [&] {
+      for (Eigen::Index i = 0; i < kN; ++i) {
+        const V3 v = w.col(i);
+        const T t = v.norm();
+        out[std::size_t(i)] = EQ(Eigen::AngleAxis<T>(t, v / t));
+      }
+    });
+  });
+  add(se3 + "/log_batch/rigid", [](benchmark::State& s) {
+    const Mat<T, 7> a = poses<T>(0);
+    Mat<T, 6> out(6, kN);
+    run_batch(s, out, [&] { rigid::batch::log<P>(a, out); });
+  });
+  add(se3 + "/log_batch/eigen_so3_log", [](benchmark::State& s) {
+    const auto q = eigen_quats<T>(0);
+    Mat<T, 3> out(3, kN);
+    run_batch(s, out, [&] {
+      for (Eigen::Index i = 0; i < kN; ++i) {
+        const Eigen::AngleAxis<T> aa(q[std::size_t(i)]);
+        out.col(i) = aa.angle() * aa.axis();
+      }
+    });
+  });
+
+  // ---- Euler Z-X-Y (as bench_euler.cpp's baselines) ----
+  add(
+      euler + "/zxy_to_quaternion_batch/rigid",
+      [](benchmark::State& s) {
+        const Mat<T, 3> a = zxy_angles<T>();
+        Mat<T, 4> out(4, kN);
+        run_batch(s, out, [&] { rigid::batch::to_quaternion<E>(a, out); });
+      },
+      target_for<T>(3.0));
+  add(euler + "/zxy_to_quaternion_batch/eigen", [](benchmark::State& s) {
+    const Mat<T, 3> a = zxy_angles<T>();
+    std::vector<EQ> out(kBatch);
+    run_batch(s, out, [&] {
+      for (Eigen::Index i = 0; i < kN; ++i)
+        out[std::size_t(i)] = Eigen::AngleAxis<T>(a(0, i), V3::UnitZ()) *
+                              Eigen::AngleAxis<T>(a(1, i), V3::UnitX()) *
+                              Eigen::AngleAxis<T>(a(2, i), V3::UnitY());
+    });
+  });
+  add(
+      euler + "/quaternion_to_zxy_batch/rigid",
+      [](benchmark::State& s) {
+        Mat<T, 3> out(3, kN);
+        run_batch(s, out, [&] { rigid::batch::from_quaternion<E>(quats<T>(0), out); });
+      },
+      target_for<T>(3.0));
+  add(euler + "/quaternion_to_zxy_batch/eigen", [](benchmark::State& s) {
+    const auto q = eigen_quats<T>(0);
+    Mat<T, 3> out(3, kN);
+    run_batch(s, out, [&] {
+      for (Eigen::Index i = 0; i < kN; ++i)
+        out.col(i) = q[std::size_t(i)].toRotationMatrix().eulerAngles(2, 0, 1);
+    });
+  });
+  add(euler + "/zxy_to_matrix_batch/rigid", [](benchmark::State& s) {
+    const Mat<T, 3> a = zxy_angles<T>();
+    Mat<T, 9> out(9, kN);
+    run_batch(s, out, [&] { rigid::batch::to_matrix<E>(a, out); });
+  });
+  add(euler + "/zxy_to_matrix_batch/eigen", [](benchmark::State& s) {
+    const Mat<T, 3> a = zxy_angles<T>();
+    std::vector<M3> out(kBatch);
+    run_batch(s, out, [&] {
+      for (Eigen::Index i = 0; i < kN; ++i)
+        out[std::size_t(i)] =
+            (Eigen::AngleAxis<T>(a(0, i), V3::UnitZ()) * Eigen::AngleAxis<T>(a(1, i), V3::UnitX()) *
+             Eigen::AngleAxis<T>(a(2, i), V3::UnitY()))
+                .toRotationMatrix();
+    });
+  });
+  add(euler + "/matrix_to_zxy_batch/rigid", [](benchmark::State& s) {
+    const Mat<T, 9> m = matrices<T>();
+    Mat<T, 3> out(3, kN);
+    run_batch(s, out, [&] { rigid::batch::from_matrix<E>(m, out); });
+  });
+  add(euler + "/matrix_to_zxy_batch/eigen", [](benchmark::State& s) {
+    const Mat<T, 9> m = matrices<T>();
+    Mat<T, 3> out(3, kN);
+    run_batch(s, out, [&] {
+      for (Eigen::Index i = 0; i < kN; ++i)
+        out.col(i) = Eigen::Map<const M3>(m.col(i).data()).eulerAngles(2, 0, 1);
+    });
+  });
+}
+
+const bool registered = [] {
+  register_batch<double>();
+  register_batch<float>();
+  return true;
+}();
+
+}  // namespace

@@ -1,15 +1,19 @@
 // Shared machinery of the benchmark suite: every kernel maps a batch of N inputs to N
 // outputs, the outputs are kept with DoNotOptimize, and each rigid kernel sits next to its
 // baseline under the name GROUP/KERNEL/IMPL (`so3/exp/rigid`, `so3/exp/eigen`) so that
-// bench/report.py can pair them. A rigid entry carries its required throughput ratio as the
-// user counter `target`.
+// bench/report.py can pair them. Double is the plain group name, float appends `f` to the
+// group (`so3f/exp/rigid`, `so3f/exp/eigen`): one scheme everywhere, see group<T>(). A
+// rigid entry carries its required throughput ratio as the user counter `target`; targets
+// are set on the double entries (the figures the issues quote), float rows are informative.
 #pragma once
 
 #include <benchmark/benchmark.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -33,6 +37,15 @@ auto make_batch(F&& make, std::size_t n = kBatch) {
   return v;
 }
 
+/// Converts every element of a batch with `f` (e.g. to the baseline's types, or to float).
+template <class In, class F>
+auto convert(const std::vector<In>& in, F&& f) {
+  std::vector<std::decay_t<decltype(f(in.front()))>> v;
+  v.reserve(in.size());
+  for (const auto& x : in) v.push_back(f(x));
+  return v;
+}
+
 /// Runs `out[i] = f(in[i])` over the batch for every iteration and records items/s.
 template <class In, class Out, class F>
 void run_map(benchmark::State& state, const std::vector<In>& in, std::vector<Out>& out, F&& f) {
@@ -43,6 +56,13 @@ void run_map(benchmark::State& state, const std::vector<In>& in, std::vector<Out
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) *
                           static_cast<int64_t>(in.size()));
+}
+
+/// run_map into a fresh output batch of the result type of `f`.
+template <class In, class F>
+void run_map(benchmark::State& state, const std::vector<In>& in, F&& f) {
+  std::vector<std::decay_t<decltype(f(in.front()))>> out(in.size());
+  run_map(state, in, out, std::forward<F>(f));
 }
 
 /// Runs `out[i] = f(a[i], b[i])` over the batch for every iteration and records items/s.
@@ -58,6 +78,27 @@ void run_zip(benchmark::State& state, const std::vector<A>& a, const std::vector
                           static_cast<int64_t>(a.size()));
 }
 
+/// run_zip into a fresh output batch of the result type of `f`.
+template <class A, class B, class F>
+void run_zip(benchmark::State& state, const std::vector<A>& a, const std::vector<B>& b, F&& f) {
+  std::vector<std::decay_t<decltype(f(a.front(), b.front()))>> out(a.size());
+  run_zip(state, a, b, out, std::forward<F>(f));
+}
+
+/// Runs `out[i] = f(a[i], b[i], c[i])` over the batch for every iteration and records items/s.
+template <class A, class B, class C, class F>
+void run_zip3(benchmark::State& state, const std::vector<A>& a, const std::vector<B>& b,
+              const std::vector<C>& c, F&& f) {
+  std::vector<std::decay_t<decltype(f(a.front(), b.front(), c.front()))>> out(a.size());
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < a.size(); ++i) out[i] = f(a[i], b[i], c[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) *
+                          static_cast<int64_t>(a.size()));
+}
+
 /// Registers a kernel under `name`; `target` > 0 marks a rigid entry's required ratio.
 template <class F>
 benchmark::internal::Benchmark* add(const std::string& name, F&& f, double target = 0.0) {
@@ -66,6 +107,33 @@ benchmark::internal::Benchmark* add(const std::string& name, F&& f, double targe
         f(state);
         if (target > 0.0) state.counters["target"] = target;
       });
+}
+
+/// The scalar type of a registration pass (see for_float_and_double).
+template <class T>
+struct Scalar {
+  using type = T;
+};
+
+/// The group name for scalar T: `so3` for double, `so3f` for float.
+template <class T>
+std::string group(const char* name) {
+  static_assert(std::is_same_v<T, double> || std::is_same_v<T, float>, "float or double");
+  return std::is_same_v<T, float> ? std::string(name) + "f" : std::string(name);
+}
+
+/// A target for the double entries only (0, i.e. none, for float).
+template <class T>
+constexpr double target_for(double t) {
+  return std::is_same_v<T, double> ? t : 0.0;
+}
+
+/// Calls `reg(Scalar<double>{})`, then `reg(Scalar<float>{})`: one generic registration body
+/// serves both scalar types (`using T = typename decltype(tag)::type;` inside).
+template <class F>
+void for_float_and_double(F&& reg) {
+  reg(Scalar<double>{});
+  reg(Scalar<float>{});
 }
 
 }  // namespace rigid_bench

@@ -1,0 +1,1316 @@
+// rigid::batch — the SO3, SE3 and Euler-angle kernels over arrays of N elements.
+//
+// Every kernel takes its arrays as Eigen::Ref of a K x N column-major matrix, one element per
+// column: K = 4 for rotations (the unit quaternion x, y, z, w: the memory of SO3<T>, see
+// as_matrix), 7 for poses (qx, qy, qz, qw, tx, ty, tz; an SE3<T> stores 8 scalars, so a
+// std::vector<SE3<T>> is viewed with OuterStride 8), 3 for points, rotation vectors and Euler
+// angles (sequence order), 6 for twists (v, w), 9 for rotation matrices (the column-major
+// 3x3 matrix). A Ref binds without a copy to a Matrix, a Map of the caller's buffer (any start
+// address, any outer stride) or a block of columns; outputs must be writable (a const input
+// that needs a copy, e.g. a row-major matrix, is copied). The group is named by the template
+// argument, which also fixes the scalar (float or double):
+//
+//   rigid::batch::exp<rigid::SO3d>(w, q);           // 3xN rotation vectors -> 4xN quaternions
+//   rigid::batch::log<rigid::SE3f>(poses, xi);      // 7xN poses -> 6xN twists
+//   rigid::batch::to_quaternion<rigid::EulerZXYd>(angles, q);
+//
+// Results equal the scalar API (SO3::exp, SE3::log, Euler::to_quaternion, ...): the kernels
+// evaluate the scalar's own formulas (bit for bit without FMA contraction, within 2 ulp of
+// the result's norm with it), except where the scalar calls libm (atan in log, sin/cos in SE3
+// exp), whose polynomial replacements keep the results within 2 ulp too (measured <= 1.86;
+// asserted at 2 in tests/test_batch.cpp, which compares every kernel on random and
+// near-singular inputs). An output may be the very same array as an input (in place, e.g.
+// normalize, inverse, rotate of points into themselves); partially overlapping arrays are
+// not supported. The column counts are checked (std::invalid_argument) once per call.
+//
+// How it is fast: the columns are staged block by block (detail::batch::kBlock = 16) into
+// structure-of-arrays buffers on the stack, and each kernel is a fixed-length loop over the
+// block's lanes in plain scalar code without branches (selects on values; sin/cos/atan2 as
+// the polynomials of detail/batch_math.hpp; square roots by the SSE/AVX instructions), which
+// the compiler vectorises. Inputs outside a polynomial's domain (|w| > pi for SO3 exp, angles
+// beyond +-7 rad, Euler angles within a few ulp of gimbal lock, invalid matrices or
+// quaternions) are rare; their lanes are recomputed by the scalar API after the block, so
+// every case has exactly the scalar semantics.
+//
+// Not every kernel is staged: where a column is only a few multiply-adds, moving it into the
+// SoA buffers and back costs more than the arithmetic saves. SO3 compose and, for double
+// under AVX, quaternion <-> matrix therefore work on 4 contiguous columns at a time in
+// registers (the transposes done by unpacks and 128-bit inserts, see detail::batch::load4x4),
+// with the same formulas; strided arrays, float and the last n % 4 columns take the SoA
+// blocks (or, for compose, a plain column loop).
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+#if defined(__SSE2__) || defined(__AVX__)
+#include <immintrin.h>
+#endif
+
+#include "rigid/common.hpp"
+#include "rigid/detail/batch_math.hpp"
+#include "rigid/detail/math.hpp"
+#include "rigid/euler.hpp"
+#include "rigid/se3.hpp"
+#include "rigid/so3.hpp"
+
+namespace rigid::batch {
+
+namespace detail {
+template <class T>
+struct identity {
+  using type = T;
+};
+}  // namespace detail
+
+/// A read-only K x N array (one element per column, contiguous columns, any outer stride).
+template <class T, int K>
+using In = Eigen::Ref<const Eigen::Matrix<typename detail::identity<T>::type, K, Eigen::Dynamic>>;
+/// A writable K x N array (one element per column, contiguous columns, any outer stride).
+template <class T, int K>
+using Out = Eigen::Ref<Eigen::Matrix<typename detail::identity<T>::type, K, Eigen::Dynamic>>;
+
+/// What the kernels need to know about a group or angle type G: its scalar, the number of
+/// stored scalars per element (`params`) and, for Lie groups, of tangent coordinates (`dof`).
+template <class G>
+struct traits;
+template <class T>
+struct traits<SO3<T>> {
+  using Scalar = T;
+  static constexpr int params = 4;
+  static constexpr int dof = 3;
+};
+template <class T>
+struct traits<SE3<T>> {
+  using Scalar = T;
+  static constexpr int params = 7;
+  static constexpr int dof = 6;
+};
+template <class T, int A0, int A1, int A2>
+struct traits<Euler<T, A0, A1, A2>> {
+  using Scalar = T;
+  static constexpr int params = 3;
+  static constexpr int dof = 3;
+};
+
+template <class G>
+using scalar_t = typename traits<G>::Scalar;
+
+/// A std::vector<SO3<T>> as the 4xN array of its quaternions (x, y, z, w), without a copy.
+template <class T>
+Eigen::Map<Eigen::Matrix<T, 4, Eigen::Dynamic>> as_matrix(std::vector<SO3<T>>& v) noexcept {
+  static_assert(sizeof(SO3<T>) == 4 * sizeof(T) && std::is_standard_layout_v<SO3<T>>,
+                "SO3<T> must be exactly its 4 scalars");
+  return {v.empty() ? nullptr : v.front().data(), 4, static_cast<Eigen::Index>(v.size())};
+}
+/// A const std::vector<SO3<T>> as a read-only 4xN array.
+template <class T>
+Eigen::Map<const Eigen::Matrix<T, 4, Eigen::Dynamic>> as_matrix(
+    const std::vector<SO3<T>>& v) noexcept {
+  static_assert(sizeof(SO3<T>) == 4 * sizeof(T), "SO3<T> must be exactly its 4 scalars");
+  return {v.empty() ? nullptr : v.front().data(), 4, static_cast<Eigen::Index>(v.size())};
+}
+/// A std::vector<SE3<T>> as the 7xN array of its poses (qx, qy, qz, qw, tx, ty, tz), outer
+/// stride 8 (an SE3 stores one padding scalar), without a copy.
+template <class T>
+Eigen::Map<Eigen::Matrix<T, 7, Eigen::Dynamic>, Eigen::Unaligned, Eigen::OuterStride<8>> as_matrix(
+    std::vector<SE3<T>>& v) noexcept {
+  static_assert(sizeof(SE3<T>) == 8 * sizeof(T), "SE3<T> must be exactly its 8 scalars");
+  return {v.empty() ? nullptr : v.front().data(), 7, static_cast<Eigen::Index>(v.size())};
+}
+/// A const std::vector<SE3<T>> as a read-only 7xN array (outer stride 8).
+template <class T>
+Eigen::Map<const Eigen::Matrix<T, 7, Eigen::Dynamic>, Eigen::Unaligned, Eigen::OuterStride<8>>
+as_matrix(const std::vector<SE3<T>>& v) noexcept {
+  static_assert(sizeof(SE3<T>) == 8 * sizeof(T), "SE3<T> must be exactly its 8 scalars");
+  return {v.empty() ? nullptr : v.front().data(), 7, static_cast<Eigen::Index>(v.size())};
+}
+
+}  // namespace rigid::batch
+
+// ---------------------------------------------------------------------------------------------
+// The block driver: gather K x kBlock inputs into structure-of-arrays buffers, run the body
+// over the lanes, scatter the outputs.
+// ---------------------------------------------------------------------------------------------
+// The staged lanes a kernel body reads and writes are distinct local arrays; saying so lets the
+// vectoriser skip its run-time overlap test, which GCC's -O2 cost model does not allow.
+#if defined(__GNUC__) || defined(_MSC_VER)
+#define RIGID_BATCH_RESTRICT __restrict
+#else
+#define RIGID_BATCH_RESTRICT
+#endif
+
+namespace rigid::detail::batch {
+
+using Index = Eigen::Index;
+
+template <class T, int K>
+using Lanes = T[K][kBlock];
+
+[[noreturn]] inline void throw_size_mismatch(const char* who, Index a, Index b) {
+  throw std::invalid_argument(std::string("rigid::batch::") + who + ": the arrays have " +
+                              std::to_string(a) + " and " + std::to_string(b) +
+                              " columns; expected the same number of elements");
+}
+
+inline void check_cols(const char* who, Index a, Index b) {
+  if (a != b) throw_size_mismatch(who, a, b);
+}
+
+// Gather/scatter of the block starting at column i0 (m <= kBlock columns). S > 0 is the
+// outer stride known at compile time (contiguous columns, the common case: the compiler then
+// turns the transposition into vector loads and shuffles), S = 0 the runtime `stride`.
+template <int K, int S, class T>
+EIGEN_ALWAYS_INLINE void gather(const T* p, Index stride, Index i0, int m,
+                                Lanes<T, K>& a) noexcept {
+  const Index s = S > 0 ? Index(S) : stride;
+  const T* q = p + i0 * s;
+  if (m == kBlock) {
+    for (int j = 0; j < kBlock; ++j)
+      for (int r = 0; r < K; ++r) a[r][j] = q[j * s + r];
+  } else {
+    for (int j = 0; j < m; ++j)
+      for (int r = 0; r < K; ++r) a[r][j] = q[j * s + r];
+  }
+}
+
+template <int K, int S, class T>
+EIGEN_ALWAYS_INLINE void scatter(T* p, Index stride, Index i0, int m,
+                                 const Lanes<T, K>& a) noexcept {
+  const Index s = S > 0 ? Index(S) : stride;
+  T* q = p + i0 * s;
+  if (m == kBlock) {
+    for (int j = 0; j < kBlock; ++j)
+      for (int r = 0; r < K; ++r) q[j * s + r] = a[r][j];
+  } else {
+    for (int j = 0; j < m; ++j)
+      for (int r = 0; r < K; ++r) q[j * s + r] = a[r][j];
+  }
+}
+
+template <int KA, int KO, int SA, int SO, class T, class Body>
+EIGEN_ALWAYS_INLINE void map1_impl(const T* a, Index sa, T* o, Index so, Index n, Body& body) {
+  alignas(64) Lanes<T, KA> in = {};
+  alignas(64) Lanes<T, KO> out = {};
+  for (Index i0 = 0; i0 < n; i0 += kBlock) {
+    const int m = n - i0 < kBlock ? static_cast<int>(n - i0) : kBlock;
+    gather<KA, SA>(a, sa, i0, m, in);
+    body(in, out, m, i0);
+    scatter<KO, SO>(o, so, i0, m, out);
+  }
+}
+
+/// out = f(a) column by column: body(in, out, m, i0) computes the m <= kBlock valid lanes of
+/// the block starting at column i0 (lanes past m hold earlier, finite data and are ignored).
+template <int KA, int KO, class T, class Body>
+EIGEN_ALWAYS_INLINE void map1(const T* a, Index sa, T* o, Index so, Index n, Body&& body) {
+  if (sa == KA && so == KO)
+    map1_impl<KA, KO, KA, KO>(a, sa, o, so, n, body);
+  else
+    map1_impl<KA, KO, 0, 0>(a, sa, o, so, n, body);
+}
+
+template <int KA, int KB, int KO, int SA, int SB, int SO, class T, class Body>
+EIGEN_ALWAYS_INLINE void map2_impl(const T* a, Index sa, const T* b, Index sb, T* o, Index so,
+                                   Index n, Body& body) {
+  alignas(64) Lanes<T, KA> ina = {};
+  alignas(64) Lanes<T, KB> inb = {};
+  alignas(64) Lanes<T, KO> out = {};
+  for (Index i0 = 0; i0 < n; i0 += kBlock) {
+    const int m = n - i0 < kBlock ? static_cast<int>(n - i0) : kBlock;
+    gather<KA, SA>(a, sa, i0, m, ina);
+    gather<KB, SB>(b, sb, i0, m, inb);
+    body(ina, inb, out, m, i0);
+    scatter<KO, SO>(o, so, i0, m, out);
+  }
+}
+
+/// out = f(a, b) column by column, as map1.
+template <int KA, int KB, int KO, class T, class Body>
+EIGEN_ALWAYS_INLINE void map2(const T* a, Index sa, const T* b, Index sb, T* o, Index so, Index n,
+                              Body&& body) {
+  if (sa == KA && sb == KB && so == KO)
+    map2_impl<KA, KB, KO, KA, KB, KO>(a, sa, b, sb, o, so, n, body);
+  else
+    map2_impl<KA, KB, KO, 0, 0, 0>(a, sa, b, sb, o, so, n, body);
+}
+
+/// out = sqrt(x) lane by lane, correctly rounded as std::sqrt. Neither GCC nor Clang
+/// vectorises a loop over std::sqrt while errno may have to be set (the default), and Eigen's
+/// AVX-512 packet sqrt is an approximation under its default EIGEN_FAST_MATH, so on x86 the
+/// IEEE square-root instructions are called directly (SSE2 is part of x86-64; 256 bits also
+/// under AVX-512, whose _mm512_sqrt_pd trips GCC 12's -Wuninitialized, GCC bug 105593);
+/// elsewhere a plain loop.
+template <class T>
+EIGEN_ALWAYS_INLINE void sqrt_lanes(const T (&x)[kBlock], T (&out)[kBlock]) noexcept {
+#if defined(__AVX__)
+  if constexpr (std::is_same_v<T, double>) {
+    for (int j = 0; j < kBlock; j += 4)
+      _mm256_storeu_pd(out + j, _mm256_sqrt_pd(_mm256_loadu_pd(x + j)));
+    return;
+  } else if constexpr (std::is_same_v<T, float>) {
+    for (int j = 0; j < kBlock; j += 8)
+      _mm256_storeu_ps(out + j, _mm256_sqrt_ps(_mm256_loadu_ps(x + j)));
+    return;
+  }
+#elif defined(__SSE2__)
+  if constexpr (std::is_same_v<T, double>) {
+    for (int j = 0; j < kBlock; j += 2) _mm_storeu_pd(out + j, _mm_sqrt_pd(_mm_loadu_pd(x + j)));
+    return;
+  } else if constexpr (std::is_same_v<T, float>) {
+    for (int j = 0; j < kBlock; j += 4) _mm_storeu_ps(out + j, _mm_sqrt_ps(_mm_loadu_ps(x + j)));
+    return;
+  }
+#endif
+  for (int j = 0; j < kBlock; ++j) out[j] = std::sqrt(x[j]);
+}
+
+/// Copies a column of the staged lanes into a fixed-size vector (scalar fix-up paths).
+template <int K, class T>
+Eigen::Matrix<T, K, 1> lane(const Lanes<T, K>& a, int j) noexcept {
+  Eigen::Matrix<T, K, 1> v;
+  for (int r = 0; r < K; ++r) v[r] = a[r][j];
+  return v;
+}
+template <int K, class T, class D>
+void set_lane(Lanes<T, K>& a, int j, const Eigen::MatrixBase<D>& v) noexcept {
+  for (int r = 0; r < K; ++r) a[r][j] = v[r];
+}
+
+/// The rotation of a unit quaternion (x, y, z, w) as SO3's operator* computes it.
+template <class T>
+EIGEN_ALWAYS_INLINE void so3_rotate(T x, T y, T z, T w, T p0, T p1, T p2, T& o0, T& o1,
+                                    T& o2) noexcept {
+  const T tx = T(2) * (y * p2 - z * p1);
+  const T ty = T(2) * (z * p0 - x * p2);
+  const T tz = T(2) * (x * p1 - y * p0);
+  o0 = p0 + w * tx + (y * tz - z * ty);
+  o1 = p1 + w * ty + (z * tx - x * tz);
+  o2 = p2 + w * tz + (x * ty - y * tx);
+}
+
+/// R p + o for the unit quaternion (x, y, z, w), as SE3's operator* computes it.
+template <class T>
+EIGEN_ALWAYS_INLINE void se3_rotate(T x, T y, T z, T w, T px, T py, T pz, T ox, T oy, T oz, T& r0,
+                                    T& r1, T& r2) noexcept {
+  const T cx = y * pz - z * py, cy = z * px - x * pz, cz = x * py - y * px;
+  const T ex = w * cx + (y * cz - z * cy);
+  const T ey = w * cy + (z * cx - x * cz);
+  const T ez = w * cz + (x * cy - y * cx);
+  r0 = px + T(2) * ex + ox;
+  r1 = py + T(2) * ey + oy;
+  r2 = pz + T(2) * ez + oz;
+}
+
+/// The Hamilton product with SO3's Newton step towards unit norm.
+template <class T>
+EIGEN_ALWAYS_INLINE void quat_product(T ax, T ay, T az, T aw, T bx, T by, T bz, T bw, T& ox, T& oy,
+                                      T& oz, T& ow) noexcept {
+  const T x = aw * bx + ax * bw + ay * bz - az * by;
+  const T y = aw * by - ax * bz + ay * bw + az * bx;
+  const T z = aw * bz + ax * by - ay * bx + az * bw;
+  const T w = aw * bw - ax * bx - ay * by - az * bz;
+  const T k = unit_norm_correction((x * x + y * y) + (z * z + w * w));
+  ox = x * k;
+  oy = y * k;
+  oz = z * k;
+  ow = w * k;
+}
+
+/// o_i = a_i * b_i over n quaternion columns by quat_product, column by column (a with
+/// stride 0 is one quaternion for all). S > 0: every stride is S, known at compile time, so
+/// the loop vectoriser can use its interleaved accesses (with a run-time overlap test: in
+/// place stays correct, as every column is read before it is written).
+template <int S, class T>
+EIGEN_ALWAYS_INLINE void compose_columns(const T* a, Index sa, const T* b, Index sb, T* o, Index so,
+                                         Index n) noexcept {
+  const Index ta = S > 0 && sa != 0 ? Index(S) : sa;
+  const Index tb = S > 0 ? Index(S) : sb, to = S > 0 ? Index(S) : so;
+  for (Index i = 0; i < n; ++i) {
+    const T* x = a + i * ta;
+    const T* y = b + i * tb;
+    T r0, r1, r2, r3;
+    quat_product(x[0], x[1], x[2], x[3], y[0], y[1], y[2], y[3], r0, r1, r2, r3);
+    T* p = o + i * to;
+    p[0] = r0;
+    p[1] = r1;
+    p[2] = r2;
+    p[3] = r3;
+  }
+}
+
+/// canonical_sign(x, y, z, w) as selects.
+template <class T>
+EIGEN_ALWAYS_INLINE T canonical_sign_select(T x, T y, T z, T w) noexcept {
+  const T first = x != T(0) ? x : (y != T(0) ? y : z);
+  const T s0 = first < T(0) ? T(-1) : T(1);
+  return w > T(0) ? T(1) : (w < T(0) ? T(-1) : s0);
+}
+
+/// wrap_angle_once as selects: (-3 pi, 3 pi] -> (-pi, pi].
+template <class T>
+EIGEN_ALWAYS_INLINE T wrap_once_select(T x) noexcept {
+  const T p = pi<T>();
+  const T two_pi = T(2) * p;
+  return x - (x > p ? two_pi : (x <= -p ? -two_pi : T(0)));
+}
+
+/// The rotation-matrix test of detail::check_rotation_matrix: e^2 for the column-major R.
+/// T is a scalar or a SIMD vector of lanes (then `one` and `two` are the broadcast constants).
+template <class T>
+EIGEN_ALWAYS_INLINE T rotation_error2(const T* m, T one = T(1), T two = T(2)) noexcept {
+  const T d00 = ((m[0] * m[0] + m[1] * m[1]) + m[2] * m[2]) - one;
+  const T d11 = ((m[3] * m[3] + m[4] * m[4]) + m[5] * m[5]) - one;
+  const T d01 = (m[0] * m[3] + m[1] * m[4]) + m[2] * m[5];
+  const T e0 = m[6] - (m[1] * m[5] - m[2] * m[4]);
+  const T e1 = m[7] - (m[2] * m[3] - m[0] * m[5]);
+  const T e2 = m[8] - (m[0] * m[4] - m[1] * m[3]);
+  return d00 * d00 + d11 * d11 + two * d01 * d01 + ((e0 * e0 + e1 * e1) + e2 * e2);
+}
+
+#if defined(__AVX__)
+// Four contiguous columns at a time in AVX registers, for the conversions whose staging
+// through the SoA buffers costs more than their arithmetic (4 <-> 9 scalars a column): the
+// transposes are done in registers (unpack + lane permute), so the columns are read and
+// written as whole vectors. GCC and Clang both define __m256d as a vector type with the
+// arithmetic operators, so the formulas below read as the scalar ones.
+#define RIGID_BATCH_AVX_COLUMNS 1
+
+/// In-register transpose of the 4x4 block whose rows are a0..a3.
+EIGEN_ALWAYS_INLINE void transpose4(__m256d& a0, __m256d& a1, __m256d& a2, __m256d& a3) noexcept {
+  const __m256d t0 = _mm256_unpacklo_pd(a0, a1), t1 = _mm256_unpackhi_pd(a0, a1);
+  const __m256d t2 = _mm256_unpacklo_pd(a2, a3), t3 = _mm256_unpackhi_pd(a2, a3);
+  a0 = _mm256_permute2f128_pd(t0, t2, 0x20);
+  a1 = _mm256_permute2f128_pd(t1, t3, 0x20);
+  a2 = _mm256_permute2f128_pd(t0, t2, 0x31);
+  a3 = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+
+/// Loads entries 0..3 of the 4 columns at p, p + s, p + 2 s, p + 3 s as the rows
+/// e_k = (entry k of column 0, ..., entry k of column 3): 128-bit halves inserted straight
+/// from memory, then one unpack per row (half the shuffles of loading whole columns and
+/// transposing them; measured faster than blending two unaligned 256-bit loads).
+EIGEN_ALWAYS_INLINE void load4x4(const double* p, Index s, __m256d& e0, __m256d& e1, __m256d& e2,
+                                 __m256d& e3) noexcept {
+  const __m256d r0 =
+      _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_loadu_pd(p + 2 * s), 1);
+  const __m256d r1 =
+      _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p + s)), _mm_loadu_pd(p + 3 * s), 1);
+  const __m256d r2 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p + 2)),
+                                          _mm_loadu_pd(p + 2 * s + 2), 1);
+  const __m256d r3 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p + s + 2)),
+                                          _mm_loadu_pd(p + 3 * s + 2), 1);
+  e0 = _mm256_unpacklo_pd(r0, r1);
+  e1 = _mm256_unpackhi_pd(r0, r1);
+  e2 = _mm256_unpacklo_pd(r2, r3);
+  e3 = _mm256_unpackhi_pd(r2, r3);
+}
+
+/// The inverse of load4x4: one unpack per row, then each column written as two 128-bit
+/// halves.
+EIGEN_ALWAYS_INLINE void store4x4(double* p, Index s, __m256d e0, __m256d e1, __m256d e2,
+                                  __m256d e3) noexcept {
+  const __m256d r0 = _mm256_unpacklo_pd(e0, e1), r1 = _mm256_unpackhi_pd(e0, e1);
+  const __m256d r2 = _mm256_unpacklo_pd(e2, e3), r3 = _mm256_unpackhi_pd(e2, e3);
+  _mm_storeu_pd(p, _mm256_castpd256_pd128(r0));
+  _mm_storeu_pd(p + 2, _mm256_castpd256_pd128(r2));
+  _mm_storeu_pd(p + s, _mm256_castpd256_pd128(r1));
+  _mm_storeu_pd(p + s + 2, _mm256_castpd256_pd128(r3));
+  _mm_storeu_pd(p + 2 * s, _mm256_extractf128_pd(r0, 1));
+  _mm_storeu_pd(p + 2 * s + 2, _mm256_extractf128_pd(r2, 1));
+  _mm_storeu_pd(p + 3 * s, _mm256_extractf128_pd(r1, 1));
+  _mm_storeu_pd(p + 3 * s + 2, _mm256_extractf128_pd(r3, 1));
+}
+
+/// Reads 4 contiguous 9-scalar columns (column-major 3x3 matrices) from p as the 9 vectors
+/// e[k] = (entry k of column 0, ..., entry k of column 3).
+EIGEN_ALWAYS_INLINE void load9x4(const double* p, __m256d (&e)[9]) noexcept {
+  load4x4(p, 9, e[0], e[1], e[2], e[3]);
+  load4x4(p + 4, 9, e[4], e[5], e[6], e[7]);
+  e[8] = _mm256_set_pd(p[35], p[26], p[17], p[8]);
+}
+
+/// The inverse of load9x4: 8 vector stores and 4 scalar ones instead of 36 scalar stores.
+EIGEN_ALWAYS_INLINE void store9x4(double* p, __m256d (&e)[9]) noexcept {
+  transpose4(e[0], e[1], e[2], e[3]);
+  transpose4(e[4], e[5], e[6], e[7]);
+  const __m128d lo = _mm256_castpd256_pd128(e[8]), hi = _mm256_extractf128_pd(e[8], 1);
+  _mm256_storeu_pd(p, e[0]);
+  _mm256_storeu_pd(p + 4, e[4]);
+  _mm_store_sd(p + 8, lo);
+  _mm256_storeu_pd(p + 9, e[1]);
+  _mm256_storeu_pd(p + 13, e[5]);
+  _mm_storeh_pd(p + 17, lo);
+  _mm256_storeu_pd(p + 18, e[2]);
+  _mm256_storeu_pd(p + 22, e[6]);
+  _mm_store_sd(p + 26, hi);
+  _mm256_storeu_pd(p + 27, e[3]);
+  _mm256_storeu_pd(p + 31, e[7]);
+  _mm_storeh_pd(p + 35, hi);
+}
+
+/// SO3::matrix of 4 contiguous quaternion columns q (x, y, z, w) into 4 matrix columns r.
+EIGEN_ALWAYS_INLINE void quat_to_matrix4(const double* q, double* r) noexcept {
+  const __m256d one = _mm256_set1_pd(1.0), two = _mm256_set1_pd(2.0);
+  __m256d x, y, z, w;
+  load4x4(q, 4, x, y, z, w);
+  const __m256d tx = two * x, ty = two * y, tz = two * z;
+  const __m256d twx = tx * w, twy = ty * w, twz = tz * w;
+  const __m256d txx = tx * x, txy = ty * x, txz = tz * x;
+  const __m256d tyy = ty * y, tyz = tz * y, tzz = tz * z;
+  __m256d e[9] = {one - (tyy + tzz), txy + twz, txz - twy, txy - twz,        one - (txx + tzz),
+                  tyz + twx,         txz + twy, tyz - twx, one - (txx + tyy)};
+  store9x4(r, e);
+}
+
+/// quat_product of 4 contiguous quaternion columns a (or, OneA, the one quaternion a
+/// broadcast) and b into o: the columns are transposed in registers, so the loads and stores
+/// are whole vectors (the loop vectoriser's own 8-lane interleaving is slower than Eigen).
+template <bool OneA>
+EIGEN_ALWAYS_INLINE void quat_product4(const double* a, const double* b, double* o) noexcept {
+  // Two groups of 4 columns per call, all loads first: more independent work in flight.
+  __m256d ax[2], ay[2], az[2], aw[2], bx[2], by[2], bz[2], bw[2];
+  for (int g = 0; g < 2; ++g) {
+    if constexpr (OneA) {
+      ax[g] = _mm256_set1_pd(a[0]);
+      ay[g] = _mm256_set1_pd(a[1]);
+      az[g] = _mm256_set1_pd(a[2]);
+      aw[g] = _mm256_set1_pd(a[3]);
+    } else {
+      load4x4(a + 16 * g, 4, ax[g], ay[g], az[g], aw[g]);
+    }
+    load4x4(b + 16 * g, 4, bx[g], by[g], bz[g], bw[g]);
+  }
+  for (int g = 0; g < 2; ++g) {
+    const __m256d x = aw[g] * bx[g] + ax[g] * bw[g] + ay[g] * bz[g] - az[g] * by[g];
+    const __m256d y = aw[g] * by[g] - ax[g] * bz[g] + ay[g] * bw[g] + az[g] * bx[g];
+    const __m256d z = aw[g] * bz[g] + ax[g] * by[g] - ay[g] * bx[g] + az[g] * bw[g];
+    const __m256d w = aw[g] * bw[g] - ax[g] * bx[g] - ay[g] * by[g] - az[g] * bz[g];
+    const __m256d k =
+        (_mm256_set1_pd(3.0) - ((x * x + y * y) + (z * z + w * w))) * _mm256_set1_pd(0.5);
+    store4x4(o + 16 * g, 4, x * k, y * k, z * k, w * k);
+  }
+}
+
+/// Shepperd's largest pivot (as SO3::from_matrix and the SoA kernel below) on the 9 entry
+/// vectors m of 4 matrices, written as 4 contiguous quaternion columns to o.
+EIGEN_ALWAYS_INLINE void matrix_to_quat4(const __m256d (&m)[9], double* o) noexcept {
+  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d m00 = m[0], m10 = m[1], m20 = m[2], m01 = m[3], m11 = m[4], m21 = m[5];
+  const __m256d m02 = m[6], m12 = m[7], m22 = m[8];
+  const __m256d dw = one + m00 + m11 + m22;
+  const __m256d dx = one + m00 - m11 - m22;
+  const __m256d dy = one - m00 + m11 - m22;
+  const __m256d dz = one - m00 - m11 + m22;
+  const __m256d a = m21 - m12, b = m02 - m20, c = m10 - m01;
+  const __m256d d = m01 + m10, e = m02 + m20, f = m12 + m21;
+  // The scalar's `&&` chain as masks (ordered compares: false on NaN, as there).
+  const __m256d px = _mm256_and_pd(
+      _mm256_cmp_pd(dx, dw, _CMP_GT_OQ),
+      _mm256_and_pd(_mm256_cmp_pd(dx, dy, _CMP_GE_OQ), _mm256_cmp_pd(dx, dz, _CMP_GE_OQ)));
+  const __m256d py = _mm256_andnot_pd(
+      px, _mm256_and_pd(_mm256_cmp_pd(dy, dw, _CMP_GT_OQ), _mm256_cmp_pd(dy, dz, _CMP_GE_OQ)));
+  const __m256d pz = _mm256_andnot_pd(_mm256_or_pd(px, py), _mm256_cmp_pd(dz, dw, _CMP_GT_OQ));
+  auto sel = [&](__m256d vx, __m256d vy, __m256d vz, __m256d vw) {
+    return _mm256_blendv_pd(_mm256_blendv_pd(_mm256_blendv_pd(vw, vz, pz), vy, py), vx, px);
+  };
+  const __m256d x = sel(dx, d, e, a), y = sel(d, dy, f, b), z = sel(e, f, dz, c);
+  const __m256d w = sel(a, b, c, dw);
+  const __m256d k = one / _mm256_sqrt_pd(x * x + y * y + z * z + w * w);
+  store4x4(o, 4, x * k, y * k, z * k, w * k);
+}
+#endif
+
+template <class E>
+using EulerAxesOf = rigid::detail::EulerAxes<E::axis0, E::axis1, E::axis2>;
+
+/// Entry (a, b) of P^T R P (Euler::ref_entry) from the column-major lanes of R.
+template <class E, int A, int B, class T>
+EIGEN_ALWAYS_INLINE T ref_entry(const Lanes<T, 9>& m, int j) noexcept {
+  using Axes = EulerAxesOf<E>;
+  return signed_by<Axes::s[A] * Axes::s[B]>(T(m[Axes::p[A] + 3 * Axes::p[B]][j]));
+}
+
+}  // namespace rigid::detail::batch
+
+namespace rigid::batch {
+
+namespace detail {
+namespace db = rigid::detail::batch;
+
+template <class G>
+constexpr bool is_so3 = std::is_same_v<G, SO3<scalar_t<G>>>;
+template <class G>
+constexpr bool is_se3 = std::is_same_v<G, SE3<scalar_t<G>>>;
+template <class G>
+constexpr bool is_euler = !is_so3<G> && !is_se3<G>;
+
+/// Rethrows a scalar validation error with the batch function and the column index.
+[[noreturn]] inline void rethrow_at(const char* who, Eigen::Index i, const std::exception& e) {
+  throw std::invalid_argument(std::string("rigid::batch::") + who + ": column " +
+                              std::to_string(i) + ": " + e.what());
+}
+}  // namespace detail
+
+// ------------------------------------------------------------------------------------------
+// exp and log
+// ------------------------------------------------------------------------------------------
+
+/// Exponential of each tangent: SO3 (3xN rotation vectors w -> 4xN unit quaternions
+/// (cos(t/2), sin(t/2) w/t), t = |w|, as SO3::exp) or SE3 (6xN twists (v, w) -> 7xN poses
+/// (exp(w), J_l(w) v), as SE3::exp). noexcept.
+template <class G>
+void exp(In<scalar_t<G>, traits<G>::dof> tangents, Out<scalar_t<G>, traits<G>::params> out) {
+  using T = scalar_t<G>;
+  namespace db = rigid::detail::batch;
+  using db::kBlock;
+  db::check_cols("exp", tangents.cols(), out.cols());
+  if constexpr (detail::is_so3<G>) {
+    // (pi/2)^2 rounded down: the domain of the half-angle series (|w| <= pi), as SO3::exp.
+    const T lim = T(2.4674);
+    db::map1<3, 4>(tangents.data(), tangents.outerStride(), out.data(), out.outerStride(),
+                   tangents.cols(),
+                   [&](const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT w,
+                       db::Lanes<T, 4>& RIGID_BATCH_RESTRICT q, int m, Eigen::Index) {
+                     for (int j = 0; j < kBlock; ++j) {
+                       const T w0 = w[0][j], w1 = w[1][j], w2 = w[2][j];
+                       const T h2 = (w0 * w0 + w1 * w1 + w2 * w2) / T(4);
+                       T cw, s;
+                       rigid::detail::unit_exp_series(h2, cw, s);
+                       const T k = s / T(2);
+                       q[0][j] = k * w0;
+                       q[1][j] = k * w1;
+                       q[2][j] = k * w2;
+                       q[3][j] = cw;
+                     }
+                     for (int j = 0; j < m; ++j) {
+                       const T w0 = w[0][j], w1 = w[1][j], w2 = w[2][j];
+                       if (!((w0 * w0 + w1 * w1 + w2 * w2) / T(4) <= lim))
+                         db::set_lane(q, j, SO3<T>::exp(db::lane(w, j)).coeffs());
+                     }
+                   });
+  } else {
+    static_assert(detail::is_se3<G>, "batch::exp takes SO3<T> or SE3<T>");
+    db::map1<6, 7>(
+        tangents.data(), tangents.outerStride(), out.data(), out.outerStride(), tangents.cols(),
+        [&](const db::Lanes<T, 6>& RIGID_BATCH_RESTRICT xi, db::Lanes<T, 7>& RIGID_BATCH_RESTRICT p,
+            int m, Eigen::Index) {
+          alignas(64) T t2a[kBlock], ta[kBlock];
+          for (int j = 0; j < kBlock; ++j) {
+            const T w0 = xi[3][j], w1 = xi[4][j], w2 = xi[5][j];
+            t2a[j] = (w0 * w0 + w1 * w1) + w2 * w2;
+          }
+          db::sqrt_lanes(t2a, ta);
+          for (int j = 0; j < kBlock; ++j) {
+            const T v0 = xi[0][j], v1 = xi[1][j], v2 = xi[2][j];
+            const T w0 = xi[3][j], w1 = xi[4][j], w2 = xi[5][j];
+            const T t2 = t2a[j], t = ta[j];
+            // detail::se3_exp_coefficients: cos and sin of the half angle h (as libm there).
+            const T h2 = t2 / T(4);
+            const T h = t / T(2);
+            double sd, cd;
+            db::sincos_small(static_cast<double>(h), sd, cd);
+            const T cos_half = h2 < epsilon<T>() ? T(T(1) - h2 / T(2)) : T(cd);
+            const T sinc_half = h2 < epsilon<T>() ? T(T(1) - h2 / T(6)) : T(T(sd) / h);
+            const T a = sinc_half * sinc_half / T(2);
+            const T b_big = (t - T(2) * (sinc_half * h) * cos_half) / (t2 * t);
+            const T b_small = rigid::detail::t_minus_sin_over_t3_series(t2);
+            const T b = t2 < T(4) ? b_small : b_big;
+            const T k = sinc_half / T(2);
+            const T c0 = w1 * v2 - w2 * v1, c1 = w2 * v0 - w0 * v2, c2 = w0 * v1 - w1 * v0;
+            const T d0 = w1 * c2 - w2 * c1, d1 = w2 * c0 - w0 * c2, d2 = w0 * c1 - w1 * c0;
+            p[0][j] = k * w0;
+            p[1][j] = k * w1;
+            p[2][j] = k * w2;
+            p[3][j] = cos_half;
+            p[4][j] = v0 + a * c0 + b * d0;
+            p[5][j] = v1 + a * c1 + b * d1;
+            p[6][j] = v2 + a * c2 + b * d2;
+          }
+          for (int j = 0; j < m; ++j)
+            // Beyond the domain of sincos_small (h > 7, |w| > 14): the scalar path.
+            if (!(t2a[j] <= T(196))) db::set_lane(p, j, SE3<T>::exp(db::lane(xi, j)).coeffs());
+        });
+  }
+}
+
+/// Logarithm of each element: SO3 (4xN unit quaternions -> 3xN rotation vectors with |w| in
+/// [0, pi], the axis sign at exactly pi as SO3::log) or SE3 (7xN poses -> 6xN twists (v, w),
+/// as SE3::log). The angle is 2 atan2(|v|, |w|) by the polynomial of detail/batch_math.hpp.
+/// Precondition: unit quaternions (as the scalar log). noexcept.
+template <class G>
+void log(In<scalar_t<G>, traits<G>::params> elements, Out<scalar_t<G>, traits<G>::dof> out) {
+  using T = scalar_t<G>;
+  namespace db = rigid::detail::batch;
+  using db::kBlock;
+  db::check_cols("log", elements.cols(), out.cols());
+  constexpr int KI = traits<G>::params, KO = traits<G>::dof;
+  // w = log(R): k = 2 sign c with c = atan(|v|/|w|)/|v| (detail::unit_log_coefficient).
+  auto body = [&](const db::Lanes<T, KI>& RIGID_BATCH_RESTRICT q,
+                  db::Lanes<T, KO>& RIGID_BATCH_RESTRICT o, int, Eigen::Index) {
+    alignas(64) T n2a[kBlock], na[kBlock];
+    for (int j = 0; j < kBlock; ++j) {
+      const T x = q[0][j], y = q[1][j], z = q[2][j];
+      n2a[j] = x * x + y * y + z * z;
+    }
+    db::sqrt_lanes(n2a, na);
+    for (int j = 0; j < kBlock; ++j) {
+      const T x = q[0][j], y = q[1][j], z = q[2][j], qw = q[3][j];
+      const T n2 = n2a[j], n = na[j];
+      const T aw = std::abs(qw);
+      const T c_small = (T(1) - n2 / (T(3) * aw * aw)) / aw;
+      const T h = static_cast<T>(db::atan2(static_cast<double>(n), static_cast<double>(aw)));
+      const T c_big = h / n;
+      const T c = n2 < epsilon<T>() ? c_small : c_big;
+      const T k = T(2) * db::canonical_sign_select(x, y, z, qw) * c;
+      const T w0 = k * x, w1 = k * y, w2 = k * z;
+      if constexpr (KO == 3) {
+        o[0][j] = w0;
+        o[1][j] = w1;
+        o[2][j] = w2;
+      } else {
+        // v = J_l(w)^-1 t = t - w x t / 2 + cinv w x (w x t), cinv as
+        // detail::inverse_jacobian_coefficient_from_cot(|w|^2, c |qw|).
+        const T t2 = (w0 * w0 + w1 * w1) + w2 * w2;
+        const T cinv_small = rigid::detail::inverse_jacobian_series(t2);
+        const T cinv_big = (T(1) - c * aw) / t2;
+        const T cinv = t2 < T(4) ? cinv_small : cinv_big;
+        const T p0 = q[4][j], p1 = q[5][j], p2 = q[6][j];
+        const T c0 = w1 * p2 - w2 * p1, c1 = w2 * p0 - w0 * p2, c2 = w0 * p1 - w1 * p0;
+        const T d0 = w1 * c2 - w2 * c1, d1 = w2 * c0 - w0 * c2, d2 = w0 * c1 - w1 * c0;
+        o[0][j] = p0 - c0 / T(2) + cinv * d0;
+        o[1][j] = p1 - c1 / T(2) + cinv * d1;
+        o[2][j] = p2 - c2 / T(2) + cinv * d2;
+        o[3][j] = w0;
+        o[4][j] = w1;
+        o[5][j] = w2;
+      }
+    }
+  };
+  static_assert(!detail::is_euler<G>, "batch::log takes SO3<T> or SE3<T>");
+  db::map1<KI, KO>(elements.data(), elements.outerStride(), out.data(), out.outerStride(),
+                   elements.cols(), body);
+}
+
+// ------------------------------------------------------------------------------------------
+// Products, inverse, actions
+// ------------------------------------------------------------------------------------------
+
+/// Element-wise composition out_i = a_i * b_i (apply b_i first): SO3 (4xN) or SE3 (7xN), as
+/// the scalar operator* (Hamilton product and one Newton step towards unit norm; for SE3 also
+/// the translation R_a t_b + t_a). out may be a or b (in place). noexcept.
+///
+/// SO3 is a plain loop over the columns, without staging: with the stride 4 known at compile
+/// time the loop vectoriser reads and writes the 4-scalar columns by its own interleaved
+/// loads and stores, whereas gathering them into structure-of-arrays blocks and back cost
+/// more than the product itself (measured: half the throughput of Eigen's quaternion product
+/// loop staged). SE3's 7-scalar columns do not interleave; there the staging pays.
+template <class G>
+void compose(In<scalar_t<G>, traits<G>::params> a, In<scalar_t<G>, traits<G>::params> b,
+             Out<scalar_t<G>, traits<G>::params> out) {
+  using T = scalar_t<G>;
+  namespace db = rigid::detail::batch;
+  using db::kBlock;
+  constexpr int K = traits<G>::params;
+  static_assert(!detail::is_euler<G>, "batch::compose takes SO3<T> or SE3<T>");
+  db::check_cols("compose", a.cols(), b.cols());
+  db::check_cols("compose", a.cols(), out.cols());
+  if constexpr (K == 4) {
+    const T* pa = a.data();
+    const T* pb = b.data();
+    T* po = out.data();
+    const Eigen::Index sa = a.outerStride(), sb = b.outerStride(), so = out.outerStride();
+    if (sa == 4 && sb == 4 && so == 4) {
+      Eigen::Index i = 0;
+#if defined(RIGID_BATCH_AVX_COLUMNS)
+      if constexpr (std::is_same_v<T, double>)
+        for (; i + 8 <= a.cols(); i += 8)
+          db::quat_product4<false>(pa + 4 * i, pb + 4 * i, po + 4 * i);
+#endif
+      db::compose_columns<4>(pa + 4 * i, 4, pb + 4 * i, 4, po + 4 * i, 4, a.cols() - i);
+    } else
+      db::compose_columns<0>(pa, sa, pb, sb, po, so, a.cols());
+  } else {
+    db::map2<K, K, K>(a.data(), a.outerStride(), b.data(), b.outerStride(), out.data(),
+                      out.outerStride(), a.cols(),
+                      [&](const db::Lanes<T, K>& RIGID_BATCH_RESTRICT x,
+                          const db::Lanes<T, K>& RIGID_BATCH_RESTRICT y,
+                          db::Lanes<T, K>& RIGID_BATCH_RESTRICT o, int, Eigen::Index) {
+                        for (int j = 0; j < kBlock; ++j) {
+                          db::quat_product(x[0][j], x[1][j], x[2][j], x[3][j], y[0][j], y[1][j],
+                                           y[2][j], y[3][j], o[0][j], o[1][j], o[2][j], o[3][j]);
+                          db::se3_rotate(x[0][j], x[1][j], x[2][j], x[3][j], y[4][j], y[5][j],
+                                         y[6][j], x[4][j], x[5][j], x[6][j], o[4][j], o[5][j],
+                                         o[6][j]);
+                        }
+                      });
+  }
+}
+
+/// One-by-many composition out_i = a * b_i (a applied last), as the scalar operator*; out may
+/// be b (in place). SO3 a plain column loop, SE3 staged, as the element-wise compose.
+template <class G>
+void compose(const G& a, In<scalar_t<G>, traits<G>::params> b,
+             Out<scalar_t<G>, traits<G>::params> out) {
+  using T = scalar_t<G>;
+  namespace db = rigid::detail::batch;
+  using db::kBlock;
+  constexpr int K = traits<G>::params;
+  static_assert(!detail::is_euler<G>, "batch::compose takes SO3<T> or SE3<T>");
+  db::check_cols("compose", b.cols(), out.cols());
+  T c[K];
+  for (int r = 0; r < K; ++r) c[r] = a.coeffs()[r];
+  if constexpr (K == 4) {
+    const Eigen::Index sb = b.outerStride(), so = out.outerStride();
+    if (sb == 4 && so == 4) {
+      Eigen::Index i = 0;
+#if defined(RIGID_BATCH_AVX_COLUMNS)
+      if constexpr (std::is_same_v<T, double>)
+        for (; i + 8 <= b.cols(); i += 8)
+          db::quat_product4<true>(c, b.data() + 4 * i, out.data() + 4 * i);
+#endif
+      db::compose_columns<4>(c, 0, b.data() + 4 * i, 4, out.data() + 4 * i, 4, b.cols() - i);
+    } else
+      db::compose_columns<0>(c, 0, b.data(), sb, out.data(), so, b.cols());
+  } else {
+    db::map1<K, K>(b.data(), b.outerStride(), out.data(), out.outerStride(), b.cols(),
+                   [&](const db::Lanes<T, K>& RIGID_BATCH_RESTRICT y,
+                       db::Lanes<T, K>& RIGID_BATCH_RESTRICT o, int, Eigen::Index) {
+                     for (int j = 0; j < kBlock; ++j) {
+                       db::quat_product(c[0], c[1], c[2], c[3], y[0][j], y[1][j], y[2][j], y[3][j],
+                                        o[0][j], o[1][j], o[2][j], o[3][j]);
+                       db::se3_rotate(c[0], c[1], c[2], c[3], y[4][j], y[5][j], y[6][j], c[4], c[5],
+                                      c[6], o[4][j], o[5][j], o[6][j]);
+                     }
+                   });
+  }
+}
+
+/// Inverse of each rotation (4xN): the conjugate quaternion (-x, -y, -z, w), as
+/// SO3::inverse. In place when out is q. noexcept.
+template <class G>
+void inverse(In<scalar_t<G>, 4> q, Out<scalar_t<G>, 4> out) {
+  using T = scalar_t<G>;
+  namespace db = rigid::detail::batch;
+  static_assert(detail::is_so3<G>, "batch::inverse takes SO3<T>");
+  db::check_cols("inverse", q.cols(), out.cols());
+  // A sign flip needs no staging: column by column through Eigen (a 4-vector is one or two
+  // SIMD packets), which also reads each column before writing it (in place).
+  const Eigen::Matrix<T, 4, 1> sign(T(-1), T(-1), T(-1), T(1));
+  for (Eigen::Index i = 0; i < q.cols(); ++i) out.col(i) = q.col(i).cwiseProduct(sign);
+}
+
+/// Rescales each quaternion (4xN, in place) to unit norm, q / |q|, as SO3::normalize (undoes
+/// the drift of long product chains or of data stored in lower precision). noexcept.
+template <class G>
+void normalize(Out<scalar_t<G>, 4> q) {
+  using T = scalar_t<G>;
+  namespace db = rigid::detail::batch;
+  using db::kBlock;
+  static_assert(detail::is_so3<G>, "batch::normalize takes SO3<T>");
+  db::map1<4, 4>(q.data(), q.outerStride(), q.data(), q.outerStride(), q.cols(),
+                 [&](const db::Lanes<T, 4>& RIGID_BATCH_RESTRICT x,
+                     db::Lanes<T, 4>& RIGID_BATCH_RESTRICT o, int, Eigen::Index) {
+                   alignas(64) T n2[kBlock], n[kBlock];
+                   for (int j = 0; j < kBlock; ++j)
+                     n2[j] = (x[0][j] * x[0][j] + x[2][j] * x[2][j]) +
+                             (x[1][j] * x[1][j] + x[3][j] * x[3][j]);
+                   db::sqrt_lanes(n2, n);
+                   for (int j = 0; j < kBlock; ++j)
+                     for (int r = 0; r < 4; ++r) o[r][j] = x[r][j] / n[j];
+                 });
+}
+
+/// Rotates each point by its rotation: out_i = R(q_i) p_i (4xN quaternions, 3xN points), as
+/// SO3's operator*. out may be p (in place). noexcept.
+template <class G>
+void rotate(In<scalar_t<G>, 4> q, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
+  using T = scalar_t<G>;
+  namespace db = rigid::detail::batch;
+  using db::kBlock;
+  static_assert(detail::is_so3<G>, "batch::rotate takes SO3<T>");
+  db::check_cols("rotate", q.cols(), p.cols());
+  db::check_cols("rotate", q.cols(), out.cols());
+  db::map2<4, 3, 3>(q.data(), q.outerStride(), p.data(), p.outerStride(), out.data(),
+                    out.outerStride(), q.cols(),
+                    [&](const db::Lanes<T, 4>& RIGID_BATCH_RESTRICT x,
+                        const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT y,
+                        db::Lanes<T, 3>& RIGID_BATCH_RESTRICT o, int, Eigen::Index) {
+                      for (int j = 0; j < kBlock; ++j)
+                        db::so3_rotate(x[0][j], x[1][j], x[2][j], x[3][j], y[0][j], y[1][j],
+                                       y[2][j], o[0][j], o[1][j], o[2][j]);
+                    });
+}
+
+/// Rotates many points by one rotation: out_i = R p_i (3xN), as SO3's operator* (the
+/// quaternion form, 15 multiplications a point). out may be p (in place). noexcept.
+template <class G>
+void rotate(const G& r, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
+  using T = scalar_t<G>;
+  namespace db = rigid::detail::batch;
+  using db::kBlock;
+  static_assert(detail::is_so3<G>, "batch::rotate takes SO3<T>");
+  db::check_cols("rotate", p.cols(), out.cols());
+  const T x = r.coeffs()[0], y = r.coeffs()[1], z = r.coeffs()[2], w = r.coeffs()[3];
+  db::map1<3, 3>(p.data(), p.outerStride(), out.data(), out.outerStride(), p.cols(),
+                 [&](const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT a,
+                     db::Lanes<T, 3>& RIGID_BATCH_RESTRICT o, int, Eigen::Index) {
+                   for (int j = 0; j < kBlock; ++j)
+                     db::so3_rotate(x, y, z, w, a[0][j], a[1][j], a[2][j], o[0][j], o[1][j],
+                                    o[2][j]);
+                 });
+}
+
+/// Transforms each point by its pose: out_i = R_i p_i + t_i (7xN poses, 3xN points), as SE3's
+/// operator* (the quaternion form). out may be p (in place). noexcept.
+template <class G>
+void transform(In<scalar_t<G>, 7> poses, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
+  using T = scalar_t<G>;
+  namespace db = rigid::detail::batch;
+  using db::kBlock;
+  static_assert(detail::is_se3<G>, "batch::transform takes SE3<T>");
+  db::check_cols("transform", poses.cols(), p.cols());
+  db::check_cols("transform", poses.cols(), out.cols());
+  db::map2<7, 3, 3>(poses.data(), poses.outerStride(), p.data(), p.outerStride(), out.data(),
+                    out.outerStride(), poses.cols(),
+                    [&](const db::Lanes<T, 7>& RIGID_BATCH_RESTRICT x,
+                        const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT y,
+                        db::Lanes<T, 3>& RIGID_BATCH_RESTRICT o, int, Eigen::Index) {
+                      for (int j = 0; j < kBlock; ++j)
+                        db::se3_rotate(x[0][j], x[1][j], x[2][j], x[3][j], y[0][j], y[1][j],
+                                       y[2][j], x[4][j], x[5][j], x[6][j], o[0][j], o[1][j],
+                                       o[2][j]);
+                    });
+}
+
+/// Transforms many points by one pose: out_i = R p_i + t (3xN), as SE3::transform_points
+/// (the pose converted once to [R, t], then 9 multiply-adds a point). out may be p (in
+/// place). noexcept.
+template <class G>
+void transform(const G& pose, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
+  using T = scalar_t<G>;
+  namespace db = rigid::detail::batch;
+  using db::kBlock;
+  static_assert(detail::is_se3<G>, "batch::transform takes SE3<T>");
+  db::check_cols("transform", p.cols(), out.cols());
+  const Eigen::Matrix<T, 3, 4> mt = pose.matrix3x4();
+  const T r00 = mt(0, 0), r01 = mt(0, 1), r02 = mt(0, 2), t0 = mt(0, 3);
+  const T r10 = mt(1, 0), r11 = mt(1, 1), r12 = mt(1, 2), t1 = mt(1, 3);
+  const T r20 = mt(2, 0), r21 = mt(2, 1), r22 = mt(2, 2), t2 = mt(2, 3);
+  db::map1<3, 3>(p.data(), p.outerStride(), out.data(), out.outerStride(), p.cols(),
+                 [&](const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT a,
+                     db::Lanes<T, 3>& RIGID_BATCH_RESTRICT o, int, Eigen::Index) {
+                   for (int j = 0; j < kBlock; ++j) {
+                     const T x = a[0][j], y = a[1][j], z = a[2][j];
+                     o[0][j] = r00 * x + r01 * y + r02 * z + t0;
+                     o[1][j] = r10 * x + r11 * y + r12 * z + t1;
+                     o[2][j] = r20 * x + r21 * y + r22 * z + t2;
+                   }
+                 });
+}
+
+// ------------------------------------------------------------------------------------------
+// Conversions: quaternion <-> matrix, Euler angles <-> quaternion and matrix
+// ------------------------------------------------------------------------------------------
+
+/// Each element's rotation matrix, column-major in the 9 rows: SO3 (4xN unit quaternions, as
+/// SO3::matrix) or Euler angles (3xN in sequence order, as Euler::matrix; non-finite angles
+/// give NaN). noexcept.
+template <class G>
+void to_matrix(In<scalar_t<G>, traits<G>::params> in, Out<scalar_t<G>, 9> out) {
+  using T = scalar_t<G>;
+  namespace db = rigid::detail::batch;
+  using db::kBlock;
+  db::check_cols("to_matrix", in.cols(), out.cols());
+  if constexpr (detail::is_so3<G>) {
+    Eigen::Index i0 = 0;
+#if defined(RIGID_BATCH_AVX_COLUMNS)
+    if constexpr (std::is_same_v<T, double>) {
+      // Contiguous columns (the common case): 4 at a time in registers, the rest below.
+      if (in.outerStride() == 4 && out.outerStride() == 9)
+        for (; i0 + 4 <= in.cols(); i0 += 4)
+          db::quat_to_matrix4(in.data() + 4 * i0, out.data() + 9 * i0);
+    }
+#endif
+    db::map1<4, 9>(in.data() + i0 * in.outerStride(), in.outerStride(),
+                   out.data() + i0 * out.outerStride(), out.outerStride(), in.cols() - i0,
+                   [&](const db::Lanes<T, 4>& RIGID_BATCH_RESTRICT q,
+                       db::Lanes<T, 9>& RIGID_BATCH_RESTRICT r, int, Eigen::Index) {
+                     for (int j = 0; j < kBlock; ++j) {
+                       const T x = q[0][j], y = q[1][j], z = q[2][j], w = q[3][j];
+                       const T tx = T(2) * x, ty = T(2) * y, tz = T(2) * z;
+                       const T twx = tx * w, twy = ty * w, twz = tz * w;
+                       const T txx = tx * x, txy = ty * x, txz = tz * x;
+                       const T tyy = ty * y, tyz = tz * y, tzz = tz * z;
+                       r[0][j] = T(1) - (tyy + tzz);
+                       r[1][j] = txy + twz;
+                       r[2][j] = txz - twy;
+                       r[3][j] = txy - twz;
+                       r[4][j] = T(1) - (txx + tzz);
+                       r[5][j] = tyz + twx;
+                       r[6][j] = txz + twy;
+                       r[7][j] = tyz - twx;
+                       r[8][j] = T(1) - (txx + tyy);
+                     }
+                   });
+  } else {
+    static_assert(detail::is_euler<G>, "batch::to_matrix takes SO3<T> or an Euler type");
+    using Axes = db::EulerAxesOf<G>;
+    db::map1<3, 9>(
+        in.data(), in.outerStride(), out.data(), out.outerStride(), in.cols(),
+        [&](const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT e, db::Lanes<T, 9>& RIGID_BATCH_RESTRICT r,
+            int m, Eigen::Index) {
+          for (int j = 0; j < kBlock; ++j) {
+            double sd[3], cd[3];
+            db::sincos_small(static_cast<double>(e[0][j]), sd[0], cd[0]);
+            db::sincos_small(static_cast<double>(e[1][j]), sd[1], cd[1]);
+            db::sincos_small(static_cast<double>(e[2][j]), sd[2], cd[2]);
+            const T sa = T(sd[0]), ca = T(cd[0]), sb = T(sd[1]), cb = T(cd[1]), cc = T(cd[2]);
+            const T sc = rigid::detail::signed_by<Axes::third_sign>(T(sd[2]));
+            T mm[3][3];
+            if constexpr (G::is_proper) {
+              mm[0][0] = cb;
+              mm[0][1] = sb * sc;
+              mm[0][2] = sb * cc;
+              mm[1][0] = sa * sb;
+              mm[1][1] = ca * cc - sa * cb * sc;
+              mm[1][2] = -ca * sc - sa * cb * cc;
+              mm[2][0] = -ca * sb;
+              mm[2][1] = sa * cc + ca * cb * sc;
+              mm[2][2] = -sa * sc + ca * cb * cc;
+            } else {
+              const T sasb = sa * sb, casb = ca * sb;
+              mm[0][0] = cb * cc;
+              mm[0][1] = -cb * sc;
+              mm[0][2] = sb;
+              mm[1][0] = ca * sc + sasb * cc;
+              mm[1][1] = ca * cc - sasb * sc;
+              mm[1][2] = -sa * cb;
+              mm[2][0] = sa * sc - casb * cc;
+              mm[2][1] = sa * cc + casb * sc;
+              mm[2][2] = ca * cb;
+            }
+            for (int a = 0; a < 3; ++a)
+              for (int b = 0; b < 3; ++b)
+                r[Axes::p[a] + 3 * Axes::p[b]][j] =
+                    Axes::s[a] * Axes::s[b] > 0 ? mm[a][b] : T(-mm[a][b]);
+          }
+          for (int j = 0; j < m; ++j) {
+            const T lim = T(7);
+            if (!(std::abs(e[0][j]) <= lim && std::abs(e[1][j]) <= lim &&
+                  std::abs(e[2][j]) <= lim) &&
+                std::isfinite(e[0][j]) && std::isfinite(e[1][j]) && std::isfinite(e[2][j])) {
+              const Matrix3<T> mr = G(e[0][j], e[1][j], e[2][j]).matrix();
+              for (int k = 0; k < 9; ++k) r[k][j] = mr.data()[k];
+            }
+          }
+        });
+  }
+}
+
+/// Each Euler-angle triple's unit quaternion q_A0(al) q_A1(be) q_A2(ga) (3xN -> 4xN), as
+/// Euler::to_quaternion (not canonicalised; non-finite angles give NaN). noexcept.
+template <class E>
+void to_quaternion(In<scalar_t<E>, 3> angles, Out<scalar_t<E>, 4> out) {
+  using T = scalar_t<E>;
+  namespace db = rigid::detail::batch;
+  using db::kBlock;
+  static_assert(detail::is_euler<E>, "batch::to_quaternion takes an Euler type");
+  using Axes = db::EulerAxesOf<E>;
+  db::check_cols("to_quaternion", angles.cols(), out.cols());
+  db::map1<3, 4>(
+      angles.data(), angles.outerStride(), out.data(), out.outerStride(), angles.cols(),
+      [&](const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT e, db::Lanes<T, 4>& RIGID_BATCH_RESTRICT q,
+          int m, Eigen::Index) {
+        for (int j = 0; j < kBlock; ++j) {
+          double sd[3], cd[3];
+          db::sincos_small(static_cast<double>(T(T(0.5) * e[0][j])), sd[0], cd[0]);
+          db::sincos_small(static_cast<double>(T(T(0.5) * e[1][j])), sd[1], cd[1]);
+          db::sincos_small(static_cast<double>(T(T(0.5) * e[2][j])), sd[2], cd[2]);
+          const T sa = T(sd[0]), ca = T(cd[0]), sb = T(sd[1]), cb = T(cd[1]), cc = T(cd[2]);
+          const T sc = rigid::detail::signed_by<Axes::third_sign>(T(sd[2]));
+          T v[3], w;
+          if constexpr (E::is_proper) {
+            const T cs = ca * cc - sa * sc, sp = ca * sc + sa * cc;
+            const T cdd = ca * cc + sa * sc, sdd = sa * cc - ca * sc;
+            w = cb * cs;
+            v[0] = cb * sp;
+            v[1] = sb * cdd;
+            v[2] = sb * sdd;
+          } else {
+            const T cacb = ca * cb, sasb = sa * sb, sacb = sa * cb, casb = ca * sb;
+            w = cacb * cc - sasb * sc;
+            v[0] = sacb * cc + casb * sc;
+            v[1] = casb * cc - sacb * sc;
+            v[2] = cacb * sc + sasb * cc;
+          }
+          q[Axes::i][j] = v[0];
+          q[Axes::j][j] = v[1];
+          q[Axes::k][j] = rigid::detail::signed_by<Axes::parity>(v[2]);
+          q[3][j] = w;
+        }
+        for (int j = 0; j < m; ++j) {
+          // Half angles beyond the reduction's domain (|angle| > 14): the scalar path.
+          const T lim = T(14);
+          if (!(std::abs(e[0][j]) <= lim && std::abs(e[1][j]) <= lim && std::abs(e[2][j]) <= lim) &&
+              std::isfinite(e[0][j]) && std::isfinite(e[1][j]) && std::isfinite(e[2][j]))
+            db::set_lane(q, j, E(e[0][j], e[1][j], e[2][j]).to_quaternion().xyzw());
+        }
+      });
+}
+
+/// The principal Euler angles (3xN, sequence order) of each quaternion (4xN, any non-zero
+/// finite norm; q and -q give the same angles), as Euler::from_quaternion, including the
+/// gimbal-lock convention. Throws std::invalid_argument, naming the column, for a zero or
+/// non-finite quaternion (the columns before it may have been written).
+template <class E>
+void from_quaternion(In<scalar_t<E>, 4> q, Out<scalar_t<E>, 3> out) {
+  using T = scalar_t<E>;
+  namespace db = rigid::detail::batch;
+  using db::kBlock;
+  static_assert(detail::is_euler<E>, "batch::from_quaternion takes an Euler type");
+  using Axes = db::EulerAxesOf<E>;
+  db::check_cols("from_quaternion", q.cols(), out.cols());
+  const T lo = std::numeric_limits<T>::min() / epsilon<T>();
+  const T hi = std::numeric_limits<T>::max() * epsilon<T>();
+  const T near = T(2) * E::lock_tolerance();
+  db::map1<4, 3>(
+      q.data(), q.outerStride(), out.data(), out.outerStride(), q.cols(),
+      [&](const db::Lanes<T, 4>& RIGID_BATCH_RESTRICT c, db::Lanes<T, 3>& RIGID_BATCH_RESTRICT o,
+          int m, Eigen::Index i0) {
+        alignas(64) T s2a[2][kBlock], sa[2][kBlock];
+        for (int j = 0; j < kBlock; ++j) {
+          const T w = c[3][j];
+          const T v0 = c[Axes::i][j], v1 = c[Axes::j][j];
+          const T v2 = rigid::detail::signed_by<Axes::parity>(T(c[Axes::k][j]));
+          const T qw = E::is_proper ? w : T(w - v1), qx = E::is_proper ? v0 : T(v0 - v2);
+          const T qy = E::is_proper ? v1 : T(v1 + w), qz = E::is_proper ? v2 : T(v2 + v0);
+          s2a[0][j] = qw * qw + qx * qx;
+          s2a[1][j] = qy * qy + qz * qz;
+        }
+        db::sqrt_lanes(s2a[0], sa[0]);
+        db::sqrt_lanes(s2a[1], sa[1]);
+        for (int j = 0; j < kBlock; ++j) {
+          const T w = c[3][j];
+          const T v0 = c[Axes::i][j], v1 = c[Axes::j][j];
+          const T v2 = rigid::detail::signed_by<Axes::parity>(T(c[Axes::k][j]));
+          const T qw = E::is_proper ? w : T(w - v1), qx = E::is_proper ? v0 : T(v0 - v2);
+          const T qy = E::is_proper ? v1 : T(v1 + w), qz = E::is_proper ? v2 : T(v2 + v0);
+          const T n_wx = sa[0][j], n_yz = sa[1][j];
+          const T a0 = T(db::atan2_trig3(static_cast<double>(n_yz), static_cast<double>(n_wx)));
+          const T h = T(db::atan2_trig3(static_cast<double>(qx), static_cast<double>(qw)));
+          const T d = T(db::atan2_trig3(static_cast<double>(qz), static_cast<double>(qy)));
+          const T b = T(2) * a0;
+          const T be = E::is_proper ? b : T(b - pi<T>() / T(2));
+          const T al = h + d;
+          const T ga = E::is_proper ? T(h - d) : rigid::detail::signed_by<-Axes::parity>(T(h - d));
+          o[0][j] = db::wrap_once_select(al);
+          o[1][j] = be;
+          o[2][j] = db::wrap_once_select(ga);
+        }
+        for (int j = 0; j < m; ++j) {
+          const T n2 =
+              c[0][j] * c[0][j] + c[1][j] * c[1][j] + c[2][j] * c[2][j] + c[3][j] * c[3][j];
+          const T n_wx = sa[0][j], n_yz = sa[1][j];
+          if (!(n2 > lo && n2 < hi) || n_yz <= near * n_wx || n_wx <= near * n_yz) {
+            try {
+              const auto qj = Quaternion<T>::from_xyzw(c[0][j], c[1][j], c[2][j], c[3][j]);
+              db::set_lane(o, j, E::from_quaternion(qj).angles());
+            } catch (const std::invalid_argument& ex) {
+              detail::rethrow_at("from_quaternion", i0 + j, ex);
+            }
+          }
+        }
+      });
+}
+
+namespace detail {
+
+/// matrix -> SO3 or Euler for the lanes of one block; `checked` adds the rotation test.
+template <class G, bool Checked>
+void from_matrix_impl(In<scalar_t<G>, 9> m, Out<scalar_t<G>, traits<G>::params> out,
+                      scalar_t<G> tol, const char* who) {
+  using T = scalar_t<G>;
+  using db::kBlock;
+  constexpr int KO = traits<G>::params;
+  db::check_cols(who, m.cols(), out.cols());
+  [[maybe_unused]] const T tol2 = tol * tol;
+  Eigen::Index base = 0;  // the first column left to the SoA blocks below
+#if defined(RIGID_BATCH_AVX_COLUMNS)
+  if constexpr (is_so3<G> && std::is_same_v<T, double>) {
+    // Contiguous columns: 4 at a time in registers. A group with a failed test goes lane by
+    // lane in column order, so the error names the first bad column as the SoA path does.
+    if (m.outerStride() == 9 && out.outerStride() == 4) {
+      for (; base + 4 <= m.cols(); base += 4) {
+        const double* p = m.data() + 9 * base;
+        double* o = out.data() + 4 * base;
+        __m256d e[9];
+        db::load9x4(p, e);
+        if constexpr (Checked) {
+          const __m256d e2 = db::rotation_error2(e, _mm256_set1_pd(1.0), _mm256_set1_pd(2.0));
+          const int ok = _mm256_movemask_pd(_mm256_cmp_pd(e2, _mm256_set1_pd(tol2), _CMP_LE_OQ));
+          if (ok != 0xF) {
+            alignas(32) double q4[16];
+            db::matrix_to_quat4(e, q4);
+            for (int c = 0; c < 4; ++c) {
+              if ((ok >> c) & 1) {
+                for (int r = 0; r < 4; ++r) o[4 * c + r] = q4[4 * c + r];
+                continue;
+              }
+              try {
+                const Matrix3<T> mj = Eigen::Map<const Matrix3<T>>(p + 9 * c);
+                Eigen::Map<Eigen::Matrix<T, 4, 1>>(o + 4 * c) =
+                    SO3<T>::from_matrix(mj, tol).coeffs();
+              } catch (const std::invalid_argument& ex) {
+                rethrow_at(who, base + c, ex);
+              }
+            }
+            continue;
+          }
+        }
+        db::matrix_to_quat4(e, o);
+      }
+    }
+  }
+#endif
+  db::map1<9, KO>(
+      m.data() + base * m.outerStride(), m.outerStride(), out.data() + base * out.outerStride(),
+      out.outerStride(), m.cols() - base,
+      [&](const db::Lanes<T, 9>& RIGID_BATCH_RESTRICT r, db::Lanes<T, KO>& RIGID_BATCH_RESTRICT o,
+          int mm, Eigen::Index i0) {
+        alignas(64) T s2[kBlock], s[kBlock];
+        // The lanes that need the scalar path: a failed test (validated) or a lock (Euler).
+        [[maybe_unused]] alignas(64) T e2[kBlock];
+        if constexpr (Checked) {
+          for (int j = 0; j < kBlock; ++j) {
+            T mj[9];
+            for (int k = 0; k < 9; ++k) mj[k] = r[k][j];
+            e2[j] = db::rotation_error2(mj);
+          }
+        }
+        if constexpr (is_so3<G>) {
+          // Shepperd's largest pivot, as SO3::from_matrix (see its comment in so3.hpp).
+          for (int j = 0; j < kBlock; ++j) {
+            const T m00 = r[0][j], m10 = r[1][j], m20 = r[2][j];
+            const T m01 = r[3][j], m11 = r[4][j], m21 = r[5][j];
+            const T m02 = r[6][j], m12 = r[7][j], m22 = r[8][j];
+            const T dw = T(1) + m00 + m11 + m22;
+            const T dx = T(1) + m00 - m11 - m22;
+            const T dy = T(1) - m00 + m11 - m22;
+            const T dz = T(1) - m00 - m11 + m22;
+            const T a = m21 - m12, b = m02 - m20, c = m10 - m01;
+            const T d = m01 + m10, e = m02 + m20, f = m12 + m21;
+            const bool px = dx > dw && dx >= dy && dx >= dz;
+            const bool py = !px && dy > dw && dy >= dz;
+            const bool pz = !px && !py && dz > dw;
+            const T x = px ? dx : py ? d : pz ? e : a;
+            const T y = px ? d : py ? dy : pz ? f : b;
+            const T z = px ? e : py ? f : pz ? dz : c;
+            const T w = px ? a : py ? b : pz ? c : dw;
+            o[0][j] = x;
+            o[1][j] = y;
+            o[2][j] = z;
+            o[3][j] = w;
+            s2[j] = x * x + y * y + z * z + w * w;
+          }
+          db::sqrt_lanes(s2, s);
+          for (int j = 0; j < kBlock; ++j) {
+            const T k = T(1) / s[j];
+            for (int c = 0; c < 4; ++c) o[c][j] = o[c][j] * k;
+          }
+          if constexpr (Checked) {
+            for (int j = 0; j < mm; ++j) {
+              if (!(e2[j] <= tol2)) {
+                try {
+                  const Eigen::Matrix<T, 9, 1> v = db::lane(r, j);
+                  const Matrix3<T> mj = Eigen::Map<const Matrix3<T>>(v.data());
+                  db::set_lane(o, j, SO3<T>::from_matrix(mj, tol).coeffs());
+                } catch (const std::invalid_argument& ex) {
+                  rethrow_at(who, base + i0 + j, ex);
+                }
+              }
+            }
+          }
+        } else {
+          using Axes = db::EulerAxesOf<G>;
+          const T lt = G::lock_tolerance();
+          for (int j = 0; j < kBlock; ++j) {
+            const T m01 = db::ref_entry<G, 0, 1>(r, j), m02 = db::ref_entry<G, 0, 2>(r, j);
+            const T m00 = db::ref_entry<G, 0, 0>(r, j);
+            s2[j] = G::is_proper ? T(m01 * m01 + m02 * m02) : T(m00 * m00 + m01 * m01);
+          }
+          db::sqrt_lanes(s2, s);
+          for (int j = 0; j < kBlock; ++j) {
+            const T m00 = db::ref_entry<G, 0, 0>(r, j), m01 = db::ref_entry<G, 0, 1>(r, j);
+            const T m02 = db::ref_entry<G, 0, 2>(r, j);
+            const T n = s[j];
+            if constexpr (G::is_proper) {
+              const T sg = m00 >= T(0) ? T(1) : T(-1);
+              const T y2 = T(db::ref_entry<G, 2, 1>(r, j) - sg * db::ref_entry<G, 1, 2>(r, j));
+              const T x2 = T(db::ref_entry<G, 1, 1>(r, j) + sg * db::ref_entry<G, 2, 2>(r, j));
+              const T a0 = T(db::atan2_trig3(static_cast<double>(n), static_cast<double>(m00)));
+              const T a1 = T(db::atan2_trig3(static_cast<double>(m01), static_cast<double>(m02)));
+              const T a2 = T(db::atan2_trig3(static_cast<double>(y2), static_cast<double>(x2)));
+              const T ga = db::wrap_once_select(a1);
+              o[0][j] = db::wrap_once_select(T(a2 - sg * ga));
+              o[1][j] = a0;
+              o[2][j] = ga;
+            } else {
+              const T sg = m02 >= T(0) ? T(1) : T(-1);
+              const T y2 = T(db::ref_entry<G, 1, 0>(r, j) + sg * db::ref_entry<G, 2, 1>(r, j));
+              const T x2 = T(db::ref_entry<G, 1, 1>(r, j) - sg * db::ref_entry<G, 2, 0>(r, j));
+              const T a0 = T(db::atan2_trig3(static_cast<double>(m02), static_cast<double>(n)));
+              const T g = T(db::atan2_trig3(static_cast<double>(-m01), static_cast<double>(m00)));
+              const T a2 = T(db::atan2_trig3(static_cast<double>(y2), static_cast<double>(x2)));
+              o[0][j] = db::wrap_once_select(T(sg * (a2 - g)));
+              o[1][j] = a0;
+              o[2][j] = db::wrap_once_select(rigid::detail::signed_by<Axes::parity>(g));
+            }
+          }
+          for (int j = 0; j < mm; ++j) {
+            const bool bad = Checked && !(e2[j] <= tol2);
+            if (bad || s[j] <= T(4) * lt) {
+              const Eigen::Matrix<T, 9, 1> v = db::lane(r, j);
+              const Matrix3<T> mj = Eigen::Map<const Matrix3<T>>(v.data());
+              if (bad) {
+                try {
+                  db::set_lane(o, j, G::from_matrix(mj, tol).angles());
+                } catch (const std::invalid_argument& ex) {
+                  rethrow_at(who, base + i0 + j, ex);
+                }
+              } else {
+                db::set_lane(o, j, G::from_matrix_unchecked(mj).angles());
+              }
+            }
+          }
+        }
+      });
+}
+
+}  // namespace detail
+
+/// From rotation matrices (9xN, column-major), validated as the scalar from_matrix: throws
+/// std::invalid_argument, naming the column and the failed test (non-finite, not orthonormal
+/// within tol, reflection), unless each is within tol of a rotation (the columns before a bad
+/// one may have been written). G = SO3<T> (4xN unit quaternions by Shepperd's method, as
+/// SO3::from_matrix) or an Euler type (3xN principal angles, as Euler::from_matrix).
+template <class G>
+void from_matrix(In<scalar_t<G>, 9> m, Out<scalar_t<G>, traits<G>::params> out,
+                 scalar_t<G> tol = default_tolerance<scalar_t<G>>()) {
+  static_assert(!detail::is_se3<G>, "batch::from_matrix takes SO3<T> or an Euler type");
+  detail::from_matrix_impl<G, true>(m, out, tol, "from_matrix");
+}
+
+/// From matrices assumed to be rotations (not checked), as the scalar from_matrix_unchecked.
+/// noexcept apart from the column-count check.
+template <class G>
+void from_matrix_unchecked(In<scalar_t<G>, 9> m, Out<scalar_t<G>, traits<G>::params> out) {
+  static_assert(!detail::is_se3<G>, "batch::from_matrix_unchecked takes SO3<T> or an Euler type");
+  detail::from_matrix_impl<G, false>(m, out, scalar_t<G>(0), "from_matrix_unchecked");
+}
+
+}  // namespace rigid::batch
