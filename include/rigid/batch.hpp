@@ -972,28 +972,7 @@ void to_matrix(In<scalar_t<G>, traits<G>::params> in, Out<scalar_t<G>, 9> out) {
             const T sa = T(sd[0]), ca = T(cd[0]), sb = T(sd[1]), cb = T(cd[1]), cc = T(cd[2]);
             const T sc = rigid::detail::signed_by<Axes::third_sign>(T(sd[2]));
             T mm[3][3];
-            if constexpr (G::is_proper) {
-              mm[0][0] = cb;
-              mm[0][1] = sb * sc;
-              mm[0][2] = sb * cc;
-              mm[1][0] = sa * sb;
-              mm[1][1] = ca * cc - sa * cb * sc;
-              mm[1][2] = -ca * sc - sa * cb * cc;
-              mm[2][0] = -ca * sb;
-              mm[2][1] = sa * cc + ca * cb * sc;
-              mm[2][2] = -sa * sc + ca * cb * cc;
-            } else {
-              const T sasb = sa * sb, casb = ca * sb;
-              mm[0][0] = cb * cc;
-              mm[0][1] = -cb * sc;
-              mm[0][2] = sb;
-              mm[1][0] = ca * sc + sasb * cc;
-              mm[1][1] = ca * cc - sasb * sc;
-              mm[1][2] = -sa * cb;
-              mm[2][0] = sa * sc - casb * cc;
-              mm[2][1] = sa * cc + casb * sc;
-              mm[2][2] = ca * cb;
-            }
+            G::canonical_matrix(sa, ca, sb, cb, sc, cc, mm);
             for (int a = 0; a < 3; ++a)
               for (int b = 0; b < 3; ++b)
                 r[Axes::p[a] + 3 * Axes::p[b]][j] =

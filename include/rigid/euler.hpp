@@ -467,10 +467,11 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   /// The rotation matrix R = R_A0(al) R_A1(be) R_A2(ga), by its closed form (three sin/cos
   /// pairs computed together, see detail/trig3.hpp, and 14 products; no matrix product).
   /// Entries within 4 eps of the exact product.
-  Matrix3 matrix() const noexcept {
-    T sa, ca, sb, cb, sc, cc;
-    sin_cos(T(1), sa, ca, sb, cb, sc, cc);
-    T m[3][3];
+  /// The entries m[i][j] of the canonical rotation R_x(al) R_y(be) R_z(ga) (Tait-Bryan) or
+  /// R_x(al) R_y(be) R_x(ga) (proper), from the sines and cosines of the three angles (the
+  /// third sine already signed by the sequence's parity). The one statement of this product,
+  /// shared by matrix() and the batch kernels (rigid/batch.hpp).
+  static void canonical_matrix(T sa, T ca, T sb, T cb, T sc, T cc, T (&m)[3][3]) noexcept {
     if constexpr (is_proper) {
       m[0][0] = cb;
       m[0][1] = sb * sc;
@@ -493,6 +494,13 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
       m[2][1] = sa * cc + casb * sc;
       m[2][2] = ca * cb;
     }
+  }
+
+  Matrix3 matrix() const noexcept {
+    T sa, ca, sb, cb, sc, cc;
+    sin_cos(T(1), sa, ca, sb, cb, sc, cc);
+    T m[3][3];
+    canonical_matrix(sa, ca, sb, cb, sc, cc, m);
     Matrix3 r;
     scatter<0, 0>(r, m);
     scatter<0, 1>(r, m);
