@@ -50,9 +50,9 @@ using Mat = Eigen::Matrix<T, K, Eigen::Dynamic>;
 //   bound is the assert. The issue asks for 2 ulp; measured with GCC (with and without
 //   -march=native) the gap is at most 1.86 ulp, but with Clang SE3 exp's translation of one
 //   input differs by 2.24 ulp (double, FMA) / 2.003 ulp (float) with each side within 1.6 ulp
-//   of a long double reference, on opposite sides. So for these kernels the batch is also
-//   held to kTolUlp against the long double evaluation of the same map (se3_exp_accuracy):
-//   the batch is never the less accurate side by more than the polynomials' own error.
+//   of a long double reference, on opposite sides. How close each side is to the exact
+//   value is the accuracy table's business (tests/accuracy: batch::exp<SE3>, batch::log<...>
+//   rows against a 113-bit reference, within the same bounds as the scalar rows).
 constexpr double kTolUlp = 2.0;
 constexpr double kTolLibmUlp = 3.0;
 
@@ -487,36 +487,6 @@ TYPED_TEST(BatchTest, SE3ExpLog) {
         return worst;
       },
       kTolLibmUlp);
-  for_counts(
-      "se3_exp_accuracy",
-      [](int n) {
-        const Mat<T, 3> w = rotation_vectors<T>(n, 11);
-        Mat<T, 6> xi(6, w.cols());
-        xi.bottomRows(3) = w;
-        xi.topRows(3) = points<T>(int(w.cols()), 12);
-        Mat<T, 7> out(7, w.cols());
-        rigid::batch::exp<P>(xi, out);
-        double worst = 0;
-        for (Eigen::Index i = 0; i < w.cols(); ++i) {
-          // Beyond a half turn exp is ill-conditioned in T (|w| itself rounds: the accuracy
-          // table of tests/accuracy bounds it separately); the claim here is for |w| <= pi.
-          if (xi.col(i).template tail<3>().norm() > rigid::pi<T>()) continue;
-          // The same map in long double (eps 1.1e-19): exact to far below an ulp of T.
-          const rigid::SE3<Ref> ref =
-              rigid::SE3<Ref>::exp(rigid::Vector6<Ref>(xi.col(i).template cast<Ref>()));
-          const Eigen::Matrix<Ref, 7, 1> c = ref.coeffs();
-          const Ref sign =
-              c.template head<4>().dot(out.col(i).template head<4>().template cast<Ref>()) < 0 ? -1
-                                                                                               : 1;
-          worst = std::max(worst, ulp_diff(out.col(i).template head<4>(),
-                                           (sign * c.template head<4>()).eval(), 1.0));
-          worst =
-              std::max(worst, ulp_diff(out.col(i).template tail<3>(), c.template tail<3>().eval(),
-                                       double(xi.col(i).template head<3>().norm())));
-        }
-        return worst;
-      },
-      kTolUlp);
   for_counts(
       "se3_log",
       [](int n) {
