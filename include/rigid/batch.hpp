@@ -562,7 +562,7 @@ constexpr bool is_euler = !is_so3<G> && !is_se3<G>;
 
 /// Exponential of each tangent: SO3 (3xN rotation vectors w -> 4xN unit quaternions
 /// (cos(t/2), sin(t/2) w/t), t = |w|, as SO3::exp) or SE3 (6xN twists (v, w) -> 7xN poses
-/// (exp(w), J_l(w) v), as SE3::exp). noexcept.
+/// (exp(w), J_l(w) v), as SE3::exp). Throws only on a size mismatch.
 template <class G>
 void exp(In<scalar_t<G>, traits<G>::dof> tangents, Out<scalar_t<G>, traits<G>::params> out) {
   using T = scalar_t<G>;
@@ -641,7 +641,7 @@ void exp(In<scalar_t<G>, traits<G>::dof> tangents, Out<scalar_t<G>, traits<G>::p
 /// Logarithm of each element: SO3 (4xN unit quaternions -> 3xN rotation vectors with |w| in
 /// [0, pi], the axis sign at exactly pi as SO3::log) or SE3 (7xN poses -> 6xN twists (v, w),
 /// as SE3::log). The angle is 2 atan2(|v|, |w|) by the polynomial of detail/batch_math.hpp.
-/// Precondition: unit quaternions (as the scalar log). noexcept.
+/// Precondition: unit quaternions (as the scalar log). Throws only on a size mismatch.
 template <class G>
 void log(In<scalar_t<G>, traits<G>::params> elements, Out<scalar_t<G>, traits<G>::dof> out) {
   using T = scalar_t<G>;
@@ -702,7 +702,7 @@ void log(In<scalar_t<G>, traits<G>::params> elements, Out<scalar_t<G>, traits<G>
 
 /// Element-wise composition out_i = a_i * b_i (apply b_i first): SO3 (4xN) or SE3 (7xN), as
 /// the scalar operator* (Hamilton product and one Newton step towards unit norm; for SE3 also
-/// the translation R_a t_b + t_a). out may be a or b (in place). noexcept.
+/// the translation R_a t_b + t_a). out may be a or b (in place). Throws only on a size mismatch.
 ///
 /// SO3 is a plain loop over the columns, without staging: with the stride 4 known at compile
 /// time the loop vectoriser reads and writes the 4-scalar columns by its own interleaved
@@ -791,7 +791,7 @@ void compose(const G& a, In<scalar_t<G>, traits<G>::params> b,
 }
 
 /// Inverse of each rotation (4xN): the conjugate quaternion (-x, -y, -z, w), as
-/// SO3::inverse. In place when out is q. noexcept.
+/// SO3::inverse. In place when out is q. Throws only on a size mismatch.
 template <class G>
 void inverse(In<scalar_t<G>, 4> q, Out<scalar_t<G>, 4> out) {
   using T = scalar_t<G>;
@@ -805,7 +805,7 @@ void inverse(In<scalar_t<G>, 4> q, Out<scalar_t<G>, 4> out) {
 }
 
 /// Rescales each quaternion (4xN, in place) to unit norm, q / |q|, as SO3::normalize (undoes
-/// the drift of long product chains or of data stored in lower precision). noexcept.
+/// the drift of long product chains or of data stored in lower precision). Never throws.
 template <class G>
 void normalize(Out<scalar_t<G>, 4> q) {
   using T = scalar_t<G>;
@@ -826,7 +826,7 @@ void normalize(Out<scalar_t<G>, 4> q) {
 }
 
 /// Rotates each point by its rotation: out_i = R(q_i) p_i (4xN quaternions, 3xN points), as
-/// SO3's operator*. out may be p (in place). noexcept.
+/// SO3's operator*. out may be p (in place). Throws only on a size mismatch.
 template <class G>
 void rotate(In<scalar_t<G>, 4> q, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
   using T = scalar_t<G>;
@@ -847,7 +847,8 @@ void rotate(In<scalar_t<G>, 4> q, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out)
 }
 
 /// Rotates many points by one rotation: out_i = R p_i (3xN), as SO3's operator* (the
-/// quaternion form, 15 multiplications a point). out may be p (in place). noexcept.
+/// quaternion form, 15 multiplications a point). out may be p (in place). Throws only on a size
+/// mismatch.
 template <class G>
 void rotate(const G& r, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
   using T = scalar_t<G>;
@@ -866,7 +867,7 @@ void rotate(const G& r, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
 }
 
 /// Transforms each point by its pose: out_i = R_i p_i + t_i (7xN poses, 3xN points), as SE3's
-/// operator* (the quaternion form). out may be p (in place). noexcept.
+/// operator* (the quaternion form). out may be p (in place). Throws only on a size mismatch.
 template <class G>
 void transform(In<scalar_t<G>, 7> poses, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
   using T = scalar_t<G>;
@@ -889,7 +890,7 @@ void transform(In<scalar_t<G>, 7> poses, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 
 
 /// Transforms many points by one pose: out_i = R p_i + t (3xN), as SE3::transform_points
 /// (the pose converted once to [R, t], then 9 multiply-adds a point). out may be p (in
-/// place). noexcept.
+/// place). Throws only on a size mismatch.
 template <class G>
 void transform(const G& pose, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
   using T = scalar_t<G>;
@@ -919,7 +920,7 @@ void transform(const G& pose, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
 
 /// Each element's rotation matrix, column-major in the 9 rows: SO3 (4xN unit quaternions, as
 /// SO3::matrix) or Euler angles (3xN in sequence order, as Euler::matrix; non-finite angles
-/// give NaN). noexcept.
+/// give NaN). Throws only on a size mismatch.
 template <class G>
 void to_matrix(In<scalar_t<G>, traits<G>::params> in, Out<scalar_t<G>, 9> out) {
   using T = scalar_t<G>;
@@ -992,7 +993,8 @@ void to_matrix(In<scalar_t<G>, traits<G>::params> in, Out<scalar_t<G>, 9> out) {
 }
 
 /// Each Euler-angle triple's unit quaternion q_A0(al) q_A1(be) q_A2(ga) (3xN -> 4xN), as
-/// Euler::to_quaternion (not canonicalised; non-finite angles give NaN). noexcept.
+/// Euler::to_quaternion (not canonicalised; non-finite angles give NaN). Throws only on a size
+/// mismatch.
 template <class E>
 void to_quaternion(In<scalar_t<E>, 3> angles, Out<scalar_t<E>, 4> out) {
   using T = scalar_t<E>;
