@@ -131,8 +131,8 @@ EIGEN_ALWAYS_INLINE void check_rotation_matrix(const Eigen::MatrixBase<D>& m,
 
 /// d I + m u u^T + a hat(v) for v = (x, y, z), u u^T = v v^T r with r = 1/|v|^2 (0 for
 /// v = 0). The SO3 Jacobians I + alpha hat(w) + beta hat(w)^2 take this form through
-/// hat(w)^2 = t^2 (u u^T - I): d = 1 - beta t^2, m = beta t^2, e.g. J_r(w)^-1 has
-/// d = (t/2) cot(t/2). 21 operations (the log's Jacobian is benchmarked against the log).
+/// hat(w)^2 = t^2 (u u^T - I): d = 1 - beta t^2, m = beta t^2, e.g. J_r(w) for exp.
+/// 21 operations. (log writes its J_r^-1 in another form, see SO3Base::log.)
 template <class T>
 Matrix3<T> so3_jacobian(T x, T y, T z, T r, T d, T m, T a) noexcept {
   const T mr = m * r;
@@ -221,13 +221,21 @@ class SO3Base {
     if (J) {
       // J_r^-1 = (t/2) cot(t/2) I + (1 - (t/2) cot(t/2)) u u^T + hat(w)/2, u = v/|v| the axis.
       // h = (t/2)/sin(t/2) = (t/2)/|v| for the unit quaternion (cos(t/2), sin(t/2) u), so
-      // (t/2) cot(t/2) = h |w_q|: no trigonometric call, no division by sin t. The closed form
-      // 1 - h |w_q| cancels for small t, but J inherits only its absolute error (a few eps) at
-      // every t; the series of inverse_jacobian_coefficient would add a data-dependent branch
-      // (mispredicted for random rotations) and 16 multiply-adds. 1/n2 needs no atan.
+      // (t/2) cot(t/2) = h |w_q| and J = P + h Q with P = u u^T = v v^T/n2 and
+      // Q = |w_q| (I - P) + s hat(v) (s the canonical sign): no trigonometric call and no
+      // division by sin t. P and Q do not wait for the atan inside h, so only the last nine
+      // multiply-adds do; built from h throughout, log(J) cost 1.8x the plain log in a loop
+      // (bench_jacobians_so3.cpp), this way 1.55x. J's absolute error is a few eps at every t.
       const T r = n2 > std::numeric_limits<T>::min() ? T(1) / n2 : T(0);
-      const T d = h * abs(c[3]);
-      *J = detail::so3_jacobian(T(c[0]), T(c[1]), T(c[2]), r, d, T(T(1) - d), T(T(0.5) * k));
+      const T x = c[0], y = c[1], z = c[2], aw = abs(c[3]), sg = canonical_sign();
+      const T rx = r * x, ry = r * y, rz = r * z;
+      const T pxx = rx * x, pyy = ry * y, pzz = rz * z, pxy = rx * y, pxz = rx * z, pyz = ry * z;
+      const T sx = sg * x, sy = sg * y, sz = sg * z;
+      Matrix3 j;
+      j << pxx + h * (aw - aw * pxx), pxy - h * (aw * pxy + sz), pxz - h * (aw * pxz - sy),
+          pxy - h * (aw * pxy - sz), pyy + h * (aw - aw * pyy), pyz - h * (aw * pyz + sx),
+          pxz - h * (aw * pxz + sy), pyz - h * (aw * pyz - sx), pzz + h * (aw - aw * pzz);
+      *J = j;
     }
     return w;
   }
