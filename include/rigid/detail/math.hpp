@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include "rigid/common.hpp"
@@ -174,6 +175,35 @@ T t_minus_sin_over_t3(T t2) {
   return (t - sin(t)) / (t2 * t);
 }
 
+/// One level of Estrin's scheme: the polynomial sum_i c[i] p^i (c lowest degree first) as the
+/// polynomial of half the degree in p^2 with coefficients c[2i] + c[2i+1] p.
+template <std::size_t N, class T>
+EIGEN_ALWAYS_INLINE T estrin_reduce(const T (&c)[N], T p) noexcept {
+  if constexpr (N == 1) {
+    return c[0];
+  } else {
+    T d[(N + 1) / 2];
+#pragma GCC unroll 16
+    for (std::size_t i = 0; i < N / 2; ++i) d[i] = c[2 * i] + c[2 * i + 1] * p;
+    if constexpr (N % 2 == 1) d[N / 2] = c[N - 1];
+    return estrin_reduce(d, p * p);
+  }
+}
+
+/// a0 + sum_{i=1..N} hi[N - i] x^i (hi highest degree first, as the series are tabulated) by
+/// Estrin's scheme: depth log2(N + 1) multiply-adds instead of Horner's N. The series below
+/// sit on the latency-critical path of SE3's log and its Jacobian, where Horner's 17 dependent
+/// steps kept consecutive calls from overlapping. For positive x and coefficients (the use
+/// here) every operation adds positive terms, so the rounding error stays a few ulp.
+template <class T, std::size_t N>
+EIGEN_ALWAYS_INLINE T estrin(T x, T a0, const long double (&hi)[N]) noexcept {
+  T c[N + 1];
+  c[0] = a0;
+#pragma GCC unroll 32
+  for (std::size_t i = 0; i < N; ++i) c[i + 1] = T(hi[N - 1 - i]);
+  return estrin_reduce(c, x);
+}
+
 /// The series branch of `inverse_jacobian_coefficient`, for t^2 < 4 (precondition): pure
 /// arithmetic, so loops over it vectorise (rigid/batch.hpp).
 template <class T>
@@ -185,10 +215,7 @@ T inverse_jacobian_series(T t2) {
       3.389680296322582866830e-13L, 1.338253653068467883283e-11L, 5.284190138687493184848e-10L,
       2.087675698786809897921e-8L,  8.267195767195767195767e-7L,  3.306878306878306878307e-5L,
       1.388888888888888888889e-3L};
-  T r = T(c[0]);
-#pragma GCC unroll 16  // straight-line code, so that loops over it vectorise even at -O2
-  for (int i = 1; i < 16; ++i) r = T(c[i]) + t2 * r;
-  return T(1) / T(12) + t2 * r;
+  return estrin(t2, T(T(1) / T(12)), c);  // straight-line code: loops over it vectorise
 }
 
 /// (1 - (t/2) cot(t/2))/t^2 from t^2: the hat(w)^2 coefficient of the inverse SO3 Jacobian,
@@ -340,9 +367,7 @@ T inverse_jacobian_coefficient_derivative(T t2, T h_over_sin_h, T h_cot_h) {
         1.957381828702255685737e-15L, 6.868849645022275651309e-14L, 2.372776207425808006781e-12L,
         8.029521918410807299696e-11L, 2.642095069343746592424e-9L,  8.350702795147239591684e-8L,
         2.480158730158730158730e-6L,  6.613756613756613756614e-5L};
-    T r = T(c[0]);
-    for (int i = 1; i < 17; ++i) r = T(c[i]) + t2 * r;
-    return T(1) / T(720) + t2 * r;
+    return estrin(t2, T(T(1) / T(720)), c);
   }
   return (h_over_sin_h * h_over_sin_h / T(2) + h_cot_h / T(2) - T(1)) / (t2 * t2);
 }
