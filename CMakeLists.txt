@@ -15,6 +15,8 @@ option(RIGID_BUILD_BENCHMARKS "Build the rigid benchmarks" ${PROJECT_IS_TOP_LEVE
 option(RIGID_BUILD_EXAMPLES "Build the rigid examples" ${PROJECT_IS_TOP_LEVEL})
 option(RIGID_INSTALL "Generate the rigid install rules" ${PROJECT_IS_TOP_LEVEL})
 option(RIGID_BENCH_NATIVE "Compile the benchmarks (only them) with -march=native" OFF)
+option(RIGID_TEST_NATIVE
+       "Also build the tests of the SIMD code paths with -march=native (rigid_tests_native)" OFF)
 option(RIGID_WARNINGS_AS_ERRORS "Add -Werror to the warnings of rigid's own targets" ON)
 option(RIGID_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (Clang only)" OFF)
 

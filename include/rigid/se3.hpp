@@ -10,6 +10,9 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#if defined(__AVX2__) && defined(__FMA__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 #include "rigid/common.hpp"
 #include "rigid/detail/math.hpp"
@@ -93,6 +96,64 @@ struct traits<SE3<T>> {
 /// J_r^-1(xi): alpha = 1/2, beta = c (the inverse SO3 coefficient); J_l^-1(xi): alpha = -1/2.
 /// Uses W^2 = w w^T - s I and W V + V W = w v^T + v w^T - 2 (w.v) I, entry by entry in
 /// scalars: no 3x3 products, and no Eigen 3x3 temporaries (whose odd size GCC handles badly).
+#if defined(__AVX2__) && defined(__FMA__) && defined(__GNUC__)
+/// The double-precision se3_jacobian_blocks (below) on 4-lane registers (x, y, z, 0), for a
+/// column-major 6x6 destination p with column stride os. Column j of G is
+/// (1 - beta s) e_j + beta w_j w + alpha w x e_j, column j of DG is
+/// -m e_j + (beta v_j + k w_j) w + beta w_j v + u x e_j (k, m, u as in the scalar version), and
+/// x e_j is a lane permutation with signs. 15 stores and about 50 vector operations instead of
+/// 36 stores and 80 scalar ones: in a loop of log(J) the scalar form filled the store queue and
+/// the reorder buffer, so that consecutive logs stopped overlapping (bench_jacobians_se3.cpp).
+EIGEN_ALWAYS_INLINE void se3_jacobian_blocks_avx2(const Vector3<double>& v,
+                                                  const Vector3<double>& w, double alpha,
+                                                  double beta, double dalpha, double dbeta,
+                                                  double* p, Eigen::Index os) noexcept {
+  const double s = w(0) * w(0) + w(1) * w(1) + w(2) * w(2);
+  const double wv = w(0) * v(0) + w(1) * v(1) + w(2) * v(2);
+  const double k = 2.0 * dbeta * wv;
+  const double m = 2.0 * beta * wv + k * s;
+  const double du = 2.0 * dalpha * wv;
+  const __m256d W = _mm256_setr_pd(w(0), w(1), w(2), 0.0);
+  const __m256d V = _mm256_setr_pd(v(0), v(1), v(2), 0.0);
+  const __m256d bt = _mm256_set1_pd(beta);
+  const __m256d U = _mm256_fmadd_pd(_mm256_set1_pd(alpha), V, _mm256_mul_pd(_mm256_set1_pd(du), W));
+  const __m256d BW = _mm256_mul_pd(bt, W);                                        // beta w
+  const __m256d C = _mm256_fmadd_pd(bt, V, _mm256_mul_pd(_mm256_set1_pd(k), W));  // beta v + k w
+  const __m256d gd = _mm256_set1_pd(1.0 - beta * s), mm = _mm256_set1_pd(-m);
+  const __m256d zero = _mm256_setzero_pd();
+  // x e_0 = (0, x2, -x1), x e_1 = (-x2, 0, x0), x e_2 = (x1, -x0, 0): lane 3 (zero) supplies
+  // the zero entry.
+  const __m256d sg0 = _mm256_setr_pd(1.0, 1.0, -1.0, 1.0),
+                sg1 = _mm256_setr_pd(-1.0, 1.0, 1.0, 1.0),
+                sg2 = _mm256_setr_pd(1.0, -1.0, 1.0, 1.0);
+  const __m256d al = _mm256_set1_pd(alpha);
+  const auto column = [&](auto j_tag, __m256d sg, __m256d pw, __m256d pu) {
+    constexpr int j = decltype(j_tag)::value;
+    constexpr int bc = j * 0x55;  // broadcast lane j
+    const __m256d bwj = _mm256_permute4x64_pd(BW, bc);
+    const __m256d g = _mm256_fmadd_pd(
+        bwj, W, _mm256_fmadd_pd(_mm256_mul_pd(al, sg), pw, _mm256_blend_pd(zero, gd, 1 << j)));
+    const __m256d dg = _mm256_fmadd_pd(
+        _mm256_permute4x64_pd(C, bc), W,
+        _mm256_fmadd_pd(bwj, V, _mm256_fmadd_pd(sg, pu, _mm256_blend_pd(zero, mm, 1 << j))));
+    double* lo = p + j * os;                            // column j: (G e_j, 0)
+    double* hi = p + (3 + j) * os;                      // column 3 + j: (DG e_j, G e_j)
+    _mm256_storeu_pd(lo, _mm256_blend_pd(g, zero, 8));  // row 3 is 0 even for NaN input
+    _mm_storeu_pd(lo + 4, _mm_setzero_pd());
+    _mm256_storeu_pd(hi, dg);  // row 3 is rewritten next
+    _mm_storeu_pd(hi + 3, _mm256_castpd256_pd128(g));
+    _mm_store_sd(hi + 5, _mm256_extractf128_pd(g, 1));
+  };
+  // Lanes (3, 2, 1, 3), (2, 3, 0, 3) and (1, 0, 3, 3) of x.
+  column(std::integral_constant<int, 0>{}, sg0, _mm256_permute4x64_pd(W, 0xDB),
+         _mm256_permute4x64_pd(U, 0xDB));
+  column(std::integral_constant<int, 1>{}, sg1, _mm256_permute4x64_pd(W, 0xCE),
+         _mm256_permute4x64_pd(U, 0xCE));
+  column(std::integral_constant<int, 2>{}, sg2, _mm256_permute4x64_pd(W, 0xF1),
+         _mm256_permute4x64_pd(U, 0xF1));
+}
+#endif
+
 template <class T, class D>
 // Forced inline: GCC 12 otherwise emits a call from log and exp, passing the coefficients
 // through memory.
@@ -100,6 +161,14 @@ EIGEN_ALWAYS_INLINE void se3_jacobian_blocks(const Vector3<T>& v, const Vector3<
                                              T beta, T dalpha, T dbeta,
                                              const Eigen::MatrixBase<D>& out_const) noexcept {
   auto& out = const_cast<Eigen::MatrixBase<D>&>(out_const);  // Eigen's idiom for a view
+#if defined(__AVX2__) && defined(__FMA__) && defined(__GNUC__)
+  if constexpr (std::is_same_v<T, double> && (D::Flags & Eigen::DirectAccessBit) &&
+                !(D::Flags & Eigen::RowMajorBit) && D::InnerStrideAtCompileTime == 1) {
+    se3_jacobian_blocks_avx2(v, w, alpha, beta, dalpha, dbeta, out.derived().data(),
+                             out.derived().outerStride());
+    return;
+  }
+#endif
   const T w0 = w(0), w1 = w(1), w2 = w(2), v0 = v(0), v1 = v(1), v2 = v(2);
   const T s = w0 * w0 + w1 * w1 + w2 * w2;
   const T wv = w0 * v0 + w1 * v1 + w2 * v2;
