@@ -23,6 +23,7 @@
 //   so that they round exactly as the scalar Euler conversions do.
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
 
 namespace rigid::detail::batch {
@@ -32,8 +33,9 @@ namespace rigid::detail::batch {
 /// polynomials, and a block of 9 rows (a rotation matrix) is still only 1.2 kB of stack.
 inline constexpr int kBlock = 16;
 
-/// sin(x) and cos(x) for |x| <= 7 (precondition), < 1 ulp; see the header comment.
-inline void sincos_small(double x, double& s, double& c) noexcept {
+/// sin(x) and cos(x) for |x| <= 7 (precondition), < 1 ulp; see the header comment. (These
+/// three are forced inline: GCC -O2 otherwise calls them from the lane loops.)
+EIGEN_ALWAYS_INLINE void sincos_small(double x, double& s, double& c) noexcept {
   constexpr double two_over_pi = 6.36619772367581382433e-01;
   constexpr double p1 = 1.57079632673412561417e+00;
   constexpr double p2 = 6.07710050630396597660e-11;
@@ -82,7 +84,7 @@ inline void sincos_small(double x, double& s, double& c) noexcept {
 
 /// atan2(y, x) for finite y, x below 1e300 in magnitude (precondition), < 2 ulp; see the
 /// header comment. Quadrants and signed zeros as std::atan2, atan2(+-0, 0) = +-0.
-inline double atan2(double y, double x) noexcept {
+EIGEN_ALWAYS_INLINE double atan2(double y, double x) noexcept {
   constexpr double a0 = 3.33333333333329318027e-01, a1 = -1.99999999998764832476e-01,
                    a2 = 1.42857142725034663711e-01, a3 = -1.11111104054623557880e-01,
                    a4 = 9.09088713343650656196e-02, a5 = -7.69187620504482999495e-02,
@@ -146,7 +148,7 @@ inline double atan2(double y, double x) noexcept {
 /// t = min/max folded into the numerator and denominator of fdlibm's reduction, base angle and
 /// quadrant added with two-part constants; < 2 ulp. The Euler batch kernels use it so that
 /// they round as the scalar ones do; `atan2` above is the more accurate one for log.
-inline double atan2_trig3(double y, double x) noexcept {
+EIGEN_ALWAYS_INLINE double atan2_trig3(double y, double x) noexcept {
   constexpr double a0 = 3.33333333333329318027e-01, a1 = -1.99999999998764832476e-01,
                    a2 = 1.42857142725034663711e-01, a3 = -1.11111104054623557880e-01,
                    a4 = 9.09088713343650656196e-02, a5 = -7.69187620504482999495e-02,

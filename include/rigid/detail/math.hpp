@@ -205,9 +205,10 @@ EIGEN_ALWAYS_INLINE T estrin(T x, T a0, const long double (&hi)[N]) noexcept {
 }
 
 /// The series branch of `inverse_jacobian_coefficient`, for t^2 < 4 (precondition): pure
-/// arithmetic, so loops over it vectorise (rigid/batch.hpp).
+/// arithmetic, so loops over it vectorise (rigid/batch.hpp). Forced inline: a call left in
+/// the lane loop of batch::log<SE3> stops its vectorisation (23.8 instead of 8.8 ns).
 template <class T>
-T inverse_jacobian_series(T t2) {
+EIGEN_ALWAYS_INLINE T inverse_jacobian_series(T t2) {
   static constexpr long double c[] = {
       1.455172475614864901866e-27L, 5.744790668872202445264e-26L, 2.267952452337683060311e-24L,
       8.953517427037546850403e-23L, 3.534707039629467471693e-21L, 1.395446468581252334071e-19L,
