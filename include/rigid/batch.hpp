@@ -798,8 +798,22 @@ void inverse(In<scalar_t<G>, 4> q, Out<scalar_t<G>, 4> out) {
   namespace db = rigid::detail::batch;
   static_assert(detail::is_so3<G>, "batch::inverse takes SO3<T>");
   db::check_cols("inverse", q.cols(), out.cols());
-  // A sign flip needs no staging: column by column through Eigen (a 4-vector is one or two
-  // SIMD packets), which also reads each column before writing it (in place).
+  // A sign flip needs no staging. Contiguous columns are one flat array, where the loop
+  // vectoriser flips the signs of several columns per register; otherwise column by column
+  // through Eigen (a 4-vector is one or two SIMD packets). Both read each column before
+  // writing it (in place).
+  if (q.outerStride() == 4 && out.outerStride() == 4) {
+    const T* a = q.data();
+    T* o = out.data();
+    for (Eigen::Index k = 0; k < 4 * q.cols(); k += 4) {
+      const T x = a[k], y = a[k + 1], z = a[k + 2], w = a[k + 3];
+      o[k] = -x;
+      o[k + 1] = -y;
+      o[k + 2] = -z;
+      o[k + 3] = w;
+    }
+    return;
+  }
   const Eigen::Matrix<T, 4, 1> sign(T(-1), T(-1), T(-1), T(1));
   for (Eigen::Index i = 0; i < q.cols(); ++i) out.col(i) = q.col(i).cwiseProduct(sign);
 }
