@@ -20,37 +20,34 @@ target_compile_options(
   rigid_test_flags
   INTERFACE $<$<CXX_COMPILER_ID:Clang,AppleClang>:-Wno-gnu-zero-variadic-macro-arguments>)
 
-add_executable(rigid_tests ${RIGID_TEST_SOURCES})
-target_link_libraries(rigid_tests PRIVATE rigid::rigid rigid_warnings rigid_test_flags
-                                          GTest::gtest_main)
-# Reference data (CSV files) is read from the source tree.
-target_compile_definitions(rigid_tests
-                           PRIVATE "RIGID_TEST_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\"")
+# A GoogleTest executable of rigid's tests: warnings as errors, the reference data read from the
+# source tree, every test registered with CTest under LABEL (names prefixed by PREFIX).
+function(rigid_add_gtest_executable name label prefix)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE rigid::rigid rigid_warnings rigid_test_flags
+                                        GTest::gtest_main)
+  target_compile_definitions(${name}
+                             PRIVATE "RIGID_TEST_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\"")
+  gtest_discover_tests(
+    ${name}
+    TEST_PREFIX "${prefix}"
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS ${label})
+endfunction()
 
-gtest_discover_tests(
-  rigid_tests
-  DISCOVERY_TIMEOUT 60
-  PROPERTIES LABELS unit)
+rigid_add_gtest_executable(rigid_tests unit "" ${RIGID_TEST_SOURCES})
 
 # The register-level SIMD paths (AVX in batch.hpp, AVX2 + FMA in se3.hpp's Jacobians) compile
 # only when the target has those instructions, which the default x86-64 (SSE2) builds above do
 # not: with RIGID_TEST_NATIVE the tests that reach them run once more, built for this machine.
 if(RIGID_TEST_NATIVE)
-  add_executable(rigid_tests_native test_batch.cpp test_jacobians_se3.cpp)
-  target_link_libraries(rigid_tests_native PRIVATE rigid::rigid rigid_warnings rigid_test_flags
-                                                   GTest::gtest_main)
+  rigid_add_gtest_executable(rigid_tests_native native "native." test_batch.cpp
+                             test_jacobians_se3.cpp)
   target_compile_options(rigid_tests_native PRIVATE -march=native)
   # GCC 12's AVX-512 intrinsics and -Wmaybe-uninitialized: see bench/CMakeLists.txt.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     target_compile_options(rigid_tests_native PRIVATE -Wno-maybe-uninitialized)
   endif()
-  target_compile_definitions(rigid_tests_native
-                             PRIVATE "RIGID_TEST_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\"")
-  gtest_discover_tests(
-    rigid_tests_native
-    TEST_PREFIX "native."
-    DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS native)
 endif()
 
 # The accuracy table: every kernel against a higher-precision reference (its own executable).

@@ -87,6 +87,23 @@ struct traits<SE3<T>> {
   using Scalar = T;
 };
 
+/// The scalars of se3_jacobian_blocks (below) that both of its implementations use: s = |w|^2,
+/// wv = w.v, the diagonal gd = 1 - beta s of G, and of DG k = 2 beta' (w.v),
+/// m = 2 beta (w.v) + k s and du = 2 alpha' (w.v) (u = alpha v + du w).
+template <class T>
+struct Se3JacobianScalars {
+  T s, wv, gd, k, m, du;
+  EIGEN_ALWAYS_INLINE Se3JacobianScalars(const Vector3<T>& v, const Vector3<T>& w, T beta, T dalpha,
+                                         T dbeta) noexcept {
+    s = w(0) * w(0) + w(1) * w(1) + w(2) * w(2);
+    wv = w(0) * v(0) + w(1) * v(1) + w(2) * v(2);
+    gd = T(1) - beta * s;
+    k = T(2) * dbeta * wv;
+    m = T(2) * beta * wv + k * s;
+    du = T(2) * dalpha * wv;
+  }
+};
+
 #if defined(__AVX2__) && defined(__FMA__) && defined(__GNUC__)
 /// The double-precision se3_jacobian_blocks (below) on 4-lane registers (x, y, z, 0), for a
 /// column-major 6x6 destination p with column stride os. Column j of G is
@@ -99,18 +116,15 @@ EIGEN_ALWAYS_INLINE void se3_jacobian_blocks_avx2(const Vector3<double>& v,
                                                   const Vector3<double>& w, double alpha,
                                                   double beta, double dalpha, double dbeta,
                                                   double* p, Eigen::Index os) noexcept {
-  const double s = w(0) * w(0) + w(1) * w(1) + w(2) * w(2);
-  const double wv = w(0) * v(0) + w(1) * v(1) + w(2) * v(2);
-  const double k = 2.0 * dbeta * wv;
-  const double m = 2.0 * beta * wv + k * s;
-  const double du = 2.0 * dalpha * wv;
+  const Se3JacobianScalars<double> c(v, w, beta, dalpha, dbeta);
   const __m256d W = _mm256_setr_pd(w(0), w(1), w(2), 0.0);
   const __m256d V = _mm256_setr_pd(v(0), v(1), v(2), 0.0);
   const __m256d bt = _mm256_set1_pd(beta);
-  const __m256d U = _mm256_fmadd_pd(_mm256_set1_pd(alpha), V, _mm256_mul_pd(_mm256_set1_pd(du), W));
-  const __m256d BW = _mm256_mul_pd(bt, W);                                        // beta w
-  const __m256d C = _mm256_fmadd_pd(bt, V, _mm256_mul_pd(_mm256_set1_pd(k), W));  // beta v + k w
-  const __m256d gd = _mm256_set1_pd(1.0 - beta * s), mm = _mm256_set1_pd(-m);
+  const __m256d U =
+      _mm256_fmadd_pd(_mm256_set1_pd(alpha), V, _mm256_mul_pd(_mm256_set1_pd(c.du), W));
+  const __m256d BW = _mm256_mul_pd(bt, W);                                          // beta w
+  const __m256d C = _mm256_fmadd_pd(bt, V, _mm256_mul_pd(_mm256_set1_pd(c.k), W));  // beta v + k w
+  const __m256d gd = _mm256_set1_pd(c.gd), mm = _mm256_set1_pd(-c.m);
   const __m256d zero = _mm256_setzero_pd();
   // x e_0 = (0, x2, -x1), x e_1 = (-x2, 0, x0), x e_2 = (x1, -x0, 0): lane 3 (zero) supplies
   // the zero entry.
@@ -170,18 +184,15 @@ EIGEN_ALWAYS_INLINE void se3_jacobian_blocks(const Vector3<T>& v, const Vector3<
   }
 #endif
   const T w0 = w(0), w1 = w(1), w2 = w(2), v0 = v(0), v1 = v(1), v2 = v(2);
-  const T s = w0 * w0 + w1 * w1 + w2 * w2;
-  const T wv = w0 * v0 + w1 * v1 + w2 * v2;
+  const Se3JacobianScalars<T> c(v, w, beta, dalpha, dbeta);
   // G = (1 - beta s) I + beta w w^T + alpha hat(w).
-  const T gd = T(1) - beta * s;
+  const T gd = c.gd;
   const T a0 = alpha * w0, a1 = alpha * w1, a2 = alpha * w2;
   const T b00 = beta * w0 * w0, b11 = beta * w1 * w1, b22 = beta * w2 * w2;
   const T b01 = beta * w0 * w1, b02 = beta * w0 * w2, b12 = beta * w1 * w2;
   // DG = -m I + beta (w v^T + v w^T) + k w w^T + hat(u), u = alpha v + 2 alpha' (w.v) w,
   // k = 2 beta' (w.v), m = 2 beta (w.v) + k s.
-  const T k = T(2) * dbeta * wv;
-  const T m = T(2) * beta * wv + k * s;
-  const T du = T(2) * dalpha * wv;
+  const T k = c.k, m = c.m, du = c.du;
   const T u0 = alpha * v0 + du * w0, u1 = alpha * v1 + du * w1, u2 = alpha * v2 + du * w2;
   const T bw0 = beta * w0, bw1 = beta * w1, bw2 = beta * w2;
   const T kw0 = k * w0, kw1 = k * w1, kw2 = k * w2;

@@ -216,7 +216,8 @@ class SO3Base {
     const auto& c = coeffs();
     const T n2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
     const T h = detail::unit_log_coefficient(n2, abs(c[3]));
-    const T k = T(2) * canonical_sign() * h;
+    const T sg = canonical_sign();
+    const T k = T(2) * sg * h;
     const Tangent w(k * c[0], k * c[1], k * c[2]);
     if (J) {
       // J_r^-1 = (t/2) cot(t/2) I + (1 - (t/2) cot(t/2)) u u^T + hat(w)/2, u = v/|v| the axis.
@@ -227,7 +228,7 @@ class SO3Base {
       // multiply-adds do; built from h throughout, log(J) cost 1.8x the plain log in a loop
       // (bench_jacobians_so3.cpp), this way 1.55x. J's absolute error is a few eps at every t.
       const T r = n2 > std::numeric_limits<T>::min() ? T(1) / n2 : T(0);
-      const T x = c[0], y = c[1], z = c[2], aw = abs(c[3]), sg = canonical_sign();
+      const T x = c[0], y = c[1], z = c[2], aw = abs(c[3]);
       const T rx = r * x, ry = r * y, rz = r * z;
       const T pxx = rx * x, pyy = ry * y, pzz = rz * z, pxy = rx * y, pxz = rx * z, pyz = ry * z;
       const T sx = sg * x, sy = sg * y, sz = sg * z;
