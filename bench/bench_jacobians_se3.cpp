@@ -74,7 +74,9 @@ Xi direct_log(const P& x) noexcept {
   const V3 p(d[4], d[5], d[6]);
   const V3 wxp = w.cross(p);
   Xi xi;
-  xi << p - wxp / 2.0 + cinv * w.cross(wxp), w;
+  // Halves by fixed-size blocks: the comma initializer trips GCC 12's -Warray-bounds under AVX.
+  xi.head<3>() = p - wxp / 2.0 + cinv * w.cross(wxp);
+  xi.tail<3>() = w;
   return xi;
 }
 

@@ -257,8 +257,9 @@ void register_se3() {
   add(g + "/apply_adjoint/eigen", [](benchmark::State& s) {
     run_zip(s, quaternion_translations<T>(0), twists<T>(), [](const QT<T>& x, const Xi& xi) {
       const V3<T> rw = x.first * V3<T>(xi.template tail<3>());
-      Xi out;
-      out << x.first * V3<T>(xi.template head<3>()) + x.second.cross(rw), rw;
+      Xi out;  // halves by fixed-size blocks (the comma initializer: GCC 12 -Warray-bounds)
+      out.template head<3>() = x.first * V3<T>(xi.template head<3>()) + x.second.cross(rw);
+      out.template tail<3>() = rw;
       return out;
     });
   });

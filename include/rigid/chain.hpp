@@ -54,9 +54,7 @@ Vector6<typename DA::Scalar> revolute_screw(const Eigen::MatrixBase<DA>& axis,
         std::invalid_argument,
         "rigid::revolute_screw: the point has a non-finite entry; expected a finite point on the "
         "joint axis");
-  Vector6<T> s;
-  s << q.cross(u), u;
-  return s;
+  return detail::stack(q.cross(u), u);
 }
 
 /// The unit screw axis of a prismatic joint sliding along `axis` (normalised here):
@@ -65,9 +63,7 @@ Vector6<typename DA::Scalar> revolute_screw(const Eigen::MatrixBase<DA>& axis,
 template <class DA>
 Vector6<typename DA::Scalar> prismatic_screw(const Eigen::MatrixBase<DA>& axis) {
   using T = typename DA::Scalar;
-  Vector6<T> s;
-  s << detail::unit_axis(axis, "prismatic_screw"), Vector3<T>::Zero();
-  return s;
+  return detail::stack(detail::unit_axis(axis, "prismatic_screw"), Vector3<T>::Zero());
 }
 
 /// The unit screw axis of a helical joint: rotation about the line through `point` along

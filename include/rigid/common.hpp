@@ -61,6 +61,19 @@ using Matrix4 = Eigen::Matrix<T, 4, 4>;
 template <class T>
 using Matrix6 = Eigen::Matrix<T, 6, 6>;
 
+namespace detail {
+/// The 6-vector (a, b) of two 3-vector expressions, e.g. a twist (v, w). Each half is assigned
+/// through a fixed-size block: Eigen's comma initializer goes through dynamic-size blocks, whose
+/// unreachable 4-wide packet path on a 3-vector GCC 12 reports under AVX (-Warray-bounds).
+template <class A, class B>
+Vector6<typename A::Scalar> stack(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
+  Vector6<typename A::Scalar> out;
+  out.template head<3>() = a;
+  out.template tail<3>() = b;
+  return out;
+}
+}  // namespace detail
+
 /// pi rounded to the scalar type (long double literal keeps it exact for float and double).
 template <class T>
 inline T pi() {

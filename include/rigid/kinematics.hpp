@@ -470,10 +470,8 @@ Vector6<typename SE3Base<D>::Scalar> body_twist(const SE3Base<D>& T_w_b,
   using T = typename SE3Base<D>::Scalar;
   static_assert(detail::is_matrix4<DD>, "T_dot is a 4x4 matrix");
   const Matrix3<T> rt = T_w_b.rotation().matrix().transpose();
-  Vector6<T> xi;
-  xi << rt * T_w_b_dot.template topRightCorner<3, 1>(),
-      vee(Matrix3<T>(rt * T_w_b_dot.template topLeftCorner<3, 3>()));
-  return xi;
+  return detail::stack(rt * T_w_b_dot.template topRightCorner<3, 1>(),
+                       vee(Matrix3<T>(rt * T_w_b_dot.template topLeftCorner<3, 3>())));
 }
 /// Body twist vee(T^-1 Tdot) of a homogeneous matrix T_w_b (assumed a rigid motion).
 template <class DT, class DD, std::enable_if_t<detail::is_matrix4<DT>, int> = 0>
@@ -482,10 +480,8 @@ Vector6<typename DT::Scalar> body_twist(const Eigen::MatrixBase<DT>& T_w_b,
   using T = typename DT::Scalar;
   static_assert(detail::is_matrix4<DD>, "T_dot is a 4x4 matrix");
   const Matrix3<T> rt = T_w_b.template topLeftCorner<3, 3>().transpose();
-  Vector6<T> xi;
-  xi << rt * T_w_b_dot.template topRightCorner<3, 1>(),
-      vee(Matrix3<T>(rt * T_w_b_dot.template topLeftCorner<3, 3>()));
-  return xi;
+  return detail::stack(rt * T_w_b_dot.template topRightCorner<3, 1>(),
+                       vee(Matrix3<T>(rt * T_w_b_dot.template topLeftCorner<3, 3>())));
 }
 
 /// Spatial twist xi_s = vee(Tdot T^-1) = (tdot - w_s x t, vee(Rdot R^T)) of T = T_w_b: w_s is
@@ -498,11 +494,9 @@ Vector6<typename SE3Base<D>::Scalar> spatial_twist(
   static_assert(detail::is_matrix4<DD>, "T_dot is a 4x4 matrix");
   const Vector3<T> w = vee(
       Matrix3<T>(T_w_b_dot.template topLeftCorner<3, 3>() * T_w_b.rotation().matrix().transpose()));
-  Vector6<T> xi;
-  xi << Vector3<T>(T_w_b_dot.template topRightCorner<3, 1>()) -
-            w.cross(Vector3<T>(T_w_b.translation())),
-      w;
-  return xi;
+  return detail::stack(Vector3<T>(T_w_b_dot.template topRightCorner<3, 1>()) -
+                           w.cross(Vector3<T>(T_w_b.translation())),
+                       w);
 }
 /// Spatial twist vee(Tdot T^-1) of a homogeneous matrix T_w_b (assumed a rigid motion).
 template <class DT, class DD, std::enable_if_t<detail::is_matrix4<DT>, int> = 0>
@@ -512,11 +506,9 @@ Vector6<typename DT::Scalar> spatial_twist(const Eigen::MatrixBase<DT>& T_w_b,
   static_assert(detail::is_matrix4<DD>, "T_dot is a 4x4 matrix");
   const Vector3<T> w = vee(Matrix3<T>(T_w_b_dot.template topLeftCorner<3, 3>() *
                                       T_w_b.template topLeftCorner<3, 3>().transpose()));
-  Vector6<T> xi;
-  xi << Vector3<T>(T_w_b_dot.template topRightCorner<3, 1>()) -
-            w.cross(Vector3<T>(T_w_b.template topRightCorner<3, 1>())),
-      w;
-  return xi;
+  return detail::stack(Vector3<T>(T_w_b_dot.template topRightCorner<3, 1>()) -
+                           w.cross(Vector3<T>(T_w_b.template topRightCorner<3, 1>())),
+                       w);
 }
 
 /// Tdot = T hat(xi_b) (4x4): the derivative of T = T_w_b under the body twist xi_b = (v_b, w_b).
@@ -553,9 +545,7 @@ Vector6<typename SE3Base<D>::Scalar> to_body(const SE3Base<D>& T_w_b,
   const Vector3<T> w = xi_s.template tail<3>();
   const Vector3<T> v =
       Vector3<T>(xi_s.template head<3>()) - Vector3<T>(T_w_b.translation()).cross(w);
-  Vector6<T> out;
-  out << rt * v, rt * w;
-  return out;
+  return detail::stack(rt * v, rt * w);
 }
 
 /// Velocity in world axes of a point P that moves in a moving frame b (the lecture notes'

@@ -48,10 +48,7 @@ template <
     class Derived,
     std::enable_if_t<Derived::RowsAtCompileTime == 4 && Derived::ColsAtCompileTime == 4, int> = 0>
 Vector6<typename Derived::Scalar> vee(const Eigen::MatrixBase<Derived>& m) noexcept {
-  using T = typename Derived::Scalar;
-  Vector6<T> xi;
-  xi << m.template topRightCorner<3, 1>(), vee(m.template topLeftCorner<3, 3>());
-  return xi;
+  return detail::stack(m.template topRightCorner<3, 1>(), vee(m.template topLeftCorner<3, 3>()));
 }
 
 /// The small adjoint of a twist xi = (v, w): ad(xi) = [[hat(w), hat(v)], [0, hat(w)]] (6x6), so
@@ -76,9 +73,7 @@ Vector6<typename DA::Scalar> lie_bracket(const Eigen::MatrixBase<DA>& xi,
   using T = typename DA::Scalar;
   const Vector3<T> v1 = xi.template head<3>(), w1 = xi.template tail<3>();
   const Vector3<T> v2 = eta.template head<3>(), w2 = eta.template tail<3>();
-  Vector6<T> out;
-  out << w1.cross(v2) - w2.cross(v1), w1.cross(w2);
-  return out;
+  return detail::stack(w1.cross(v2) - w2.cross(v1), w1.cross(w2));
 }
 
 namespace detail {
@@ -331,8 +326,7 @@ class SE3Base {
     const T cinv = detail::inverse_jacobian_coefficient_from_cot(w.squaredNorm(), c * aw);
     const Vector3 p(d[4], d[5], d[6]);
     const Vector3 wxp = w.cross(p);
-    Tangent xi;
-    xi << p - wxp / T(2) + cinv * w.cross(wxp), w;
+    const Tangent xi = detail::stack(p - wxp / T(2) + cinv * w.cross(wxp), w);
     if (J) {
       const T dc = detail::inverse_jacobian_coefficient_derivative(w.squaredNorm(), c, c * aw);
       detail::se3_jacobian_blocks(Vector3(xi.template head<3>()), w, T(0.5), cinv, T(0), dc, *J);
@@ -551,8 +545,8 @@ class SE3Base {
                   "apply_adjoint takes a 6-vector");
     const Quaternion<T> q = quaternion();
     const Vector3 rw = q.rotate(xi.template tail<3>());
-    Tangent out;
-    out << q.rotate(xi.template head<3>()) + Vector3(translation()).cross(rw), rw;
+    const Tangent out =
+        detail::stack(q.rotate(xi.template head<3>()) + Vector3(translation()).cross(rw), rw);
     if (J_this || J_tau) {
       const Matrix6 a = adjoint();
       if (J_this) *J_this = -a * rigid::ad(Vector6(xi));
