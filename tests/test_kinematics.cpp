@@ -330,9 +330,15 @@ TYPED_TEST(KinematicsTest, ConstantRateStepIsExactToRounding) {
   this->RecordProperty("worst_step_error_in_eps", std::to_string(double(worst / eps<T>())));
 }
 
-TYPED_TEST(KinematicsTest, ConstantRatesOverAMillionStepsDoNotDrift) {
+TYPED_TEST(KinematicsTest, ConstantRatesOverManyStepsDoNotDrift) {
   using T = TypeParam;
+#if defined(NDEBUG)
   const int n = 1000000;
+#else
+  // Unoptimised builds (the sanitizer workflow) take a tenth of the steps: a million cost a
+  // minute per type there. The optimised workflows run the million; the bounds scale with n.
+  const int n = 100000;
+#endif
   const T dt = T(1e-3);
   const V3<T> w(T(0.3), T(-1.1), T(0.7));
   V6<T> xi;
