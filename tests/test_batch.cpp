@@ -230,14 +230,33 @@ TEST(BatchMath, Atan2Sweep) {
   // Every direction of the plane (a dense sweep of the angle, both axes, the octant
   // boundaries 7/16, 11/16, 1 of the reduction) at radii from 1e-300 to 1e300, in ulp of the
   // correctly rounded angle.
-  // Both variants: atan2 (the log kernels) and atan2_trig3 (the Euler kernels, as trig3.hpp).
-  double worst = 0, worst3 = 0;
+  // Both variants: atan2 (the log kernels) and atan2_trig3 (the Euler kernels, as trig3.hpp),
+  // and atan2 on VecD registers (the SO3 log kernel), each lane against the reference.
+  namespace db = rigid::detail::batch;
+  double worst = 0, worst3 = 0, worst_vec = 0;
   auto check = [&](double y, double x) {
     const Ref ref = std::atan2(Ref(y), Ref(x));
-    const double r = rigid::detail::batch::atan2(y, x);
-    const double r3 = rigid::detail::batch::atan2_trig3(y, x);
+    const double r = db::atan2(y, x);
+    const double r3 = db::atan2_trig3(y, x);
+    // The first-quadrant variant (the log kernels) drops cases, not operations: bit for bit.
+    if (x >= 0 && y >= 0 && !std::signbit(x) && !std::signbit(y)) {
+      EXPECT_EQ(db::atan2<true>(y, x), r) << "atan2<true>(" << y << ", " << x << ")";
+    }
     worst = std::max(worst, double(std::abs(Ref(r) - ref) / Ref(ulp_of(ref))));
     worst3 = std::max(worst3, double(std::abs(Ref(r3) - ref) / Ref(ulp_of(ref))));
+#if defined(RIGID_BATCH_VECTOR_EXT)
+    // Lane i holds (y, x) scaled by 2^-i: the same angle, other exponents in each lane.
+    double ys[db::kVecLanes], xs[db::kVecLanes], rv[db::kVecLanes];
+    for (int i = 0; i < db::kVecLanes; ++i) {
+      ys[i] = std::ldexp(y, -i);
+      xs[i] = std::ldexp(x, -i);
+    }
+    db::vstore(rv, db::atan2(db::vload(ys), db::vload(xs)));
+    for (int i = 0; i < db::kVecLanes; ++i) {
+      const Ref ref_i = std::atan2(Ref(ys[i]), Ref(xs[i]));
+      worst_vec = std::max(worst_vec, double(std::abs(Ref(rv[i]) - ref_i) / Ref(ulp_of(ref_i))));
+    }
+#endif
   };
   const int n = 400000;
   const double radii[] = {1e-300, 1e-20, 1.0, 3.7, 1e20, 1e299};
@@ -259,13 +278,24 @@ TEST(BatchMath, Atan2Sweep) {
   }
   RecordProperty("atan2_max_ulp", std::to_string(worst));
   RecordProperty("atan2_trig3_max_ulp", std::to_string(worst3));
+  RecordProperty("atan2_vec_max_ulp", std::to_string(worst_vec));
   // atan2: fdlibm's polynomial (< 2^-57) on the exactly reduced u, and the base angle added
   // once: the division t = mn/mx (0.5 ulp, scaled by at most 1 by atan), the division for u
   // and the final rounding give < 1.5 ulp. atan2_trig3: trig3.hpp's documented < 2 ulp.
   EXPECT_LT(worst, 1.5);
+  EXPECT_LT(worst_vec, 1.5);
   EXPECT_LT(worst3, 2.0);
-  // Zeros and signs as std::atan2, for both.
-  for (auto f : {&rigid::detail::batch::atan2, &rigid::detail::batch::atan2_trig3}) {
+  // Zeros and signs as std::atan2, for all three.
+  auto atan2_vec = [](double y, double x) {
+#if defined(RIGID_BATCH_VECTOR_EXT)
+    return db::atan2(db::splat(y), db::splat(x))[db::kVecLanes - 1];
+#else
+    return db::atan2(y, x);
+#endif
+  };
+  using Fn = double (*)(double, double);
+  const Fn variants[] = {&db::atan2<false, double>, &db::atan2_trig3<double>, Fn(atan2_vec)};
+  for (Fn f : variants) {
     EXPECT_EQ(f(0.0, 0.0), 0.0);
     EXPECT_TRUE(std::signbit(f(-0.0, 1.0)));
     EXPECT_EQ(f(0.0, -1.0), rigid::pi<double>());

@@ -30,7 +30,9 @@
 // the compiler vectorises. Inputs outside a polynomial's domain (|w| > pi for SO3 exp, angles
 // beyond +-7 rad, Euler angles within a few ulp of gimbal lock, invalid matrices or
 // quaternions) are rare; their lanes are recomputed by the scalar API after the block, so
-// every case has exactly the scalar semantics.
+// every case has exactly the scalar semantics. The SO3 log of doubles is the one kernel written
+// on vector registers itself (detail::batch::VecD, GCC's and Clang's vector extensions), as
+// GCC leaves its selects as branches at -O2, and so the loop scalar.
 //
 // Not every kernel is staged: where a column is only a few multiply-adds, moving it into the
 // SoA buffers and back costs more than the arithmetic saves. SO3 compose and, for double
@@ -343,20 +345,41 @@ EIGEN_ALWAYS_INLINE void compose_columns(const T* a, Index sa, const T* b, Index
   }
 }
 
-/// canonical_sign(x, y, z, w) as selects.
+/// canonical_sign(x, y, z, w) as selects (T a scalar or VecD).
 template <class T>
 EIGEN_ALWAYS_INLINE T canonical_sign_select(T x, T y, T z, T w) noexcept {
-  const T first = x != T(0) ? x : (y != T(0) ? y : z);
-  const T s0 = first < T(0) ? T(-1) : T(1);
-  return w > T(0) ? T(1) : (w < T(0) ? T(-1) : s0);
+  const T one = splat_as(x, 1.0), minus_one = splat_as(x, -1.0);
+  const T first = x != 0 ? x : (y != 0 ? y : z);
+  const T s0 = first < 0 ? minus_one : one;
+  return w > 0 ? one : (w < 0 ? minus_one : s0);
+}
+
+/// The rotation part of log on lanes (T a scalar or VecD; S the scalar of the result):
+/// w = k (x, y, z) with k = 2 sign c, c = atan(|v|/|w|)/|v| as detail::unit_log_coefficient
+/// (the angle by the polynomial atan2, in double), given n2 = |v|^2 and n = sqrt(n2). Also
+/// returns c and aw = |qw|, which SE3's log needs.
+template <class S, class T>
+EIGEN_ALWAYS_INLINE void so3_log_lanes(T x, T y, T z, T qw, T n2, T n, T& w0, T& w1, T& w2, T& c,
+                                       T& aw) noexcept {
+  aw = lane_abs(qw);
+  const T h = static_cast<T>(atan2<true>(widen(n), widen(aw)));
+  // c = (1 - n2/(3 aw^2))/aw for n2 < eps, else h/n: the operands selected, one division.
+  const auto small = n2 < epsilon<S>();
+  const T num_small = S(1) - n2 / (S(3) * aw * aw);
+  c = (small ? num_small : h) / (small ? aw : n);
+  const T k = S(2) * canonical_sign_select(x, y, z, qw) * c;
+  w0 = k * x;
+  w1 = k * y;
+  w2 = k * z;
 }
 
 /// wrap_angle_once as selects: (-3 pi, 3 pi] -> (-pi, pi].
-template <class T>
-EIGEN_ALWAYS_INLINE T wrap_once_select(T x) noexcept {
-  const T p = pi<T>();
-  const T two_pi = T(2) * p;
-  return x - (x > p ? two_pi : (x <= -p ? -two_pi : T(0)));
+template <class V>
+EIGEN_ALWAYS_INLINE V wrap_once_select(V x) noexcept {
+  using S = lane_scalar_t<V>;
+  const S p = pi<S>();
+  const V two_pi = splat_as(x, S(2) * p);
+  return x - (x > p ? two_pi : (x <= -p ? -two_pi : splat_as(x, 0.0)));
 }
 
 /// The rotation-matrix test of detail::check_rotation_matrix: e^2 for the column-major R.
@@ -658,21 +681,24 @@ void log(In<scalar_t<G>, traits<G>::params> elements, Out<scalar_t<G>, traits<G>
       n2a[j] = x * x + y * y + z * z;
     }
     db::sqrt_lanes(n2a, na);
-    for (int j = 0; j < kBlock; ++j) {
-      const T x = q[0][j], y = q[1][j], z = q[2][j], qw = q[3][j];
-      const T n2 = n2a[j], n = na[j];
-      const T aw = std::abs(qw);
-      const T c_small = (T(1) - n2 / (T(3) * aw * aw)) / aw;
-      const T h = static_cast<T>(db::atan2(static_cast<double>(n), static_cast<double>(aw)));
-      const T c_big = h / n;
-      const T c = n2 < epsilon<T>() ? c_small : c_big;
-      const T k = T(2) * db::canonical_sign_select(x, y, z, qw) * c;
-      const T w0 = k * x, w1 = k * y, w2 = k * z;
-      if constexpr (KO == 3) {
-        o[0][j] = w0;
-        o[1][j] = w1;
-        o[2][j] = w2;
-      } else {
+    if constexpr (KO == 3) {
+      db::for_lanes<T>([&](int j, auto lanes) {  // VecD lanes for double (see for_lanes)
+        using V = decltype(lanes);
+        V w0, w1, w2, c, aw;
+        db::so3_log_lanes<T>(db::ld<V>(q[0], j), db::ld<V>(q[1], j), db::ld<V>(q[2], j),
+                             db::ld<V>(q[3], j), db::ld<V>(n2a, j), db::ld<V>(na, j), w0, w1, w2, c,
+                             aw);
+        db::st(o[0], j, w0);
+        db::st(o[1], j, w1);
+        db::st(o[2], j, w2);
+      });
+    } else {
+      // SE3: lane by lane in T (the series below is scalar code), which the compiler
+      // vectorises where it can if-convert the selects (AVX-512 here; not AVX2 or -O2).
+      for (int j = 0; j < kBlock; ++j) {
+        const T x = q[0][j], y = q[1][j], z = q[2][j];
+        T w0, w1, w2, c, aw;
+        db::so3_log_lanes<T>(x, y, z, q[3][j], n2a[j], na[j], w0, w1, w2, c, aw);
         // v = J_l(w)^-1 t = t - w x t / 2 + cinv w x (w x t), cinv as
         // detail::inverse_jacobian_coefficient_from_cot(|w|^2, c |qw|).
         const T t2 = (w0 * w0 + w1 * w1) + w2 * w2;
@@ -1021,33 +1047,33 @@ void to_quaternion(In<scalar_t<E>, 3> angles, Out<scalar_t<E>, 4> out) {
       angles.data(), angles.outerStride(), out.data(), out.outerStride(), angles.cols(),
       [&](const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT e, db::Lanes<T, 4>& RIGID_BATCH_RESTRICT q,
           int m, Eigen::Index) {
-        for (int j = 0; j < kBlock; ++j) {
-          double sd[3], cd[3];
-          db::sincos_small(static_cast<double>(T(T(0.5) * e[0][j])), sd[0], cd[0]);
-          db::sincos_small(static_cast<double>(T(T(0.5) * e[1][j])), sd[1], cd[1]);
-          db::sincos_small(static_cast<double>(T(T(0.5) * e[2][j])), sd[2], cd[2]);
-          const T sa = T(sd[0]), ca = T(cd[0]), sb = T(sd[1]), cb = T(cd[1]), cc = T(cd[2]);
-          const T sc = rigid::detail::signed_by<Axes::third_sign>(T(sd[2]));
-          T v[3], w;
+        db::for_lanes<T>([&](int j, auto lanes) {
+          using V = decltype(lanes);
+          decltype(db::widen(lanes)) sd[3], cd[3];
+          for (int a = 0; a < 3; ++a)
+            db::sincos_small(db::widen(V(T(0.5) * db::ld<V>(e[a], j))), sd[a], cd[a]);
+          const V sa = V(sd[0]), ca = V(cd[0]), sb = V(sd[1]), cb = V(cd[1]), cc = V(cd[2]);
+          const V sc = rigid::detail::signed_by<Axes::third_sign>(V(sd[2]));
+          V v[3], w;
           if constexpr (E::is_proper) {
-            const T cs = ca * cc - sa * sc, sp = ca * sc + sa * cc;
-            const T cdd = ca * cc + sa * sc, sdd = sa * cc - ca * sc;
+            const V cs = ca * cc - sa * sc, sp = ca * sc + sa * cc;
+            const V cdd = ca * cc + sa * sc, sdd = sa * cc - ca * sc;
             w = cb * cs;
             v[0] = cb * sp;
             v[1] = sb * cdd;
             v[2] = sb * sdd;
           } else {
-            const T cacb = ca * cb, sasb = sa * sb, sacb = sa * cb, casb = ca * sb;
+            const V cacb = ca * cb, sasb = sa * sb, sacb = sa * cb, casb = ca * sb;
             w = cacb * cc - sasb * sc;
             v[0] = sacb * cc + casb * sc;
             v[1] = casb * cc - sacb * sc;
             v[2] = cacb * sc + sasb * cc;
           }
-          q[Axes::i][j] = v[0];
-          q[Axes::j][j] = v[1];
-          q[Axes::k][j] = rigid::detail::signed_by<Axes::parity>(v[2]);
-          q[3][j] = w;
-        }
+          db::st(q[Axes::i], j, v[0]);
+          db::st(q[Axes::j], j, v[1]);
+          db::st(q[Axes::k], j, rigid::detail::signed_by<Axes::parity>(v[2]));
+          db::st(q[3], j, w);
+        });
         for (int j = 0; j < m; ++j) {
           // Half angles beyond the reduction's domain (|angle| > 14): the scalar path.
           const T lim = T(14);
@@ -1089,24 +1115,25 @@ void from_quaternion(In<scalar_t<E>, 4> q, Out<scalar_t<E>, 3> out) {
         }
         db::sqrt_lanes(s2a[0], sa[0]);
         db::sqrt_lanes(s2a[1], sa[1]);
-        for (int j = 0; j < kBlock; ++j) {
-          const T w = c[3][j];
-          const T v0 = c[Axes::i][j], v1 = c[Axes::j][j];
-          const T v2 = rigid::detail::signed_by<Axes::parity>(T(c[Axes::k][j]));
-          const T qw = E::is_proper ? w : T(w - v1), qx = E::is_proper ? v0 : T(v0 - v2);
-          const T qy = E::is_proper ? v1 : T(v1 + w), qz = E::is_proper ? v2 : T(v2 + v0);
-          const T n_wx = sa[0][j], n_yz = sa[1][j];
-          const T a0 = T(db::atan2_trig3(static_cast<double>(n_yz), static_cast<double>(n_wx)));
-          const T h = T(db::atan2_trig3(static_cast<double>(qx), static_cast<double>(qw)));
-          const T d = T(db::atan2_trig3(static_cast<double>(qz), static_cast<double>(qy)));
-          const T b = T(2) * a0;
-          const T be = E::is_proper ? b : T(b - pi<T>() / T(2));
-          const T al = h + d;
-          const T ga = E::is_proper ? T(h - d) : rigid::detail::signed_by<-Axes::parity>(T(h - d));
-          o[0][j] = db::wrap_once_select(al);
-          o[1][j] = be;
-          o[2][j] = db::wrap_once_select(ga);
-        }
+        db::for_lanes<T>([&](int j, auto lanes) {
+          using V = decltype(lanes);
+          const V w = db::ld<V>(c[3], j);
+          const V v0 = db::ld<V>(c[Axes::i], j), v1 = db::ld<V>(c[Axes::j], j);
+          const V v2 = rigid::detail::signed_by<Axes::parity>(db::ld<V>(c[Axes::k], j));
+          const V qw = E::is_proper ? w : V(w - v1), qx = E::is_proper ? v0 : V(v0 - v2);
+          const V qy = E::is_proper ? v1 : V(v1 + w), qz = E::is_proper ? v2 : V(v2 + v0);
+          const V n_wx = db::ld<V>(sa[0], j), n_yz = db::ld<V>(sa[1], j);
+          const V a0 = V(db::atan2_trig3(db::widen(n_yz), db::widen(n_wx)));
+          const V h = V(db::atan2_trig3(db::widen(qx), db::widen(qw)));
+          const V d = V(db::atan2_trig3(db::widen(qz), db::widen(qy)));
+          const V b = T(2) * a0;
+          const V be = E::is_proper ? b : V(b - pi<T>() / T(2));
+          const V al = h + d;
+          const V ga = E::is_proper ? V(h - d) : rigid::detail::signed_by<-Axes::parity>(V(h - d));
+          db::st(o[0], j, db::wrap_once_select(al));
+          db::st(o[1], j, be);
+          db::st(o[2], j, db::wrap_once_select(ga));
+        });
         for (int j = 0; j < m; ++j) {
           const T n2 =
               c[0][j] * c[0][j] + c[1][j] * c[1][j] + c[2][j] * c[2][j] + c[3][j] * c[3][j];

@@ -18,13 +18,15 @@
 //   reduction as one two-part constant, so that the result is rounded once; atan2(0, 0) = 0
 //   and the sign of a zero y is kept. Error < 1.5 ulp (the test sweeps the unit circle and
 //   the ratio range against long double std::atan2). For the log kernels, whose scalar path
-//   calls libm's atan.
+//   calls libm's atan. A template: V is double, or VecD (below) for the hand-vectorised SO3
+//   log kernel, with the same operations in the same order, so both round alike.
 // - atan2_trig3(y, x): trig3.hpp's own atan2 (one division, < 2 ulp), for the Euler kernels,
 //   so that they round exactly as the scalar Euler conversions do.
 #pragma once
 
 #include <Eigen/Core>
 #include <cmath>
+#include <type_traits>
 
 namespace rigid::detail::batch {
 
@@ -33,9 +35,81 @@ namespace rigid::detail::batch {
 /// polynomials, and a block of 9 rows (a rotation matrix) is still only 1.2 kB of stack.
 inline constexpr int kBlock = 16;
 
+// GCC's and Clang's vector extensions: VecD is a native register of doubles (2 lanes, 4 under
+// AVX), whose arithmetic and comparisons are written as on scalars and compiled to SIMD
+// instructions wherever the target has them (SSE2, AVX, NEON; plain scalar code elsewhere).
+// For the kernels that the loop vectoriser leaves scalar at -O2 (no -march): GCC 12 does not
+// if-convert a select whose arms hold floating-point operations (-ftrapping-math), and its
+// jump threading and PRE put such operations back into the arms however the select is
+// written, so written as vectors the selects stay selects. Comparisons give VecL masks of all
+// ones or zeros per lane; `m ? a : b` selects lane by lane in both compilers.
+#if defined(__GNUC__)
+#define RIGID_BATCH_VECTOR_EXT 1
+#if defined(__AVX__)
+inline constexpr int kVecLanes = 4;
+#else
+inline constexpr int kVecLanes = 2;
+#endif
+typedef double VecD __attribute__((vector_size(8 * kVecLanes)));
+typedef long long VecL __attribute__((vector_size(8 * kVecLanes)));
+
+EIGEN_ALWAYS_INLINE VecD splat(double c) noexcept {
+  VecD v{};  // (not VecD{} + c, which turns -0.0 into +0.0)
+  for (int i = 0; i < kVecLanes; ++i) v[i] = c;
+  return v;
+}
+EIGEN_ALWAYS_INLINE VecD vload(const double* p) noexcept {
+  VecD v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+EIGEN_ALWAYS_INLINE void vstore(double* p, VecD v) noexcept { __builtin_memcpy(p, &v, sizeof v); }
+#endif
+
+/// The scalar of a lane type: float, double, or double for VecD.
+template <class V>
+struct lane_scalar {
+  using type = V;
+};
+#if defined(RIGID_BATCH_VECTOR_EXT)
+template <>
+struct lane_scalar<VecD> {
+  using type = double;
+};
+#endif
+template <class V>
+using lane_scalar_t = typename lane_scalar<V>::type;
+
+/// Lane-generic helpers of the template kernels: on double the std functions, on VecD the same
+/// operations by sign-bit masks (abs, copysign) and a lane-wise select.
+EIGEN_ALWAYS_INLINE float splat_as(float, double c) noexcept { return static_cast<float>(c); }
+EIGEN_ALWAYS_INLINE double splat_as(double, double c) noexcept { return c; }
+/// The lanes in double: float widened (the kernels evaluate sin/cos/atan2 in double), double
+/// and VecD as they are.
+EIGEN_ALWAYS_INLINE double widen(float x) noexcept { return x; }
+EIGEN_ALWAYS_INLINE double widen(double x) noexcept { return x; }
+EIGEN_ALWAYS_INLINE float lane_abs(float x) noexcept { return std::abs(x); }
+EIGEN_ALWAYS_INLINE double lane_abs(double x) noexcept { return std::abs(x); }
+EIGEN_ALWAYS_INLINE double lane_copysign(double m, double s) noexcept {
+  return std::copysign(m, s);
+}
+#if defined(RIGID_BATCH_VECTOR_EXT)
+EIGEN_ALWAYS_INLINE VecD splat_as(VecD, double c) noexcept { return splat(c); }
+EIGEN_ALWAYS_INLINE VecD widen(VecD x) noexcept { return x; }
+EIGEN_ALWAYS_INLINE VecD lane_abs(VecD x) noexcept {
+  return reinterpret_cast<VecD>(reinterpret_cast<VecL>(x) & ~reinterpret_cast<VecL>(splat(-0.0)));
+}
+EIGEN_ALWAYS_INLINE VecD lane_copysign(VecD m, VecD s) noexcept {
+  const VecL sign = reinterpret_cast<VecL>(splat(-0.0));
+  return reinterpret_cast<VecD>((reinterpret_cast<VecL>(lane_abs(m))) |
+                                (reinterpret_cast<VecL>(s) & sign));
+}
+#endif
+
 /// sin(x) and cos(x) for |x| <= 7 (precondition), < 1 ulp; see the header comment. (These
 /// three are forced inline: GCC -O2 otherwise calls them from the lane loops.)
-EIGEN_ALWAYS_INLINE void sincos_small(double x, double& s, double& c) noexcept {
+template <class V>
+EIGEN_ALWAYS_INLINE void sincos_small(V x, V& s, V& c) noexcept {
   constexpr double two_over_pi = 6.36619772367581382433e-01;
   constexpr double p1 = 1.57079632673412561417e+00;
   constexpr double p2 = 6.07710050630396597660e-11;
@@ -49,42 +123,50 @@ EIGEN_ALWAYS_INLINE void sincos_small(double x, double& s, double& c) noexcept {
   // Adding 1.5 * 2^52 rounds x 2/pi to the nearest integer k (|k| <= 4 here). -ffast-math may
   // fold that away (and the compensated sums below, which then lose their extra bits), so it
   // gets nearbyint instead.
+  const auto K = [&](double v) { return splat_as(x, v); };  // a constant as a V
 #if defined(__FAST_MATH__)
-  const double k = std::nearbyint(x * two_over_pi);
+  V k = x * two_over_pi;
+  if constexpr (std::is_same_v<V, double>) {
+    k = std::nearbyint(k);
+  } else {
+    for (int i = 0; i < kVecLanes; ++i) k[i] = std::nearbyint(k[i]);
+  }
 #else
   constexpr double magic = 6755399441055744.0;
-  const double k = (x * two_over_pi + magic) - magic;
+  const V k = (x * two_over_pi + magic) - magic;
 #endif
-  const double y = x - k * p1;  // exact (Sterbenz)
-  const double t = k * p2;      // exact
-  const double r = y - t;
-  const double bv = r - y;
-  const double rl = ((y - (r - bv)) - (t + bv)) - k * p3;
-  const double z = r * r;
-  const double hz = 0.5 * z;
-  const double z2 = z * z;
-  const double z4 = z2 * z2;
-  const double sp = (s1 + z * s2) + z2 * (s3 + z * s4) + z4 * (s5 + z * s6);
-  const double cp = (c1 + z * c2) + z2 * (c3 + z * c4) + z4 * (c5 + z * c6);
-  const double ps = r + (r * z * sp + (rl - rl * hz));
-  const double w = 1.0 - hz;
-  const double pc = w + ((((1.0 - w) - hz) + z2 * cp) - r * rl);
+  const V y = x - k * p1;  // exact (Sterbenz)
+  const V t = k * p2;      // exact
+  const V r = y - t;
+  const V bv = r - y;
+  const V rl = ((y - (r - bv)) - (t + bv)) - k * p3;
+  const V z = r * r;
+  const V hz = 0.5 * z;
+  const V z2 = z * z;
+  const V z4 = z2 * z2;
+  const V sp = (s1 + z * s2) + z2 * (s3 + z * s4) + z4 * (s5 + z * s6);
+  const V cp = (c1 + z * c2) + z2 * (c3 + z * c4) + z4 * (c5 + z * c6);
+  const V ps = r + (r * z * sp + (rl - rl * hz));
+  const V w = 1.0 - hz;
+  const V pc = w + ((((1.0 - w) - hz) + z2 * cp) - r * rl);
   // The quadrant m = k mod 4 in {0, 1, 2, 3}: sin = (s, c, -s, -c), cos = (c, -s, -c, s).
   // (Selects of constants and of values computed anyway: a select between two arithmetic
   // results would be turned into a branch, which no vectoriser accepts without AVX-512.)
-  const double m0 = k + (k < 0.0 ? 4.0 : 0.0);
-  const double m = m0 - (m0 > 3.5 ? 4.0 : 0.0);
-  const bool odd = std::abs(m - 2.0) == 1.0;
-  const double sv = odd ? pc : ps;
-  const double cv = odd ? ps : pc;
-  const double sr = sv * (m > 1.5 ? -1.0 : 1.0);
-  c = cv * (std::abs(m - 1.5) < 1.0 ? -1.0 : 1.0);
+  const V m0 = k + (k < 0.0 ? K(4.0) : K(0.0));
+  const V m = m0 - (m0 > 3.5 ? K(4.0) : K(0.0));
+  const auto odd = lane_abs(m - 2.0) == 1.0;
+  const V sv = odd ? pc : ps;
+  const V cv = odd ? ps : pc;
+  const V sr = sv * (m > 1.5 ? K(-1.0) : K(1.0));
+  c = cv * (lane_abs(m - 1.5) < 1.0 ? K(-1.0) : K(1.0));
   s = x == 0.0 ? x : sr;  // sin(-0) = -0
 }
 
 /// atan2(y, x) for finite y, x below 1e300 in magnitude (precondition), < 2 ulp; see the
 /// header comment. Quadrants and signed zeros as std::atan2, atan2(+-0, 0) = +-0.
-EIGEN_ALWAYS_INLINE double atan2(double y, double x) noexcept {
+/// NonNegative: the precondition x, y >= +0 as well, and the same result by fewer selects.
+template <bool NonNegative = false, class V>
+EIGEN_ALWAYS_INLINE V atan2(V y, V x) noexcept {
   constexpr double a0 = 3.33333333333329318027e-01, a1 = -1.99999999998764832476e-01,
                    a2 = 1.42857142725034663711e-01, a3 = -1.11111104054623557880e-01,
                    a4 = 9.09088713343650656196e-02, a5 = -7.69187620504482999495e-02,
@@ -104,51 +186,67 @@ EIGEN_ALWAYS_INLINE double atan2(double y, double x) noexcept {
                    pio2_p_half_lo = 2.840609691912021617100e-17;  // pi/2 + atan 1/2
   constexpr double three_pio4_hi = 2.356194490192344836998e+00,
                    three_pio4_lo = 9.194034422677077600383e-17;  // 3 pi/4
-  const double ax = std::abs(x), ay = std::abs(y);
-  const bool swap = ay > ax;
-  const double mx = swap ? ay : ax;
-  const double mn = swap ? ax : ay;
-  // t = mn/mx in [0, 1] (one rounding, as atan(y/x) would have), then fdlibm's reduction
-  // u = t, (2t - 1)/(2 + t) or (t - 1)/(t + 1), |u| <= 7/16, whose numerators are exact
-  // (Sterbenz). Written as one formula each (2t = t + t; the other terms 0, 1, 2 or t) so that
-  // no arithmetic sits inside a select. atan2(0, 0) = 0 from t = 0/1.
-  const double t = mn / (mx + (mx == 0.0 ? 1.0 : 0.0));
-  const bool mid = t > 0.4375;
-  const bool high = t > 0.6875;
-  const bool mid_only = mid && !high;
-  const double num = (t + (mid_only ? t : 0.0)) - (mid ? 1.0 : 0.0);
-  const double den = (mid ? t : 0.0) + (mid_only ? 2.0 : 1.0);
-  const double u = num / den;
-  const double z = u * u;
-  const double w = z * z;
-  const double t1 = z * (a0 + w * (a2 + w * (a4 + w * (a6 + w * (a8 + w * a10)))));
-  const double t2 = w * (a1 + w * (a3 + w * (a5 + w * (a7 + w * a9))));
-  const double p = u - u * (t1 + t2);  // atan(u)
+  const auto k = [&](double c) { return splat_as(x, c); };       // a constant as a V
+  const V ax = lane_abs(x), ay = lane_abs(y);
+  const auto swap = ay > ax;
+  const V mx = swap ? ay : ax;
+  const V mn = swap ? ax : ay;
+  // fdlibm's reduction of t = mn/mx in [0, 1] to u = t, (2t - 1)/(2 + t) or (t - 1)/(t + 1),
+  // |u| <= 7/16, with t folded into one division: u = mn/mx, (2 mn - mx)/(2 mx + mn) or
+  // (mn - mx)/(mn + mx), whose numerators are exact (Sterbenz), so u takes two roundings.
+  // Written as one formula each (2 a = a + a; the other terms 0 or an operand) so that no
+  // arithmetic sits inside a select. atan2(0, 0) = 0 from u = 0/1.
+  const auto mid = mn > 0.4375 * mx;
+  const auto high = mn > 0.6875 * mx;
+  const auto mid_only = (mn > 0.4375 * mx) & (mn <= 0.6875 * mx);  // finite: mid && !high
+  const V num = (mn + (mid_only ? mn : k(0.0))) - (mid ? mx : k(0.0));
+  const V den0 = (mx + (mid_only ? mx : k(0.0))) + (mid ? mn : k(0.0));
+  const V u = num / (den0 + (den0 == 0.0 ? k(1.0) : k(0.0)));
+  const V z = u * u;
+  const V w = z * z;
+  // fdlibm's two halves of the polynomial in w = u^4, each by Estrin's scheme (depth 3 instead
+  // of Horner's 5: the kernel is latency-bound); all coefficients of a half have one sign.
+  const V w2 = w * w;
+  const V t1 = z * (((a0 + w * a2) + w2 * (a4 + w * a6)) + (w2 * w2) * (a8 + w * a10));
+  const V t2 = w * (((a1 + w * a3) + w2 * (a5 + w * a7)) + (w2 * w2) * a9);
+  const V p = u - u * (t1 + t2);  // atan(u)
   // atan2(|y|, x) = c + sg (b + p) with b in {0, atan 1/2, pi/4} (the reduction), c in
   // {0, pi/2, pi} and sg = +-1 (the octant). The base angle c + sg b is one two-part constant
   // per case, so that the result takes a single rounding of size: C_hi + (C_lo + sg p).
   // sx = -1 for x < 0 or x = -0, else 1 (a factor, and compared once for all the selects).
-  const double sx = std::copysign(1.0, x);
-  const bool xneg = sx < 0.0;
-  const double sg = swap ? -sx : sx;
-  const double low_hi = swap ? pio2_hi : (xneg ? pi_hi : 0.0);
-  const double low_lo = swap ? pio2_lo : (xneg ? pi_lo : 0.0);
-  const double mid_hi =
-      swap ? (xneg ? pio2_p_half_hi : pio2_m_half_hi) : (xneg ? pi_m_half_hi : half_hi);
-  const double mid_lo =
-      swap ? (xneg ? pio2_p_half_lo : pio2_m_half_lo) : (xneg ? pi_m_half_lo : half_lo);
-  const double high_hi = xneg ? three_pio4_hi : pio4_hi;
-  const double high_lo = xneg ? three_pio4_lo : pio4_lo;
-  const double c_hi = high ? high_hi : (mid ? mid_hi : low_hi);
-  const double c_lo = high ? high_lo : (mid ? mid_lo : low_lo);
-  return std::copysign(c_hi + (c_lo + sg * p), y);
+  if constexpr (NonNegative) {
+    // x, y >= +0 (the log kernels' |v|, |w|): sx = 1, so half of the cases below go away.
+    const V sg = swap ? k(-1.0) : k(1.0);
+    const V mid_hi = swap ? k(pio2_m_half_hi) : k(half_hi);
+    const V mid_lo = swap ? k(pio2_m_half_lo) : k(half_lo);
+    const V low_hi = swap ? k(pio2_hi) : k(0.0);
+    const V low_lo = swap ? k(pio2_lo) : k(0.0);
+    const V c_hi = high ? k(pio4_hi) : (mid ? mid_hi : low_hi);
+    const V c_lo = high ? k(pio4_lo) : (mid ? mid_lo : low_lo);
+    return c_hi + (c_lo + sg * p);
+  }
+  const V sx = lane_copysign(k(1.0), x);
+  const auto xneg = sx < 0.0;
+  const V sg = swap ? -sx : sx;
+  const V low_hi = swap ? k(pio2_hi) : (xneg ? k(pi_hi) : k(0.0));
+  const V low_lo = swap ? k(pio2_lo) : (xneg ? k(pi_lo) : k(0.0));
+  const V mid_hi =
+      swap ? (xneg ? k(pio2_p_half_hi) : k(pio2_m_half_hi)) : (xneg ? k(pi_m_half_hi) : k(half_hi));
+  const V mid_lo =
+      swap ? (xneg ? k(pio2_p_half_lo) : k(pio2_m_half_lo)) : (xneg ? k(pi_m_half_lo) : k(half_lo));
+  const V high_hi = xneg ? k(three_pio4_hi) : k(pio4_hi);
+  const V high_lo = xneg ? k(three_pio4_lo) : k(pio4_lo);
+  const V c_hi = high ? high_hi : (mid ? mid_hi : low_hi);
+  const V c_lo = high ? high_lo : (mid ? mid_lo : low_lo);
+  return lane_copysign(c_hi + (c_lo + sg * p), y);
 }
 
 /// atan2(y, x) exactly as detail/trig3.hpp evaluates it (the scalar Euler conversions' path):
 /// t = min/max folded into the numerator and denominator of fdlibm's reduction, base angle and
 /// quadrant added with two-part constants; < 2 ulp. The Euler batch kernels use it so that
 /// they round as the scalar ones do; `atan2` above is the more accurate one for log.
-EIGEN_ALWAYS_INLINE double atan2_trig3(double y, double x) noexcept {
+template <class V>
+EIGEN_ALWAYS_INLINE V atan2_trig3(V y, V x) noexcept {
   constexpr double a0 = 3.33333333333329318027e-01, a1 = -1.99999999998764832476e-01,
                    a2 = 1.42857142725034663711e-01, a3 = -1.11111104054623557880e-01,
                    a4 = 9.09088713343650656196e-02, a5 = -7.69187620504482999495e-02,
@@ -159,32 +257,63 @@ EIGEN_ALWAYS_INLINE double atan2_trig3(double y, double x) noexcept {
   constexpr double pio4_hi = 7.85398163397448278999e-01, pio4_lo = 3.06161699786838301793e-17;
   constexpr double pio2_hi = 1.57079632679489655800e+00, pio2_lo = 6.12323399573676603587e-17;
   constexpr double pi_hi = 3.14159265358979311600e+00, pi_lo = 1.22464679914735317720e-16;
-  const double ax = std::abs(x), ay = std::abs(y);
-  const bool swap = ay > ax;
-  const double mx = swap ? ay : ax;
-  const double mn = swap ? ax : ay;
-  const bool mid = mn > 0.4375 * mx;
-  const bool high = mn > 0.6875 * mx;
+  const auto k = [&](double c) { return splat_as(x, c); };  // a constant as a V
+  const V ax = lane_abs(x), ay = lane_abs(y);
+  const auto swap = ay > ax;
+  const V mx = swap ? ay : ax;
+  const V mn = swap ? ax : ay;
+  const auto mid = mn > 0.4375 * mx;
+  const auto high = mn > 0.6875 * mx;
   // trig3's num = high ? mn - mx : (mid ? 2 mn - mx : mn) and den = high ? mn + mx :
   // (mid ? 2 mx + mn : mx) as one formula each (2 a = a + a; the other terms 0 or an operand).
-  const bool mid_only = mid && !high;
-  const double num = (mn + (mid_only ? mn : 0.0)) - (mid ? mx : 0.0);
-  const double den0 = (mx + (mid_only ? mx : 0.0)) + (mid ? mn : 0.0);
-  const double den = den0 + (den0 == 0.0 ? 1.0 : 0.0);  // atan2(0, 0) = 0
-  const double u = num / den;
-  const double z = u * u;
-  const double w = z * z;
-  const double t1 = z * (a0 + w * (a2 + w * (a4 + w * (a6 + w * (a8 + w * a10)))));
-  const double t2 = w * (a1 + w * (a3 + w * (a5 + w * (a7 + w * a9))));
-  const double b_hi = high ? pio4_hi : (mid ? half_hi : 0.0);
-  const double b_lo = high ? pio4_lo : (mid ? half_lo : 0.0);
-  const double r0 = b_hi + ((u - u * (t1 + t2)) + b_lo);  // atan(mn/mx) in [0, pi/4]
-  const double sx = std::copysign(1.0, x);
-  const bool xneg = sx < 0.0;
-  const double c_hi = swap ? pio2_hi : (xneg ? pi_hi : 0.0);
-  const double c_lo = swap ? pio2_lo : (xneg ? pi_lo : 0.0);
-  const double r1 = r0 * (swap ? -sx : sx);
-  return std::copysign((c_hi + r1) + c_lo, y);
+  const auto mid_only = (mn > 0.4375 * mx) & (mn <= 0.6875 * mx);  // finite: mid && !high
+  const V num = (mn + (mid_only ? mn : k(0.0))) - (mid ? mx : k(0.0));
+  const V den0 = (mx + (mid_only ? mx : k(0.0))) + (mid ? mn : k(0.0));
+  const V den = den0 + (den0 == 0.0 ? k(1.0) : k(0.0));  // atan2(0, 0) = 0
+  const V u = num / den;
+  const V z = u * u;
+  const V w = z * z;
+  const V t1 = z * (a0 + w * (a2 + w * (a4 + w * (a6 + w * (a8 + w * a10)))));
+  const V t2 = w * (a1 + w * (a3 + w * (a5 + w * (a7 + w * a9))));
+  const V b_hi = high ? k(pio4_hi) : (mid ? k(half_hi) : k(0.0));
+  const V b_lo = high ? k(pio4_lo) : (mid ? k(half_lo) : k(0.0));
+  const V r0 = b_hi + ((u - u * (t1 + t2)) + b_lo);  // atan(mn/mx) in [0, pi/4]
+  const V sx = lane_copysign(k(1.0), x);
+  const auto xneg = sx < 0.0;
+  const V c_hi = swap ? k(pio2_hi) : (xneg ? k(pi_hi) : k(0.0));
+  const V c_lo = swap ? k(pio2_lo) : (xneg ? k(pi_lo) : k(0.0));
+  const V r1 = r0 * (swap ? -sx : sx);
+  return lane_copysign((c_hi + r1) + c_lo, y);
+}
+
+/// The lane loop of a block: f(j, V{}) for each group of lanes starting at j, with V = VecD
+/// (kVecLanes lanes) for double where the vector extensions exist, else V = T (one lane). The
+/// kernels' lane code is written once, generic in V, and reads and writes lanes by ld and st.
+template <class T, class F>
+EIGEN_ALWAYS_INLINE void for_lanes(F&& f) {
+#if defined(RIGID_BATCH_VECTOR_EXT)
+  if constexpr (std::is_same_v<T, double>) {
+    for (int j = 0; j < kBlock; j += kVecLanes) f(j, VecD{});
+    return;
+  }
+#endif
+  for (int j = 0; j < kBlock; ++j) f(j, T{});
+}
+template <class V, class T>
+EIGEN_ALWAYS_INLINE V ld(const T* p, int j) noexcept {
+  if constexpr (std::is_same_v<V, T>) {
+    return p[j];
+  } else {
+    return vload(p + j);
+  }
+}
+template <class V, class T>
+EIGEN_ALWAYS_INLINE void st(T* p, int j, V v) noexcept {
+  if constexpr (std::is_same_v<V, T>) {
+    p[j] = v;
+  } else {
+    vstore(p + j, v);
+  }
 }
 
 }  // namespace rigid::detail::batch
