@@ -1,7 +1,9 @@
 // rigid — internal numerics of the batch kernels (rigid/batch.hpp): the block size of the
-// structure-of-arrays staging, and sin/cos and atan2 written as branch-free scalar functions
-// (selects on values, no calls, no loops) so that a loop over a block of lanes that calls
-// them is vectorised by the compiler.
+// structure-of-arrays staging, the lane types (a scalar, or VecD: a register of doubles by
+// GCC's and Clang's vector extensions) and the lane loop for_lanes, and sin/cos and atan2
+// written as branch-free functions of a lane type (selects on values, no calls, no loops).
+// On scalars, a loop over a block of lanes that calls them is vectorised by the compiler
+// where it can if-convert the selects; on VecD they are vector code by construction.
 //
 // Both are evaluated in double (float callers round the result, < 1 ulp of float) with
 // fdlibm's polynomials, the same coefficients and reduction as detail/trig3.hpp (which
@@ -12,14 +14,15 @@
 //   fdlibm's __kernel_sin / __kernel_cos (minimax on [-pi/4, pi/4], relative error < 2^-58)
 //   and the quadrant k mod 4 chosen by comparisons. Error < 1 ulp; tests/test_batch.cpp
 //   sweeps [-7, 7] against long double std::sin/std::cos and asserts the maximum.
-// - atan2(y, x): finite y, x below 1e300 in magnitude (precondition). One division:
-//   t = min/max in [0, 1], reduced to |u| <= 7/16 around atan 0, atan 1/2 or atan 1, fdlibm's
-//   atan polynomial (error < 2^-57 on |u| <= 7/16), then the base angle of the octant and the
-//   reduction as one two-part constant, so that the result is rounded once; atan2(0, 0) = 0
-//   and the sign of a zero y is kept. Error < 1.5 ulp (the test sweeps the unit circle and
-//   the ratio range against long double std::atan2). For the log kernels, whose scalar path
-//   calls libm's atan. A template: V is double, or VecD (below) for the hand-vectorised SO3
-//   log kernel, with the same operations in the same order, so both round alike.
+// - atan2(y, x): finite y, x below 1e300 in magnitude (precondition). One division: the ratio
+//   min/max reduced to |u| <= 7/16 around atan 0, atan 1/2 or atan 1 with the ratio folded
+//   into the reduction's numerator and denominator, fdlibm's atan polynomial (error < 2^-57
+//   on |u| <= 7/16; its two halves by Estrin's scheme), then the base angle of the octant and
+//   the reduction as one two-part constant, so that the result is rounded once;
+//   atan2(0, 0) = 0 and the sign of a zero y is kept. Error < 1.5 ulp (the test sweeps the
+//   unit circle and the ratio range against long double std::atan2, on scalars and VecD). For
+//   the log kernels, whose scalar path calls libm's atan; atan2<true> is the same for
+//   x, y >= +0 with fewer selects.
 // - atan2_trig3(y, x): trig3.hpp's own atan2 (one division, < 2 ulp), for the Euler kernels,
 //   so that they round exactly as the scalar Euler conversions do.
 #pragma once
