@@ -682,16 +682,17 @@ void log(In<scalar_t<G>, traits<G>::params> elements, Out<scalar_t<G>, traits<G>
     }
     db::sqrt_lanes(n2a, na);
     if constexpr (KO == 3) {
-      db::for_lanes<T>([&](int j, auto lanes) {  // VecD lanes for double (see for_lanes)
-        using V = decltype(lanes);
-        V w0, w1, w2, c, aw;
-        db::so3_log_lanes<T>(db::ld<V>(q[0], j), db::ld<V>(q[1], j), db::ld<V>(q[2], j),
-                             db::ld<V>(q[3], j), db::ld<V>(n2a, j), db::ld<V>(na, j), w0, w1, w2, c,
-                             aw);
-        db::st(o[0], j, w0);
-        db::st(o[1], j, w1);
-        db::st(o[2], j, w2);
-      });
+      db::for_lanes<T>(
+          [&](int j, auto lanes) RIGID_LANES_INLINE {  // VecD lanes for double (see for_lanes)
+            using V = decltype(lanes);
+            V w0, w1, w2, c, aw;
+            db::so3_log_lanes<T>(db::ld<V>(q[0], j), db::ld<V>(q[1], j), db::ld<V>(q[2], j),
+                                 db::ld<V>(q[3], j), db::ld<V>(n2a, j), db::ld<V>(na, j), w0, w1,
+                                 w2, c, aw);
+            db::st(o[0], j, w0);
+            db::st(o[1], j, w1);
+            db::st(o[2], j, w2);
+          });
     } else {
       // SE3: lane by lane in T (the series below is scalar code), which the compiler
       // vectorises where it can if-convert the selects (AVX-512 here; not AVX2 or -O2).
@@ -1047,7 +1048,7 @@ void to_quaternion(In<scalar_t<E>, 3> angles, Out<scalar_t<E>, 4> out) {
       angles.data(), angles.outerStride(), out.data(), out.outerStride(), angles.cols(),
       [&](const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT e, db::Lanes<T, 4>& RIGID_BATCH_RESTRICT q,
           int m, Eigen::Index) {
-        db::for_lanes<T>([&](int j, auto lanes) {
+        db::for_lanes<T>([&](int j, auto lanes) RIGID_LANES_INLINE {
           using V = decltype(lanes);
           decltype(db::widen(lanes)) sd[3], cd[3];
           for (int a = 0; a < 3; ++a)
@@ -1115,7 +1116,7 @@ void from_quaternion(In<scalar_t<E>, 4> q, Out<scalar_t<E>, 3> out) {
         }
         db::sqrt_lanes(s2a[0], sa[0]);
         db::sqrt_lanes(s2a[1], sa[1]);
-        db::for_lanes<T>([&](int j, auto lanes) {
+        db::for_lanes<T>([&](int j, auto lanes) RIGID_LANES_INLINE {
           using V = decltype(lanes);
           const V w = db::ld<V>(c[3], j);
           const V v0 = db::ld<V>(c[Axes::i], j), v1 = db::ld<V>(c[Axes::j], j);

@@ -289,6 +289,15 @@ EIGEN_ALWAYS_INLINE V atan2_trig3(V y, V x) noexcept {
   return lane_copysign((c_hi + r1) + c_lo, y);
 }
 
+/// Forces a lambda inline (after its parameter list): the lane lambdas of for_lanes are large,
+/// and GCC 12 otherwise calls them out of line once per register of lanes (batch::log<SO3>:
+/// 2.5 instead of 4.4 times Eigen's loop at -O3 with AVX2).
+#if defined(__GNUC__)
+#define RIGID_LANES_INLINE __attribute__((always_inline))
+#else
+#define RIGID_LANES_INLINE
+#endif
+
 /// The lane loop of a block: f(j, V{}) for each group of lanes starting at j, with V = VecD
 /// (kVecLanes lanes) for double where the vector extensions exist, else V = T (one lane). The
 /// kernels' lane code is written once, generic in V, and reads and writes lanes by ld and st.
