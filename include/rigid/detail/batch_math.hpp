@@ -165,17 +165,46 @@ EIGEN_ALWAYS_INLINE void sincos_small(V x, V& s, V& c) noexcept {
   s = x == 0.0 ? x : sr;  // sin(-0) = -0
 }
 
+/// fdlibm's atan polynomial (aT[0..10] of s_atan.c), shared by both atan2 below.
+inline constexpr double kAtanCoefficients[11] = {
+    3.33333333333329318027e-01,  -1.99999999998764832476e-01, 1.42857142725034663711e-01,
+    -1.11111104054623557880e-01, 9.09088713343650656196e-02,  -7.69187620504482999495e-02,
+    6.66107313738753120669e-02,  -5.83357013379057348645e-02, 4.97687799461593236017e-02,
+    -3.65315727442169155270e-02, 1.62858201153657823623e-02};
+
+/// The octant reduction of both atan2 below: mx = max(|x|, |y|) and mn = min (swap: |y| > |x|),
+/// then fdlibm's reduction of t = mn/mx in [0, 1] to u = t, (2t - 1)/(2 + t) or
+/// (t - 1)/(t + 1), |u| <= 7/16 (mid: t > 7/16, high: t > 11/16), with t folded into one
+/// division: u = mn/mx, (2 mn - mx)/(2 mx + mn) or (mn - mx)/(mn + mx), whose numerators are
+/// exact (Sterbenz), so u takes two roundings. Written as one formula each (2 a = a + a; the
+/// other terms 0 or an operand) so that no arithmetic sits inside a select; atan2(0, 0) = 0
+/// from u = 0/1. (trig3.hpp's reduction, the same operations.)
+template <class V>
+struct AtanOctant {
+  decltype(V{} > V{}) swap, mid, high;
+  V u;
+};
+template <class V>
+EIGEN_ALWAYS_INLINE AtanOctant<V> atan_octant(V y, V x) noexcept {
+  const auto k = [&](double c) { return splat_as(x, c); };  // a constant as a V
+  const V ax = lane_abs(x), ay = lane_abs(y);
+  const auto swap = ay > ax;
+  const V mx = swap ? ay : ax;
+  const V mn = swap ? ax : ay;
+  const auto mid = mn > 0.4375 * mx;
+  const auto high = mn > 0.6875 * mx;
+  const auto mid_only = (mn > 0.4375 * mx) & (mn <= 0.6875 * mx);  // finite: mid && !high
+  const V num = (mn + (mid_only ? mn : k(0.0))) - (mid ? mx : k(0.0));
+  const V den0 = (mx + (mid_only ? mx : k(0.0))) + (mid ? mn : k(0.0));
+  return {swap, mid, high, num / (den0 + (den0 == 0.0 ? k(1.0) : k(0.0)))};
+}
+
 /// atan2(y, x) for finite y, x below 1e300 in magnitude (precondition), < 2 ulp; see the
 /// header comment. Quadrants and signed zeros as std::atan2, atan2(+-0, 0) = +-0.
 /// NonNegative: the precondition x, y >= +0 as well, and the same result by fewer selects.
 template <bool NonNegative = false, class V>
 EIGEN_ALWAYS_INLINE V atan2(V y, V x) noexcept {
-  constexpr double a0 = 3.33333333333329318027e-01, a1 = -1.99999999998764832476e-01,
-                   a2 = 1.42857142725034663711e-01, a3 = -1.11111104054623557880e-01,
-                   a4 = 9.09088713343650656196e-02, a5 = -7.69187620504482999495e-02,
-                   a6 = 6.66107313738753120669e-02, a7 = -5.83357013379057348645e-02,
-                   a8 = 4.97687799461593236017e-02, a9 = -3.65315727442169155270e-02,
-                   a10 = 1.62858201153657823623e-02;
+  const auto& a = kAtanCoefficients;
   constexpr double half_hi = 4.63647609000806093515e-01, half_lo = 2.26987774529616870924e-17;
   constexpr double pio4_hi = 7.85398163397448278999e-01, pio4_lo = 3.06161699786838301793e-17;
   constexpr double pio2_hi = 1.57079632679489655800e+00, pio2_lo = 6.12323399573676603587e-17;
@@ -190,28 +219,16 @@ EIGEN_ALWAYS_INLINE V atan2(V y, V x) noexcept {
   constexpr double three_pio4_hi = 2.356194490192344836998e+00,
                    three_pio4_lo = 9.194034422677077600383e-17;  // 3 pi/4
   const auto k = [&](double c) { return splat_as(x, c); };       // a constant as a V
-  const V ax = lane_abs(x), ay = lane_abs(y);
-  const auto swap = ay > ax;
-  const V mx = swap ? ay : ax;
-  const V mn = swap ? ax : ay;
-  // fdlibm's reduction of t = mn/mx in [0, 1] to u = t, (2t - 1)/(2 + t) or (t - 1)/(t + 1),
-  // |u| <= 7/16, with t folded into one division: u = mn/mx, (2 mn - mx)/(2 mx + mn) or
-  // (mn - mx)/(mn + mx), whose numerators are exact (Sterbenz), so u takes two roundings.
-  // Written as one formula each (2 a = a + a; the other terms 0 or an operand) so that no
-  // arithmetic sits inside a select. atan2(0, 0) = 0 from u = 0/1.
-  const auto mid = mn > 0.4375 * mx;
-  const auto high = mn > 0.6875 * mx;
-  const auto mid_only = (mn > 0.4375 * mx) & (mn <= 0.6875 * mx);  // finite: mid && !high
-  const V num = (mn + (mid_only ? mn : k(0.0))) - (mid ? mx : k(0.0));
-  const V den0 = (mx + (mid_only ? mx : k(0.0))) + (mid ? mn : k(0.0));
-  const V u = num / (den0 + (den0 == 0.0 ? k(1.0) : k(0.0)));
+  const AtanOctant<V> r = atan_octant(y, x);
+  const auto swap = r.swap, mid = r.mid, high = r.high;
+  const V u = r.u;
   const V z = u * u;
   const V w = z * z;
   // fdlibm's two halves of the polynomial in w = u^4, each by Estrin's scheme (depth 3 instead
   // of Horner's 5: the kernel is latency-bound); all coefficients of a half have one sign.
   const V w2 = w * w;
-  const V t1 = z * (((a0 + w * a2) + w2 * (a4 + w * a6)) + (w2 * w2) * (a8 + w * a10));
-  const V t2 = w * (((a1 + w * a3) + w2 * (a5 + w * a7)) + (w2 * w2) * a9);
+  const V t1 = z * (((a[0] + w * a[2]) + w2 * (a[4] + w * a[6])) + (w2 * w2) * (a[8] + w * a[10]));
+  const V t2 = w * (((a[1] + w * a[3]) + w2 * (a[5] + w * a[7])) + (w2 * w2) * a[9]);
   const V p = u - u * (t1 + t2);  // atan(u)
   // atan2(|y|, x) = c + sg (b + p) with b in {0, atan 1/2, pi/4} (the reduction), c in
   // {0, pi/2, pi} and sg = +-1 (the octant). The base angle c + sg b is one two-part constant
@@ -250,34 +267,19 @@ EIGEN_ALWAYS_INLINE V atan2(V y, V x) noexcept {
 /// they round as the scalar ones do; `atan2` above is the more accurate one for log.
 template <class V>
 EIGEN_ALWAYS_INLINE V atan2_trig3(V y, V x) noexcept {
-  constexpr double a0 = 3.33333333333329318027e-01, a1 = -1.99999999998764832476e-01,
-                   a2 = 1.42857142725034663711e-01, a3 = -1.11111104054623557880e-01,
-                   a4 = 9.09088713343650656196e-02, a5 = -7.69187620504482999495e-02,
-                   a6 = 6.66107313738753120669e-02, a7 = -5.83357013379057348645e-02,
-                   a8 = 4.97687799461593236017e-02, a9 = -3.65315727442169155270e-02,
-                   a10 = 1.62858201153657823623e-02;
+  const auto& a = kAtanCoefficients;
   constexpr double half_hi = 4.63647609000806093515e-01, half_lo = 2.26987774529616870924e-17;
   constexpr double pio4_hi = 7.85398163397448278999e-01, pio4_lo = 3.06161699786838301793e-17;
   constexpr double pio2_hi = 1.57079632679489655800e+00, pio2_lo = 6.12323399573676603587e-17;
   constexpr double pi_hi = 3.14159265358979311600e+00, pi_lo = 1.22464679914735317720e-16;
   const auto k = [&](double c) { return splat_as(x, c); };  // a constant as a V
-  const V ax = lane_abs(x), ay = lane_abs(y);
-  const auto swap = ay > ax;
-  const V mx = swap ? ay : ax;
-  const V mn = swap ? ax : ay;
-  const auto mid = mn > 0.4375 * mx;
-  const auto high = mn > 0.6875 * mx;
-  // trig3's num = high ? mn - mx : (mid ? 2 mn - mx : mn) and den = high ? mn + mx :
-  // (mid ? 2 mx + mn : mx) as one formula each (2 a = a + a; the other terms 0 or an operand).
-  const auto mid_only = (mn > 0.4375 * mx) & (mn <= 0.6875 * mx);  // finite: mid && !high
-  const V num = (mn + (mid_only ? mn : k(0.0))) - (mid ? mx : k(0.0));
-  const V den0 = (mx + (mid_only ? mx : k(0.0))) + (mid ? mn : k(0.0));
-  const V den = den0 + (den0 == 0.0 ? k(1.0) : k(0.0));  // atan2(0, 0) = 0
-  const V u = num / den;
+  const AtanOctant<V> r = atan_octant(y, x);
+  const auto swap = r.swap, mid = r.mid, high = r.high;
+  const V u = r.u;
   const V z = u * u;
   const V w = z * z;
-  const V t1 = z * (a0 + w * (a2 + w * (a4 + w * (a6 + w * (a8 + w * a10)))));
-  const V t2 = w * (a1 + w * (a3 + w * (a5 + w * (a7 + w * a9))));
+  const V t1 = z * (a[0] + w * (a[2] + w * (a[4] + w * (a[6] + w * (a[8] + w * a[10])))));
+  const V t2 = w * (a[1] + w * (a[3] + w * (a[5] + w * (a[7] + w * a[9]))));
   const V b_hi = high ? k(pio4_hi) : (mid ? k(half_hi) : k(0.0));
   const V b_lo = high ? k(pio4_lo) : (mid ? k(half_lo) : k(0.0));
   const V r0 = b_hi + ((u - u * (t1 + t2)) + b_lo);  // atan(mn/mx) in [0, pi/4]
