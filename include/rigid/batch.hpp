@@ -30,9 +30,10 @@
 // the compiler vectorises. Inputs outside a polynomial's domain (|w| > pi for SO3 exp, angles
 // beyond +-7 rad, Euler angles within a few ulp of gimbal lock, invalid matrices or
 // quaternions) are rare; their lanes are recomputed by the scalar API after the block, so
-// every case has exactly the scalar semantics. The SO3 log of doubles is the one kernel written
-// on vector registers itself (detail::batch::VecD, GCC's and Clang's vector extensions), as
-// GCC leaves its selects as branches at -O2, and so the loop scalar.
+// every case has exactly the scalar semantics. The SO3 log and the Euler <-> quaternion kernels
+// of doubles run their lanes on vector registers themselves (detail::batch::for_lanes, VecD:
+// GCC's and Clang's vector extensions): written as scalars, GCC leaves their selects as
+// branches, and so the loops scalar, without AVX-512 and at -O2.
 //
 // Not every kernel is staged: where a column is only a few multiply-adds, moving it into the
 // SoA buffers and back costs more than the arithmetic saves. SO3 compose and, for double

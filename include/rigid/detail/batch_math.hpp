@@ -41,8 +41,9 @@ inline constexpr int kBlock = 16;
 // GCC's and Clang's vector extensions: VecD is a native register of doubles (2 lanes, 4 under
 // AVX), whose arithmetic and comparisons are written as on scalars and compiled to SIMD
 // instructions wherever the target has them (SSE2, AVX, NEON; plain scalar code elsewhere).
-// For the kernels that the loop vectoriser leaves scalar at -O2 (no -march): GCC 12 does not
-// if-convert a select whose arms hold floating-point operations (-ftrapping-math), and its
+// For the kernels that the loop vectoriser leaves scalar without AVX-512 (whose masked
+// operations it needs) and at -O2: GCC 12 does not if-convert a select whose arms hold
+// floating-point operations (-ftrapping-math), and its
 // jump threading and PRE put such operations back into the arms however the select is
 // written, so written as vectors the selects stay selects. Comparisons give VecL masks of all
 // ones or zeros per lane; `m ? a : b` selects lane by lane in both compilers.
@@ -83,8 +84,8 @@ struct lane_scalar<VecD> {
 template <class V>
 using lane_scalar_t = typename lane_scalar<V>::type;
 
-/// Lane-generic helpers of the template kernels: on double the std functions, on VecD the same
-/// operations by sign-bit masks (abs, copysign) and a lane-wise select.
+/// Lane-generic helpers of the template kernels: on scalars the std functions, on VecD the
+/// same operations by sign-bit masks (abs, copysign); splat_as(x, c) is c in x's lane type.
 EIGEN_ALWAYS_INLINE float splat_as(float, double c) noexcept { return static_cast<float>(c); }
 EIGEN_ALWAYS_INLINE double splat_as(double, double c) noexcept { return c; }
 /// The lanes in double: float widened (the kernels evaluate sin/cos/atan2 in double), double
