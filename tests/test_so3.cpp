@@ -391,6 +391,26 @@ TYPED_TEST(SO3Test, CompositionDrift) {
   EXPECT_LE(std::abs(acc.coeffs().norm() - T(1)), 2 * eps<T>());
 }
 
+// The product's Newton factor is written 1.5 - 0.5 n2 (one multiply-add) and documented as
+// (3 - n2)/2: halving is exact, so both round the same real number once. Every n2 within
+// 2^12 ulp of 1, and a spread of others.
+TYPED_TEST(SO3Test, NewtonFactorIsTheHalvedDifferenceBitForBit) {
+  using T = TypeParam;
+  std::vector<T> n2s = {T(0), T(0.25), T(1.5), T(2.75), T(3), T(7), T(1e6), -T(1)};
+  T up = T(1), down = T(1);
+  for (int i = 0; i < 4096; ++i) {
+    n2s.push_back(up);
+    n2s.push_back(down);
+    up = std::nextafter(up, T(2));
+    down = std::nextafter(down, T(0));
+  }
+  for (const T n2 : n2s) {
+    volatile T three = T(3);  // the reference is (3 - n2) / 2 as written, not folded
+    const T expected = (three - n2) / T(2);
+    EXPECT_EQ(rigid::detail::unit_norm_correction(n2), expected) << n2;
+  }
+}
+
 TYPED_TEST(SO3Test, MapEditsTheMemoryItWraps) {
   using T = TypeParam;
   using R = rigid::SO3<T>;

@@ -38,7 +38,7 @@
 // Not every kernel is staged: where a column is only a few multiply-adds, moving it into the
 // SoA buffers and back costs more than the arithmetic saves. SO3 compose and, for double
 // under AVX, quaternion <-> matrix therefore work on 4 contiguous columns at a time in
-// registers (the transposes done by unpacks and 128-bit inserts, see detail::batch::load4x4),
+// registers (the transposes done by unpacks and in-lane blends, see detail::batch::load4x4),
 // with the same formulas; strided arrays, float and the last n % 4 columns take the SoA
 // blocks (or, for compose, a plain column loop).
 #pragma once
@@ -414,12 +414,50 @@ EIGEN_ALWAYS_INLINE void transpose4(__m256d& a0, __m256d& a1, __m256d& a2, __m25
   a3 = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 
-/// Loads entries 0..3 of the 4 columns at p, p + s, p + 2 s, p + 3 s as the rows
-/// e_k = (entry k of column 0, ..., entry k of column 3): 128-bit halves inserted straight
-/// from memory, then one unpack per row (half the shuffles of loading whole columns and
-/// transposing them; measured faster than blending two unaligned 256-bit loads).
+/// The 128-bit pair p[0], p[1] in both halves of a register: a load, no shuffle.
+EIGEN_ALWAYS_INLINE __m256d load_pair2(const double* p) noexcept {
+  return _mm256_broadcast_pd(reinterpret_cast<const __m128d*>(p));
+}
+
+/// Loads entries 0..3 of the 4 columns at p, p + s, p + 2 s, p + 3 s (s >= 4) as the rows
+/// e_k = (entry k of column 0, ..., entry k of column 3). Each row pair is built from one
+/// whole-column load and one broadcast pair joined by an in-lane blend, then one unpack per
+/// row: no lane-crossing shuffle at all. Those (vinsertf128, vperm2f128) issue once per cycle
+/// on Zen 3, blends and unpacks twice; measured: SO3 compose one-by-many 1.98 -> 1.78 us per
+/// 1024 against the 128-bit inserts.
 EIGEN_ALWAYS_INLINE void load4x4(const double* p, Index s, __m256d& e0, __m256d& e1, __m256d& e2,
                                  __m256d& e3) noexcept {
+  // r0 = (c0[0], c0[1] | c2[0], c2[1]), r2 = (c0[2], c0[3] | c2[2], c2[3]); r1, r3 for c1, c3.
+  const __m256d r0 = _mm256_blend_pd(_mm256_loadu_pd(p), load_pair2(p + 2 * s), 0xC);
+  const __m256d r1 = _mm256_blend_pd(_mm256_loadu_pd(p + s), load_pair2(p + 3 * s), 0xC);
+  const __m256d r2 = _mm256_blend_pd(load_pair2(p + 2), _mm256_loadu_pd(p + 2 * s), 0xC);
+  const __m256d r3 = _mm256_blend_pd(load_pair2(p + s + 2), _mm256_loadu_pd(p + 3 * s), 0xC);
+  e0 = _mm256_unpacklo_pd(r0, r1);
+  e1 = _mm256_unpackhi_pd(r0, r1);
+  e2 = _mm256_unpacklo_pd(r2, r3);
+  e3 = _mm256_unpackhi_pd(r2, r3);
+}
+
+/// The inverse of load4x4 (s >= 4): one unpack per row, one lane swap per two columns and
+/// in-lane blends, then every column written whole (half the stores of 128-bit halves).
+EIGEN_ALWAYS_INLINE void store4x4(double* p, Index s, __m256d e0, __m256d e1, __m256d e2,
+                                  __m256d e3) noexcept {
+  // t0 = (c0[0], c0[1] | c2[0], c2[1]), t2 = (c0[2], c0[3] | c2[2], c2[3]); u0 = (t0 hi | t2 lo).
+  const __m256d t0 = _mm256_unpacklo_pd(e0, e1), t1 = _mm256_unpackhi_pd(e0, e1);
+  const __m256d t2 = _mm256_unpacklo_pd(e2, e3), t3 = _mm256_unpackhi_pd(e2, e3);
+  const __m256d u0 = _mm256_permute2f128_pd(t0, t2, 0x21);
+  const __m256d u1 = _mm256_permute2f128_pd(t1, t3, 0x21);
+  _mm256_storeu_pd(p, _mm256_blend_pd(t0, u0, 0xC));
+  _mm256_storeu_pd(p + s, _mm256_blend_pd(t1, u1, 0xC));
+  _mm256_storeu_pd(p + 2 * s, _mm256_blend_pd(u0, t2, 0xC));
+  _mm256_storeu_pd(p + 3 * s, _mm256_blend_pd(u1, t3, 0xC));
+}
+
+/// As load4x4 from 128-bit loads and inserts, for the 9-scalar matrix columns: at that
+/// stride load4x4's whole-column loads often straddle cache lines, and SO3 from_matrix ran
+/// about 10% slower with them (4.0 -> 4.4 us per 1024, unchecked).
+EIGEN_ALWAYS_INLINE void load4x4_halves(const double* p, Index s, __m256d& e0, __m256d& e1,
+                                        __m256d& e2, __m256d& e3) noexcept {
   const __m256d r0 =
       _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_loadu_pd(p + 2 * s), 1);
   const __m256d r1 =
@@ -434,27 +472,11 @@ EIGEN_ALWAYS_INLINE void load4x4(const double* p, Index s, __m256d& e0, __m256d&
   e3 = _mm256_unpackhi_pd(r2, r3);
 }
 
-/// The inverse of load4x4: one unpack per row, then each column written as two 128-bit
-/// halves.
-EIGEN_ALWAYS_INLINE void store4x4(double* p, Index s, __m256d e0, __m256d e1, __m256d e2,
-                                  __m256d e3) noexcept {
-  const __m256d r0 = _mm256_unpacklo_pd(e0, e1), r1 = _mm256_unpackhi_pd(e0, e1);
-  const __m256d r2 = _mm256_unpacklo_pd(e2, e3), r3 = _mm256_unpackhi_pd(e2, e3);
-  _mm_storeu_pd(p, _mm256_castpd256_pd128(r0));
-  _mm_storeu_pd(p + 2, _mm256_castpd256_pd128(r2));
-  _mm_storeu_pd(p + s, _mm256_castpd256_pd128(r1));
-  _mm_storeu_pd(p + s + 2, _mm256_castpd256_pd128(r3));
-  _mm_storeu_pd(p + 2 * s, _mm256_extractf128_pd(r0, 1));
-  _mm_storeu_pd(p + 2 * s + 2, _mm256_extractf128_pd(r2, 1));
-  _mm_storeu_pd(p + 3 * s, _mm256_extractf128_pd(r1, 1));
-  _mm_storeu_pd(p + 3 * s + 2, _mm256_extractf128_pd(r3, 1));
-}
-
 /// Reads 4 contiguous 9-scalar columns (column-major 3x3 matrices) from p as the 9 vectors
 /// e[k] = (entry k of column 0, ..., entry k of column 3).
 EIGEN_ALWAYS_INLINE void load9x4(const double* p, __m256d (&e)[9]) noexcept {
-  load4x4(p, 9, e[0], e[1], e[2], e[3]);
-  load4x4(p + 4, 9, e[4], e[5], e[6], e[7]);
+  load4x4_halves(p, 9, e[0], e[1], e[2], e[3]);
+  load4x4_halves(p + 4, 9, e[4], e[5], e[6], e[7]);
   e[8] = _mm256_set_pd(p[35], p[26], p[17], p[8]);
 }
 
@@ -515,7 +537,7 @@ EIGEN_ALWAYS_INLINE void quat_product4(const double* a, const double* b, double*
     const __m256d z = aw[g] * bz[g] + ax[g] * by[g] - ay[g] * bx[g] + az[g] * bw[g];
     const __m256d w = aw[g] * bw[g] - ax[g] * bx[g] - ay[g] * by[g] - az[g] * bz[g];
     const __m256d k =
-        (_mm256_set1_pd(3.0) - ((x * x + y * y) + (z * z + w * w))) * _mm256_set1_pd(0.5);
+        _mm256_set1_pd(1.5) - _mm256_set1_pd(0.5) * ((x * x + y * y) + (z * z + w * w));
     store4x4(o + 16 * g, 4, x * k, y * k, z * k, w * k);
   }
 }

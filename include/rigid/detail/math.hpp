@@ -69,7 +69,8 @@ T canonical_sign(T x, T y, T z, T w) noexcept {
 /// to rounding when |d| < sqrt(eps), with a multiply instead of a square root and a division.
 template <class T>
 T unit_norm_correction(T n2) {
-  return (T(3) - n2) / T(2);
+  // = (3 - n2) / 2 bit for bit (halving commutes with rounding), as one multiply-add.
+  return T(1.5) - T(0.5) * n2;
 }
 
 /// Unit quaternion exp(pure(v)) = (cos|v|, sin|v| v/|v|), written into w and the factor
