@@ -383,19 +383,6 @@ EIGEN_ALWAYS_INLINE V wrap_once_select(V x) noexcept {
   return x - (x > p ? two_pi : (x <= -p ? -two_pi : splat_as(x, 0.0)));
 }
 
-/// The rotation-matrix test of detail::check_rotation_matrix: e^2 for the column-major R.
-/// T is a scalar or a SIMD vector of lanes (then `one` and `two` are the broadcast constants).
-template <class T>
-EIGEN_ALWAYS_INLINE T rotation_error2(const T* m, T one = T(1), T two = T(2)) noexcept {
-  const T d00 = ((m[0] * m[0] + m[1] * m[1]) + m[2] * m[2]) - one;
-  const T d11 = ((m[3] * m[3] + m[4] * m[4]) + m[5] * m[5]) - one;
-  const T d01 = (m[0] * m[3] + m[1] * m[4]) + m[2] * m[5];
-  const T e0 = m[6] - (m[1] * m[5] - m[2] * m[4]);
-  const T e1 = m[7] - (m[2] * m[3] - m[0] * m[5]);
-  const T e2 = m[8] - (m[0] * m[4] - m[1] * m[3]);
-  return d00 * d00 + d11 * d11 + two * d01 * d01 + ((e0 * e0 + e1 * e1) + e2 * e2);
-}
-
 #if defined(__AVX__)
 // Four contiguous columns at a time in AVX registers, for the conversions whose staging
 // through the SoA buffers costs more than their arithmetic (4 <-> 9 scalars a column): the
@@ -1197,7 +1184,8 @@ void from_matrix_impl(In<scalar_t<G>, 9> m, Out<scalar_t<G>, traits<G>::params> 
         __m256d e[9];
         db::load9x4(p, e);
         if constexpr (Checked) {
-          const __m256d e2 = db::rotation_error2(e, _mm256_set1_pd(1.0), _mm256_set1_pd(2.0));
+          const __m256d e2 =
+              rigid::detail::rotation_error2(e, _mm256_set1_pd(1.0), _mm256_set1_pd(2.0));
           const int ok = _mm256_movemask_pd(_mm256_cmp_pd(e2, _mm256_set1_pd(tol2), _CMP_LE_OQ));
           if (ok != 0xF) {
             alignas(32) double q4[16];
@@ -1235,7 +1223,7 @@ void from_matrix_impl(In<scalar_t<G>, 9> m, Out<scalar_t<G>, traits<G>::params> 
           for (int j = 0; j < kBlock; ++j) {
             T mj[9];
             for (int k = 0; k < 9; ++k) mj[k] = r[k][j];
-            e2[j] = db::rotation_error2(mj);
+            e2[j] = rigid::detail::rotation_error2(mj);
           }
         }
         if constexpr (is_so3<G>) {

@@ -92,41 +92,56 @@ template <class T>
   RIGID_THROW(std::invalid_argument, os.str());
 }
 
+/// e^2 = (|r0|^2 - 1)^2 + (|r1|^2 - 1)^2 + 2 (r0.r1)^2 + |r2 - r0 x r1|^2 for the columns
+/// r0, r1, r2 of R, given as its 9 entries in column-major order; the one formula of every
+/// rotation-matrix test (scalar factories and batch kernels alike, so they accept the same
+/// matrices). T is a scalar or a SIMD vector of lanes (then `one`, `two` the broadcast
+/// constants). Written on scalars: built from Eigen's Vector3 operations, GCC stored the
+/// cross product as two scalars and reloaded it as one vector, a failed store forwarding
+/// that made the validated from_matrix 2.7x the unchecked one (Zen 3).
+template <class T>
+EIGEN_ALWAYS_INLINE T rotation_error2(const T* m, T one = T(1), T two = T(2)) noexcept {
+  const T d00 = ((m[0] * m[0] + m[1] * m[1]) + m[2] * m[2]) - one;
+  const T d11 = ((m[3] * m[3] + m[4] * m[4]) + m[5] * m[5]) - one;
+  const T d01 = (m[0] * m[3] + m[1] * m[4]) + m[2] * m[5];
+  const T e0 = m[6] - (m[1] * m[5] - m[2] * m[4]);
+  const T e1 = m[7] - (m[2] * m[3] - m[0] * m[5]);
+  const T e2 = m[8] - (m[0] * m[4] - m[1] * m[3]);
+  return d00 * d00 + d11 * d11 + two * d01 * d01 + ((e0 * e0 + e1 * e1) + e2 * e2);
+}
+
+/// rotation_error2 of a 3x3 matrix expression (any storage order).
+template <class D>
+EIGEN_ALWAYS_INLINE typename D::Scalar rotation_error2(const Eigen::MatrixBase<D>& m) noexcept {
+  using T = typename D::Scalar;
+  const T e[9] = {m(0, 0), m(1, 0), m(2, 0), m(0, 1), m(1, 1), m(2, 1), m(0, 2), m(1, 2), m(2, 2)};
+  return rotation_error2(e);
+}
+
 /// The test of check_rotation_matrix (below) without the error: true when R is within tol
 /// of a rotation, false for anything else, NaN and inf included. Shared by the throwing
 /// factories and their `try_` counterparts.
 template <class D>
 EIGEN_ALWAYS_INLINE bool is_rotation_matrix(const Eigen::MatrixBase<D>& m,
                                             typename D::Scalar tol) noexcept {
-  using T = typename D::Scalar;
-  const Vector3<T> c0 = m.col(0), c1 = m.col(1);
-  const T d00 = c0.squaredNorm() - T(1), d11 = c1.squaredNorm() - T(1), d01 = c0.dot(c1);
-  const T e2 = d00 * d00 + d11 * d11 + T(2) * d01 * d01 + (m.col(2) - c0.cross(c1)).squaredNorm();
-  return e2 <= tol * tol;
+  return rotation_error2(m) <= tol * tol;
 }
 
 /// The validation of every factory that takes a rotation matrix (SO3, SE3, Euler angles):
 /// throws std::invalid_argument, its message starting with `who` and naming the failed test
 /// (a non-finite entry, not orthonormal, or a reflection), unless R is within tol of a
-/// rotation: e^2 = (|r0|^2 - 1)^2 + (|r1|^2 - 1)^2 + 2 (r0.r1)^2 + |r2 - r0 x r1|^2 <= tol^2
-/// for the columns r0, r1, r2 (to first order the Frobenius norm of R^T R - I). R is a
-/// rotation exactly when its first two columns are orthonormal and the third is their cross
-/// product, which also rules out det R = -1. One branch for every test: a NaN or inf entry
-/// makes e^2 NaN or inf and fails too; which test failed is worked out only when throwing.
+/// rotation: rotation_error2(R) = e^2 <= tol^2 (to first order e is the Frobenius norm of
+/// R^T R - I). R is a rotation exactly when its first two columns are orthonormal and the
+/// third is their cross product, which also rules out det R = -1. One branch for every test:
+/// a NaN or inf entry makes e^2 NaN or inf and fails too; which test failed is worked out
+/// only when throwing.
 template <class D>
 // Forced inline: GCC's unit-growth budget otherwise leaves it out of line in larger
 // translation units, which costs from_matrix 2.5x (measured in the benchmark suite).
 EIGEN_ALWAYS_INLINE void check_rotation_matrix(const Eigen::MatrixBase<D>& m,
                                                typename D::Scalar tol, const char* who) {
-  using T = typename D::Scalar;
-  // The test of is_rotation_matrix, spelled out again on purpose: with the bool-returning
-  // call GCC 12 schedules the loops of users worse, and the validated from_matrix ran 2.4x
-  // slower in bench/bench_so3.cpp (14.5 vs 6.1 us per 1024). tests/test_so3.cpp checks that
-  // both forms accept and reject the same matrices.
-  const Vector3<T> c0 = m.col(0), c1 = m.col(1);
-  const T d00 = c0.squaredNorm() - T(1), d11 = c1.squaredNorm() - T(1), d01 = c0.dot(c1);
-  const T e2 = d00 * d00 + d11 * d11 + T(2) * d01 * d01 + (m.col(2) - c0.cross(c1)).squaredNorm();
-  if (!(e2 <= tol * tol)) throw_invalid_rotation_matrix<T>(m, tol, who);
+  if (!(rotation_error2(m) <= tol * tol))
+    throw_invalid_rotation_matrix<typename D::Scalar>(m, tol, who);
 }
 
 /// d I + m u u^T + a hat(v) for v = (x, y, z), u u^T = v v^T r with r = 1/|v|^2 (0 for
