@@ -523,6 +523,12 @@ TYPED_TEST(SE3Test, FromMatrixRejectsBadInput) {
   M4 inf = M4::Identity();
   inf(0, 0) = std::numeric_limits<T>::infinity();
   expect_invalid_argument([&] { G::from_matrix(inf); }, {"non-finite"});
+  // A NaN off the bottom row's corner passes the max-norm bottom-row test (comparisons with
+  // NaN are false): only the finiteness test can catch it.
+  M4 nan_bottom = M4::Identity();
+  nan_bottom(3, 1) = std::numeric_limits<T>::quiet_NaN();
+  expect_invalid_argument([&] { G::from_matrix(nan_bottom); }, {"non-finite"});
+  EXPECT_FALSE(G::try_from_matrix(nan_bottom).has_value());
   M4 scaled = M4::Identity();
   scaled.template topLeftCorner<3, 3>() *= T(2);
   expect_invalid_argument([&] { G::from_matrix(scaled); },

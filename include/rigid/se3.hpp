@@ -713,18 +713,13 @@ class SE3 : public SE3MutableBase<SE3<T>> {
   static SE3 from_matrix(const Eigen::MatrixBase<D>& m, T tol = default_tolerance<T>()) {
     static_assert(D::RowsAtCompileTime == 4 && D::ColsAtCompileTime == 4,
                   "from_matrix takes a 4x4 matrix");
-    const Matrix4 a = m;
-    if (!a.allFinite())
-      RIGID_THROW(std::invalid_argument,
-                  "rigid::SE3::from_matrix: the matrix has a non-finite entry (NaN or inf); "
-                  "expected a finite 4x4 homogeneous transform");
-    if (!(bottom_row_error(a) <= tol)) {
-      std::ostringstream os;
-      os << "rigid::SE3::from_matrix: the bottom row is (" << a(3, 0) << ", " << a(3, 1) << ", "
-         << a(3, 2) << ", " << a(3, 3) << "); expected (0, 0, 0, 1) within " << tol;
-      RIGID_THROW(std::invalid_argument, os.str());
-    }
-    return SE3(checked_rotation(a.template topLeftCorner<3, 3>(), tol, "from_matrix"),
+    // A reference for a plain matrix (a copy is stored and reloaded entry by entry), a
+    // temporary for an expression.
+    const auto& a = m.eval();
+    // One branch for every test; which one failed is worked out out of line, so that
+    // from_matrix stays small enough to inline into callers' loops.
+    if (!is_valid_transform(a, tol)) throw_invalid_transform(a, tol);
+    return SE3(SO3<T>::from_matrix_unchecked(a.template topLeftCorner<3, 3>()),
                a.template topRightCorner<3, 1>());
   }
   /// As from_matrix without exceptions: the transform, or an empty optional when the matrix
@@ -735,9 +730,7 @@ class SE3 : public SE3MutableBase<SE3<T>> {
     static_assert(D::RowsAtCompileTime == 4 && D::ColsAtCompileTime == 4,
                   "try_from_matrix takes a 4x4 matrix");
     const Matrix4 a = m;
-    if (!a.allFinite() || !(bottom_row_error(a) <= tol) ||
-        !detail::is_rotation_matrix(a.template topLeftCorner<3, 3>(), tol))
-      return std::nullopt;
+    if (!is_valid_transform(a, tol)) return std::nullopt;
     return SE3(SO3<T>::from_matrix_unchecked(a.template topLeftCorner<3, 3>()),
                a.template topRightCorner<3, 1>());
   }
@@ -856,6 +849,33 @@ class SE3 : public SE3MutableBase<SE3<T>> {
           (std::string("rigid::SE3::") + factory + ": the rotation block is not a rotation")
               .c_str());
     return SO3<T>::from_matrix_unchecked(r);
+  }
+
+  /// The tests of from_matrix: every entry finite, the bottom row within tol of
+  /// (0, 0, 0, 1), the rotation block a rotation within tol.
+  static bool is_valid_transform(const Matrix4& a, T tol) noexcept {
+    // All finite <=> the sum of (x - x) is 0 (NaN for an inf or NaN entry): a few vector
+    // operations, where allFinite() tests the 16 entries one branch at a time.
+    return (a - a).sum() == T(0) && bottom_row_error(a) <= tol &&
+           detail::is_rotation_matrix(a.template topLeftCorner<3, 3>(), tol);
+  }
+
+  /// The error of from_matrix for an `a` that fails is_valid_transform: names the first
+  /// failed test.
+  [[noreturn]] EIGEN_DONT_INLINE static void throw_invalid_transform(const Matrix4& a, T tol) {
+    if (!a.allFinite())
+      RIGID_THROW(std::invalid_argument,
+                  "rigid::SE3::from_matrix: the matrix has a non-finite entry (NaN or inf); "
+                  "expected a finite 4x4 homogeneous transform");
+    if (!(bottom_row_error(a) <= tol)) {
+      std::ostringstream os;
+      os << "rigid::SE3::from_matrix: the bottom row is (" << a(3, 0) << ", " << a(3, 1) << ", "
+         << a(3, 2) << ", " << a(3, 3) << "); expected (0, 0, 0, 1) within " << tol;
+      RIGID_THROW(std::invalid_argument, os.str());
+    }
+    detail::throw_invalid_rotation_matrix<T>(
+        a.template topLeftCorner<3, 3>(), tol,
+        "rigid::SE3::from_matrix: the rotation block is not a rotation");
   }
 
   /// max(|a30|, |a31|, |a32|, |a33 - 1|): how far the bottom row is from (0, 0, 0, 1).
