@@ -854,9 +854,9 @@ class SE3 : public SE3MutableBase<SE3<T>> {
   /// The tests of from_matrix: every entry finite, the bottom row within tol of
   /// (0, 0, 0, 1), the rotation block a rotation within tol.
   static bool is_valid_transform(const Matrix4& a, T tol) noexcept {
-    // All finite <=> the sum of (x - x) is 0 (NaN for an inf or NaN entry): a few vector
+    // All finite <=> the sum of 0 x is 0 (0 inf and 0 NaN are NaN): a few vector
     // operations, where allFinite() tests the 16 entries one branch at a time.
-    return (a - a).sum() == T(0) && bottom_row_error(a) <= tol &&
+    return (a.array() * T(0)).sum() == T(0) && bottom_row_error(a) <= tol &&
            detail::is_rotation_matrix(a.template topLeftCorner<3, 3>(), tol);
   }
 
