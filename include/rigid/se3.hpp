@@ -729,7 +729,7 @@ class SE3 : public SE3MutableBase<SE3<T>> {
                                             T tol = default_tolerance<T>()) noexcept {
     static_assert(D::RowsAtCompileTime == 4 && D::ColsAtCompileTime == 4,
                   "try_from_matrix takes a 4x4 matrix");
-    const Matrix4 a = m;
+    const auto& a = m.eval();  // as in from_matrix
     if (!is_valid_transform(a, tol)) return std::nullopt;
     return SE3(SO3<T>::from_matrix_unchecked(a.template topLeftCorner<3, 3>()),
                a.template topRightCorner<3, 1>());
