@@ -843,12 +843,16 @@ class SE3 : public SE3MutableBase<SE3<T>> {
 
   /// SO3::from_matrix(r, tol), its message prefixed with which SE3 factory failed.
   static SO3<T> checked_rotation(const Matrix3& r, T tol, const char* factory) {
-    if (!detail::is_rotation_matrix(r, tol))
-      detail::throw_invalid_rotation_matrix<T>(
-          r, tol,
-          (std::string("rigid::SE3::") + factory + ": the rotation block is not a rotation")
-              .c_str());
+    if (!detail::is_rotation_matrix(r, tol)) throw_invalid_rotation_block(r, tol, factory);
     return SO3<T>::from_matrix_unchecked(r);
+  }
+
+  /// The error of a rotation block r that fails the rotation test, for SE3::`factory`.
+  [[noreturn]] EIGEN_DONT_INLINE static void throw_invalid_rotation_block(const Matrix3& r, T tol,
+                                                                          const char* factory) {
+    detail::throw_invalid_rotation_matrix<T>(
+        r, tol,
+        (std::string("rigid::SE3::") + factory + ": the rotation block is not a rotation").c_str());
   }
 
   /// The tests of from_matrix: every entry finite, the bottom row within tol of
@@ -873,9 +877,7 @@ class SE3 : public SE3MutableBase<SE3<T>> {
          << a(3, 2) << ", " << a(3, 3) << "); expected (0, 0, 0, 1) within " << tol;
       RIGID_THROW(std::invalid_argument, os.str());
     }
-    detail::throw_invalid_rotation_matrix<T>(
-        a.template topLeftCorner<3, 3>(), tol,
-        "rigid::SE3::from_matrix: the rotation block is not a rotation");
+    throw_invalid_rotation_block(a.template topLeftCorner<3, 3>(), tol, "from_matrix");
   }
 
   /// max(|a30|, |a31|, |a32|, |a33 - 1|): how far the bottom row is from (0, 0, 0, 1).
