@@ -835,8 +835,9 @@ void se3_rows(Table& tab, Rng& g) {
     tab.measure(
         "SE3::exp", s, reg.name, n, g,
         [&](Rng& r) {
-          Vec6 xi;
-          xi << random_v(r), vector_of_norm<T>(r, reg.angle(r));
+          Vec6 xi;  // by halves: the comma initializer trips GCC 12's -Warray-bounds at -O3
+          xi.template head<3>() = random_v(r);
+          xi.template tail<3>() = vector_of_norm<T>(r, reg.angle(r));
           return xi;
         },
         [](const Vec6& xi) {
@@ -873,8 +874,9 @@ void se3_rows(Table& tab, Rng& g) {
   tab.measure(
       "SE3::exp", s, "large |w| in [pi, 30]", n, g,
       [&](Rng& r) {
-        Vec6 xi;
-        xi << random_v(r), vector_of_norm<T>(r, R(uniform(r, 3.1416, 30)));
+        Vec6 xi;  // by halves, as above
+        xi.template head<3>() = random_v(r);
+        xi.template tail<3>() = vector_of_norm<T>(r, R(uniform(r, 3.1416, 30)));
         return xi;
       },
       [](const Vec6& xi) {
@@ -935,8 +937,9 @@ void batch_rows(Table& tab, Rng& g) {
     tab.measure_batch(
         "batch::exp<SE3>", s, reg.name, n, g,
         [&](Rng& r) {
-          Vec6 xi;
-          xi << random_v(r), vector_of_norm<T>(r, reg.angle(r));
+          Vec6 xi;  // by halves: the comma initializer trips GCC 12's -Warray-bounds at -O3
+          xi.template head<3>() = random_v(r);
+          xi.template tail<3>() = vector_of_norm<T>(r, reg.angle(r));
           return xi;
         },
         [](const std::vector<Vec6>& in) {
