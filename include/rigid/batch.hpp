@@ -288,9 +288,10 @@ void set_lane(Lanes<T, K>& a, int j, const Eigen::MatrixBase<D>& v) noexcept {
 template <class T>
 EIGEN_ALWAYS_INLINE void so3_rotate(T x, T y, T z, T w, T p0, T p1, T p2, T& o0, T& o1,
                                     T& o2) noexcept {
-  const T tx = T(2) * (y * p2 - z * p1);
-  const T ty = T(2) * (z * p0 - x * p2);
-  const T tz = T(2) * (x * p1 - y * p0);
+  const T two = splat_as(p0, 2.0);  // T a scalar or VecD
+  const T tx = two * (y * p2 - z * p1);
+  const T ty = two * (z * p0 - x * p2);
+  const T tz = two * (x * p1 - y * p0);
   o0 = p0 + w * tx + (y * tz - z * ty);
   o1 = p1 + w * ty + (z * tx - x * tz);
   o2 = p2 + w * tz + (x * ty - y * tx);
@@ -304,9 +305,10 @@ EIGEN_ALWAYS_INLINE void se3_rotate(T x, T y, T z, T w, T px, T py, T pz, T ox, 
   const T ex = w * cx + (y * cz - z * cy);
   const T ey = w * cy + (z * cx - x * cz);
   const T ez = w * cz + (x * cy - y * cx);
-  r0 = px + T(2) * ex + ox;
-  r1 = py + T(2) * ey + oy;
-  r2 = pz + T(2) * ez + oz;
+  const T two = splat_as(px, 2.0);  // T a scalar or VecD
+  r0 = px + two * ex + ox;
+  r1 = py + two * ey + oy;
+  r2 = pz + two * ez + oz;
 }
 
 /// The Hamilton product with SO3's Newton step towards unit norm.
@@ -440,6 +442,72 @@ EIGEN_ALWAYS_INLINE void store4x4(double* p, Index s, __m256d e0, __m256d e1, __
   _mm256_storeu_pd(p + 3 * s, _mm256_blend_pd(u1, t3, 0xC));
 }
 
+/// Loads the 4 contiguous 3-scalar columns (points) at p, 12 doubles x0 y0 z0 x1 ... z3, as
+/// the rows x, y, z in column order. Each row pair comes from a whole-register load and a
+/// broadcast pair joined by an in-lane blend (as load4x4), then one unpack or shuffle per
+/// row: no lane-crossing shuffle, and no load past p + 11.
+EIGEN_ALWAYS_INLINE void load3x4(const double* p, __m256d& x, __m256d& y, __m256d& z) noexcept {
+  const __m256d r0 = _mm256_blend_pd(_mm256_loadu_pd(p), load_pair2(p + 6), 0xC);  // x0 y0 x2 y2
+  const __m256d r1 =
+      _mm256_blend_pd(_mm256_loadu_pd(p + 3), load_pair2(p + 9), 0xC);  // x1 y1 x3 y3
+  const __m256d r2 = _mm256_blend_pd(_mm256_loadu_pd(p + 2), load_pair2(p + 8), 0xC);   // z0 . z2 .
+  const __m256d r3 = _mm256_blend_pd(_mm256_loadu_pd(p + 4), load_pair2(p + 10), 0xC);  // . z1 . z3
+  x = _mm256_unpacklo_pd(r0, r1);
+  y = _mm256_unpackhi_pd(r0, r1);
+  z = _mm256_shuffle_pd(r2, r3, 0xA);
+}
+
+/// The inverse of load3x4: the 4 points written back to p as 3 whole registers.
+EIGEN_ALWAYS_INLINE void store3x4(double* p, __m256d x, __m256d y, __m256d z) noexcept {
+  const __m256d r0 = _mm256_unpacklo_pd(x, y);   // x0 y0 | x2 y2
+  const __m256d r1 = _mm256_unpackhi_pd(x, y);   // x1 y1 | x3 y3
+  const __m256d zx = _mm256_unpacklo_pd(z, r1);  // z0 x1 | z2 x3
+  const __m256d yz = _mm256_unpackhi_pd(r1, z);  // y1 z1 | y3 z3
+  _mm256_storeu_pd(p, _mm256_permute2f128_pd(r0, zx, 0x20));
+  _mm256_storeu_pd(p + 4, _mm256_blend_pd(yz, r0, 0xC));
+  _mm256_storeu_pd(p + 8, _mm256_permute2f128_pd(zx, yz, 0x31));
+}
+
+/// so3_rotate of 8 contiguous points p (24 doubles) by the quaternions of 8 contiguous
+/// columns q or, OneQ, by the one quaternion q broadcast; into o (may be p: every point is
+/// read before any is written). Two groups of 4 per call, all loads first, as
+/// quat_product_regs.
+template <bool OneQ>
+EIGEN_ALWAYS_INLINE void rotate_points_regs(const double* q, const double* p, double* o) noexcept {
+  __m256d x[2], y[2], z[2], w[2], px[2], py[2], pz[2];
+  for (int g = 0; g < 2; ++g) {
+    if constexpr (OneQ) {
+      x[g] = _mm256_set1_pd(q[0]);
+      y[g] = _mm256_set1_pd(q[1]);
+      z[g] = _mm256_set1_pd(q[2]);
+      w[g] = _mm256_set1_pd(q[3]);
+    } else {
+      load4x4(q + 16 * g, 4, x[g], y[g], z[g], w[g]);
+    }
+    load3x4(p + 12 * g, px[g], py[g], pz[g]);
+  }
+  for (int g = 0; g < 2; ++g) {
+    __m256d ox, oy, oz;
+    so3_rotate(x[g], y[g], z[g], w[g], px[g], py[g], pz[g], ox, oy, oz);
+    store3x4(o + 12 * g, ox, oy, oz);
+  }
+}
+
+/// R p + t of 8 contiguous points p for the 3x4 matrix [R t] given row by row in m (12
+/// doubles), as the staged kernel of batch::transform(pose, ...); o may be p.
+EIGEN_ALWAYS_INLINE void transform_points_regs(const double (&m)[12], const double* p,
+                                               double* o) noexcept {
+  __m256d px[2], py[2], pz[2];
+  for (int g = 0; g < 2; ++g) load3x4(p + 12 * g, px[g], py[g], pz[g]);
+  __m256d r[12];
+  for (int k = 0; k < 12; ++k) r[k] = _mm256_set1_pd(m[k]);
+  for (int g = 0; g < 2; ++g) {
+    const __m256d x = px[g], y = py[g], z = pz[g];
+    store3x4(o + 12 * g, r[0] * x + r[1] * y + r[2] * z + r[3],
+             r[4] * x + r[5] * y + r[6] * z + r[7], r[8] * x + r[9] * y + r[10] * z + r[11]);
+  }
+}
+
 /// As load4x4 from 128-bit loads and inserts, for the 9-scalar matrix columns: at that
 /// stride load4x4's whole-column loads often straddle cache lines, and SO3 from_matrix ran
 /// about 10% slower with them (4.0 -> 4.4 us per 1024, unchecked).
@@ -500,32 +568,87 @@ EIGEN_ALWAYS_INLINE void quat_to_matrix4(const double* q, double* r) noexcept {
   store9x4(r, e);
 }
 
-/// quat_product of 4 contiguous quaternion columns a (or, OneA, the one quaternion a
-/// broadcast) and b into o: the columns are transposed in registers, so the loads and stores
-/// are whole vectors (the loop vectoriser's own 8-lane interleaving is slower than Eigen).
-template <bool OneA>
-EIGEN_ALWAYS_INLINE void quat_product4(const double* a, const double* b, double* o) noexcept {
-  // Two groups of 4 columns per call, all loads first: more independent work in flight.
-  __m256d ax[2], ay[2], az[2], aw[2], bx[2], by[2], bz[2], bw[2];
+/// Loads the 8 contiguous 4-float columns at p as the rows e_k = (entry k of each column),
+/// in the lane order (0, 2, 4, 6 | 1, 3, 5, 7): each 128-bit half transposes on its own, so
+/// no shuffle crosses halves (those issue once per cycle on Zen 3, in-lane ones twice). An
+/// element-wise kernel does not see the order, and store8x4f puts the columns back.
+EIGEN_ALWAYS_INLINE void load8x4f(const float* p, __m256& e0, __m256& e1, __m256& e2,
+                                  __m256& e3) noexcept {
+  // Register r holds columns 2r (low half) and 2r + 1 (high half).
+  const __m256 r0 = _mm256_loadu_ps(p), r1 = _mm256_loadu_ps(p + 8);
+  const __m256 r2 = _mm256_loadu_ps(p + 16), r3 = _mm256_loadu_ps(p + 24);
+  // t0 = (x0 x2 y0 y2 | x1 x3 y1 y3), t1 = (z0 z2 w0 w2 | ...); t2, t3 the same for r2, r3.
+  const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
+  const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
+  e0 = _mm256_shuffle_ps(t0, t2, 0x44);
+  e1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+  e2 = _mm256_shuffle_ps(t1, t3, 0x44);
+  e3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+}
+
+/// The inverse of load8x4f: the 8 columns written back to p as 4 whole registers.
+EIGEN_ALWAYS_INLINE void store8x4f(float* p, __m256 e0, __m256 e1, __m256 e2, __m256 e3) noexcept {
+  // u0 = (x0 y0 x2 y2 | x1 y1 x3 y3), u1 = (x4 y4 x6 y6 | ...); u2, u3 the same for z, w.
+  const __m256 u0 = _mm256_unpacklo_ps(e0, e1), u1 = _mm256_unpackhi_ps(e0, e1);
+  const __m256 u2 = _mm256_unpacklo_ps(e2, e3), u3 = _mm256_unpackhi_ps(e2, e3);
+  _mm256_storeu_ps(p, _mm256_shuffle_ps(u0, u2, 0x44));
+  _mm256_storeu_ps(p + 8, _mm256_shuffle_ps(u0, u2, 0xEE));
+  _mm256_storeu_ps(p + 16, _mm256_shuffle_ps(u1, u3, 0x44));
+  _mm256_storeu_ps(p + 24, _mm256_shuffle_ps(u1, u3, 0xEE));
+}
+
+/// The AVX register of T and its transposing loads and stores of contiguous quaternion
+/// columns: `cols` columns per register, held as the rows x, y, z, w.
+template <class T>
+struct QuatRegs;
+template <>
+struct QuatRegs<double> {
+  using V = __m256d;
+  static constexpr int cols = 4;
+  static V splat(double c) noexcept { return _mm256_set1_pd(c); }
+  static void load(const double* p, V& x, V& y, V& z, V& w) noexcept { load4x4(p, 4, x, y, z, w); }
+  static void store(double* p, V x, V y, V z, V w) noexcept { store4x4(p, 4, x, y, z, w); }
+};
+template <>
+struct QuatRegs<float> {
+  using V = __m256;
+  static constexpr int cols = 8;
+  static V splat(float c) noexcept { return _mm256_set1_ps(c); }
+  static void load(const float* p, V& x, V& y, V& z, V& w) noexcept { load8x4f(p, x, y, z, w); }
+  static void store(float* p, V x, V y, V z, V w) noexcept { store8x4f(p, x, y, z, w); }
+};
+
+/// quat_product of 2 QuatRegs<T>::cols contiguous quaternion columns a (or, OneA, the one
+/// quaternion a broadcast) and b into o (8 doubles or 16 floats): the columns are transposed
+/// in registers, so the loads and stores are whole vectors (the loop vectoriser's own
+/// 8-lane interleaving is slower than Eigen). Every column is read before any is written,
+/// so o may be a or b.
+template <bool OneA, class T>
+EIGEN_ALWAYS_INLINE void quat_product_regs(const T* a, const T* b, T* o) noexcept {
+  using R = QuatRegs<T>;
+  using V = typename R::V;
+  constexpr int n = 4 * R::cols;  // scalars per group
+  // Two groups per call, all loads first: more independent work in flight.
+  V ax[2], ay[2], az[2], aw[2], bx[2], by[2], bz[2], bw[2];
   for (int g = 0; g < 2; ++g) {
     if constexpr (OneA) {
-      ax[g] = _mm256_set1_pd(a[0]);
-      ay[g] = _mm256_set1_pd(a[1]);
-      az[g] = _mm256_set1_pd(a[2]);
-      aw[g] = _mm256_set1_pd(a[3]);
+      ax[g] = R::splat(a[0]);
+      ay[g] = R::splat(a[1]);
+      az[g] = R::splat(a[2]);
+      aw[g] = R::splat(a[3]);
     } else {
-      load4x4(a + 16 * g, 4, ax[g], ay[g], az[g], aw[g]);
+      R::load(a + n * g, ax[g], ay[g], az[g], aw[g]);
     }
-    load4x4(b + 16 * g, 4, bx[g], by[g], bz[g], bw[g]);
+    R::load(b + n * g, bx[g], by[g], bz[g], bw[g]);
   }
+  const V half = R::splat(T(0.5)), three_halves = R::splat(T(1.5));
   for (int g = 0; g < 2; ++g) {
-    const __m256d x = aw[g] * bx[g] + ax[g] * bw[g] + ay[g] * bz[g] - az[g] * by[g];
-    const __m256d y = aw[g] * by[g] - ax[g] * bz[g] + ay[g] * bw[g] + az[g] * bx[g];
-    const __m256d z = aw[g] * bz[g] + ax[g] * by[g] - ay[g] * bx[g] + az[g] * bw[g];
-    const __m256d w = aw[g] * bw[g] - ax[g] * bx[g] - ay[g] * by[g] - az[g] * bz[g];
-    const __m256d k =
-        _mm256_set1_pd(1.5) - _mm256_set1_pd(0.5) * ((x * x + y * y) + (z * z + w * w));
-    store4x4(o + 16 * g, 4, x * k, y * k, z * k, w * k);
+    const V x = aw[g] * bx[g] + ax[g] * bw[g] + ay[g] * bz[g] - az[g] * by[g];
+    const V y = aw[g] * by[g] - ax[g] * bz[g] + ay[g] * bw[g] + az[g] * bx[g];
+    const V z = aw[g] * bz[g] + ax[g] * by[g] - ay[g] * bx[g] + az[g] * bw[g];
+    const V w = aw[g] * bw[g] - ax[g] * bx[g] - ay[g] * by[g] - az[g] * bz[g];
+    const V k = three_halves - half * ((x * x + y * y) + (z * z + w * w));
+    R::store(o + n * g, x * k, y * k, z * k, w * k);
   }
 }
 
@@ -741,11 +864,13 @@ void log(In<scalar_t<G>, traits<G>::params> elements, Out<scalar_t<G>, traits<G>
 /// the scalar operator* (Hamilton product and one Newton step towards unit norm; for SE3 also
 /// the translation R_a t_b + t_a). out may be a or b (in place). Throws only on a size mismatch.
 ///
-/// SO3 is a plain loop over the columns, without staging: with the stride 4 known at compile
-/// time the loop vectoriser reads and writes the 4-scalar columns by its own interleaved
-/// loads and stores, whereas gathering them into structure-of-arrays blocks and back cost
-/// more than the product itself (measured: half the throughput of Eigen's quaternion product
-/// loop staged). SE3's 7-scalar columns do not interleave; there the staging pays.
+/// SO3 is not staged: gathering the 4-scalar columns into structure-of-arrays blocks and back
+/// cost more than the product itself (half the throughput of Eigen's quaternion product
+/// loop). Contiguous doubles under AVX go 8 columns at a time through registers
+/// (detail::batch::quat_product_regs, the transposes by unpacks and in-lane blends), floats
+/// 16 at a time; strided arrays and the last columns take a plain column loop, with the stride 4
+/// known at compile time where it is. SE3's 7-scalar columns do not interleave; there the
+/// staging pays.
 template <class G>
 void compose(In<scalar_t<G>, traits<G>::params> a, In<scalar_t<G>, traits<G>::params> b,
              Out<scalar_t<G>, traits<G>::params> out) {
@@ -764,9 +889,9 @@ void compose(In<scalar_t<G>, traits<G>::params> a, In<scalar_t<G>, traits<G>::pa
     if (sa == 4 && sb == 4 && so == 4) {
       Eigen::Index i = 0;
 #if defined(RIGID_BATCH_AVX_COLUMNS)
-      if constexpr (std::is_same_v<T, double>)
-        for (; i + 8 <= a.cols(); i += 8)
-          db::quat_product4<false>(pa + 4 * i, pb + 4 * i, po + 4 * i);
+      constexpr Eigen::Index step = 2 * db::QuatRegs<T>::cols;
+      for (; i + step <= a.cols(); i += step)
+        db::quat_product_regs<false>(pa + 4 * i, pb + 4 * i, po + 4 * i);
 #endif
       db::compose_columns<4>(pa + 4 * i, 4, pb + 4 * i, 4, po + 4 * i, 4, a.cols() - i);
     } else
@@ -789,7 +914,8 @@ void compose(In<scalar_t<G>, traits<G>::params> a, In<scalar_t<G>, traits<G>::pa
 }
 
 /// One-by-many composition out_i = a * b_i (a applied last), as the scalar operator*; out may
-/// be b (in place). SO3 a plain column loop, SE3 staged, as the element-wise compose.
+/// be b (in place). Laid out as the element-wise compose: SO3 in registers 8 columns at a
+/// time (a broadcast once) or a column loop, SE3 staged.
 template <class G>
 void compose(const G& a, In<scalar_t<G>, traits<G>::params> b,
              Out<scalar_t<G>, traits<G>::params> out) {
@@ -806,9 +932,9 @@ void compose(const G& a, In<scalar_t<G>, traits<G>::params> b,
     if (sb == 4 && so == 4) {
       Eigen::Index i = 0;
 #if defined(RIGID_BATCH_AVX_COLUMNS)
-      if constexpr (std::is_same_v<T, double>)
-        for (; i + 8 <= b.cols(); i += 8)
-          db::quat_product4<true>(c, b.data() + 4 * i, out.data() + 4 * i);
+      constexpr Eigen::Index step = 2 * db::QuatRegs<T>::cols;
+      for (; i + step <= b.cols(); i += step)
+        db::quat_product_regs<true>(c, b.data() + 4 * i, out.data() + 4 * i);
 #endif
       db::compose_columns<4>(c, 0, b.data() + 4 * i, 4, out.data() + 4 * i, 4, b.cols() - i);
     } else
@@ -886,8 +1012,16 @@ void rotate(In<scalar_t<G>, 4> q, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out)
   static_assert(detail::is_so3<G>, "batch::rotate takes SO3<T>");
   db::check_cols("rotate", q.cols(), p.cols());
   db::check_cols("rotate", q.cols(), out.cols());
-  db::map2<4, 3, 3>(q.data(), q.outerStride(), p.data(), p.outerStride(), out.data(),
-                    out.outerStride(), q.cols(),
+  Eigen::Index i0 = 0;  // the first column left to the staged blocks
+#if defined(RIGID_BATCH_AVX_COLUMNS)
+  if constexpr (std::is_same_v<T, double>)
+    if (q.outerStride() == 4 && p.outerStride() == 3 && out.outerStride() == 3)
+      for (; i0 + 8 <= q.cols(); i0 += 8)
+        db::rotate_points_regs<false>(q.data() + 4 * i0, p.data() + 3 * i0, out.data() + 3 * i0);
+#endif
+  db::map2<4, 3, 3>(q.data() + i0 * q.outerStride(), q.outerStride(),
+                    p.data() + i0 * p.outerStride(), p.outerStride(),
+                    out.data() + i0 * out.outerStride(), out.outerStride(), q.cols() - i0,
                     [&](const db::Lanes<T, 4>& RIGID_BATCH_RESTRICT x,
                         const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT y,
                         db::Lanes<T, 3>& RIGID_BATCH_RESTRICT o, int, Eigen::Index) {
@@ -908,7 +1042,17 @@ void rotate(const G& r, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
   static_assert(detail::is_so3<G>, "batch::rotate takes SO3<T>");
   db::check_cols("rotate", p.cols(), out.cols());
   const T x = r.coeffs()[0], y = r.coeffs()[1], z = r.coeffs()[2], w = r.coeffs()[3];
-  db::map1<3, 3>(p.data(), p.outerStride(), out.data(), out.outerStride(), p.cols(),
+  Eigen::Index i0 = 0;  // the first column left to the staged blocks
+#if defined(RIGID_BATCH_AVX_COLUMNS)
+  if constexpr (std::is_same_v<T, double>) {
+    const T c[4] = {x, y, z, w};
+    if (p.outerStride() == 3 && out.outerStride() == 3)
+      for (; i0 + 8 <= p.cols(); i0 += 8)
+        db::rotate_points_regs<true>(c, p.data() + 3 * i0, out.data() + 3 * i0);
+  }
+#endif
+  db::map1<3, 3>(p.data() + i0 * p.outerStride(), p.outerStride(),
+                 out.data() + i0 * out.outerStride(), out.outerStride(), p.cols() - i0,
                  [&](const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT a,
                      db::Lanes<T, 3>& RIGID_BATCH_RESTRICT o, int, Eigen::Index) {
                    for (int j = 0; j < kBlock; ++j)
@@ -953,7 +1097,17 @@ void transform(const G& pose, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
   const T r00 = mt(0, 0), r01 = mt(0, 1), r02 = mt(0, 2), t0 = mt(0, 3);
   const T r10 = mt(1, 0), r11 = mt(1, 1), r12 = mt(1, 2), t1 = mt(1, 3);
   const T r20 = mt(2, 0), r21 = mt(2, 1), r22 = mt(2, 2), t2 = mt(2, 3);
-  db::map1<3, 3>(p.data(), p.outerStride(), out.data(), out.outerStride(), p.cols(),
+  Eigen::Index i0 = 0;  // the first column left to the staged blocks
+#if defined(RIGID_BATCH_AVX_COLUMNS)
+  if constexpr (std::is_same_v<T, double>) {
+    const T m[12] = {r00, r01, r02, t0, r10, r11, r12, t1, r20, r21, r22, t2};
+    if (p.outerStride() == 3 && out.outerStride() == 3)
+      for (; i0 + 8 <= p.cols(); i0 += 8)
+        db::transform_points_regs(m, p.data() + 3 * i0, out.data() + 3 * i0);
+  }
+#endif
+  db::map1<3, 3>(p.data() + i0 * p.outerStride(), p.outerStride(),
+                 out.data() + i0 * out.outerStride(), out.outerStride(), p.cols() - i0,
                  [&](const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT a,
                      db::Lanes<T, 3>& RIGID_BATCH_RESTRICT o, int, Eigen::Index) {
                    for (int j = 0; j < kBlock; ++j) {
