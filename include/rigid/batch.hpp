@@ -468,46 +468,6 @@ EIGEN_ALWAYS_INLINE void store3x4(double* p, __m256d x, __m256d y, __m256d z) no
   _mm256_storeu_pd(p + 8, _mm256_permute2f128_pd(zx, yz, 0x31));
 }
 
-/// so3_rotate of 8 contiguous points p (24 doubles) by the quaternions of 8 contiguous
-/// columns q or, OneQ, by the one quaternion q broadcast; into o (may be p: every point is
-/// read before any is written). Two groups of 4 per call, all loads first, as
-/// quat_product_regs.
-template <bool OneQ>
-EIGEN_ALWAYS_INLINE void rotate_points_regs(const double* q, const double* p, double* o) noexcept {
-  __m256d x[2], y[2], z[2], w[2], px[2], py[2], pz[2];
-  for (int g = 0; g < 2; ++g) {
-    if constexpr (OneQ) {
-      x[g] = _mm256_set1_pd(q[0]);
-      y[g] = _mm256_set1_pd(q[1]);
-      z[g] = _mm256_set1_pd(q[2]);
-      w[g] = _mm256_set1_pd(q[3]);
-    } else {
-      load4x4(q + 16 * g, 4, x[g], y[g], z[g], w[g]);
-    }
-    load3x4(p + 12 * g, px[g], py[g], pz[g]);
-  }
-  for (int g = 0; g < 2; ++g) {
-    __m256d ox, oy, oz;
-    so3_rotate(x[g], y[g], z[g], w[g], px[g], py[g], pz[g], ox, oy, oz);
-    store3x4(o + 12 * g, ox, oy, oz);
-  }
-}
-
-/// R p + t of 8 contiguous points p for the 3x4 matrix [R t] given row by row in m (12
-/// doubles), as the staged kernel of batch::transform(pose, ...); o may be p.
-EIGEN_ALWAYS_INLINE void transform_points_regs(const double (&m)[12], const double* p,
-                                               double* o) noexcept {
-  __m256d px[2], py[2], pz[2];
-  for (int g = 0; g < 2; ++g) load3x4(p + 12 * g, px[g], py[g], pz[g]);
-  __m256d r[12];
-  for (int k = 0; k < 12; ++k) r[k] = _mm256_set1_pd(m[k]);
-  for (int g = 0; g < 2; ++g) {
-    const __m256d x = px[g], y = py[g], z = pz[g];
-    store3x4(o + 12 * g, r[0] * x + r[1] * y + r[2] * z + r[3],
-             r[4] * x + r[5] * y + r[6] * z + r[7], r[8] * x + r[9] * y + r[10] * z + r[11]);
-  }
-}
-
 /// As load4x4 from 128-bit loads and inserts, for the 9-scalar matrix columns: at that
 /// stride load4x4's whole-column loads often straddle cache lines, and SO3 from_matrix ran
 /// about 10% slower with them (4.0 -> 4.4 us per 1024, unchecked).
@@ -597,8 +557,63 @@ EIGEN_ALWAYS_INLINE void store8x4f(float* p, __m256 e0, __m256 e1, __m256 e2, __
   _mm256_storeu_ps(p + 24, _mm256_shuffle_ps(u1, u3, 0xEE));
 }
 
-/// The AVX register of T and its transposing loads and stores of contiguous quaternion
-/// columns: `cols` columns per register, held as the rows x, y, z, w.
+/// As load8x4f, but in column order (0 1 2 3 | 4 5 6 7), the order of load3x8f's points:
+/// register r is first built as (column r | column r + 4) by a blend of a whole-register
+/// load and a broadcast half. For the kernels that pair quaternions with points.
+EIGEN_ALWAYS_INLINE void load8x4f_ordered(const float* p, __m256& e0, __m256& e1, __m256& e2,
+                                          __m256& e3) noexcept {
+  __m256 r[4];
+  for (int c = 0; c < 4; ++c)
+    r[c] =
+        _mm256_blend_ps(_mm256_loadu_ps(p + 4 * c),
+                        _mm256_broadcast_ps(reinterpret_cast<const __m128*>(p + 4 * c + 16)), 0xF0);
+  // t0 = (x0 x1 y0 y1 | x4 x5 y4 y5), t2 = (x2 x3 y2 y3 | ...); t1, t3 the same for z, w.
+  const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+  const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+  e0 = _mm256_shuffle_ps(t0, t2, 0x44);
+  e1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+  e2 = _mm256_shuffle_ps(t1, t3, 0x44);
+  e3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+}
+
+/// The 4 floats p[0..3] in both halves of a register: a load, no shuffle.
+EIGEN_ALWAYS_INLINE __m256 load_quad2(const float* p) noexcept {
+  return _mm256_broadcast_ps(reinterpret_cast<const __m128*>(p));
+}
+
+/// Loads the 8 contiguous 3-float columns (points) at p (24 floats) as the rows x, y, z in
+/// column order. The 12-float runs of points 0-3 and 4-7 are first put side by side in the
+/// two halves (blends of whole-register and broadcast loads, none past p + 23); then 5
+/// in-lane shuffles transpose both halves at once.
+EIGEN_ALWAYS_INLINE void load3x8f(const float* p, __m256& x, __m256& y, __m256& z) noexcept {
+  // In each half a = (x0 y0 z0 x1), b = (y1 z1 x2 y2), c = (z2 x3 y3 z3) of its 4 points.
+  const __m256 a = _mm256_blend_ps(_mm256_loadu_ps(p), load_quad2(p + 12), 0xF0);
+  const __m256 b = _mm256_blend_ps(load_quad2(p + 4), _mm256_loadu_ps(p + 12), 0xF0);
+  const __m256 c = _mm256_blend_ps(_mm256_loadu_ps(p + 8), load_quad2(p + 20), 0xF0);
+  const __m256 t = _mm256_shuffle_ps(b, c, _MM_SHUFFLE(2, 1, 3, 2));  // x2 y2 x3 y3
+  const __m256 u = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(1, 0, 2, 1));  // y0 z0 y1 z1
+  x = _mm256_shuffle_ps(a, t, _MM_SHUFFLE(2, 0, 3, 0));
+  y = _mm256_shuffle_ps(u, t, _MM_SHUFFLE(3, 1, 2, 0));
+  z = _mm256_shuffle_ps(u, c, _MM_SHUFFLE(3, 0, 3, 1));
+}
+
+/// The inverse of load3x8f: 7 in-lane shuffles, then the halves joined into 3 whole stores.
+EIGEN_ALWAYS_INLINE void store3x8f(float* p, __m256 x, __m256 y, __m256 z) noexcept {
+  const __m256 xy0 = _mm256_shuffle_ps(x, y, _MM_SHUFFLE(2, 0, 2, 0));   // x0 x2 y0 y2
+  const __m256 xy1 = _mm256_shuffle_ps(x, y, _MM_SHUFFLE(3, 1, 3, 1));   // x1 x3 y1 y3
+  const __m256 zx = _mm256_shuffle_ps(z, x, _MM_SHUFFLE(3, 1, 2, 0));    // z0 z2 x1 x3
+  const __m256 yz = _mm256_shuffle_ps(xy1, z, _MM_SHUFFLE(3, 1, 3, 2));  // y1 y3 z1 z3
+  const __m256 a = _mm256_shuffle_ps(xy0, zx, _MM_SHUFFLE(2, 0, 2, 0));  // x0 y0 z0 x1
+  const __m256 b = _mm256_shuffle_ps(yz, xy0, _MM_SHUFFLE(3, 1, 2, 0));  // y1 z1 x2 y2
+  const __m256 c = _mm256_shuffle_ps(zx, yz, _MM_SHUFFLE(3, 1, 3, 1));   // z2 x3 y3 z3
+  _mm256_storeu_ps(p, _mm256_permute2f128_ps(a, b, 0x20));
+  _mm256_storeu_ps(p + 8, _mm256_blend_ps(c, a, 0xF0));
+  _mm256_storeu_ps(p + 16, _mm256_permute2f128_ps(b, c, 0x31));
+}
+
+/// The AVX register of T and its transposing loads and stores of contiguous columns, `cols`
+/// per register: quaternions (as the rows x, y, z, w; `load` in any lane order, which
+/// element-wise kernels do not see and `store` undoes) and points (x, y, z).
 template <class T>
 struct QuatRegs;
 template <>
@@ -608,6 +623,12 @@ struct QuatRegs<double> {
   static V splat(double c) noexcept { return _mm256_set1_pd(c); }
   static void load(const double* p, V& x, V& y, V& z, V& w) noexcept { load4x4(p, 4, x, y, z, w); }
   static void store(double* p, V x, V y, V z, V w) noexcept { store4x4(p, 4, x, y, z, w); }
+  /// load, in the column order of load_points.
+  static void load_ordered(const double* p, V& x, V& y, V& z, V& w) noexcept {
+    load4x4(p, 4, x, y, z, w);
+  }
+  static void load_points(const double* p, V& x, V& y, V& z) noexcept { load3x4(p, x, y, z); }
+  static void store_points(double* p, V x, V y, V z) noexcept { store3x4(p, x, y, z); }
 };
 template <>
 struct QuatRegs<float> {
@@ -616,6 +637,11 @@ struct QuatRegs<float> {
   static V splat(float c) noexcept { return _mm256_set1_ps(c); }
   static void load(const float* p, V& x, V& y, V& z, V& w) noexcept { load8x4f(p, x, y, z, w); }
   static void store(float* p, V x, V y, V z, V w) noexcept { store8x4f(p, x, y, z, w); }
+  static void load_ordered(const float* p, V& x, V& y, V& z, V& w) noexcept {
+    load8x4f_ordered(p, x, y, z, w);
+  }
+  static void load_points(const float* p, V& x, V& y, V& z) noexcept { load3x8f(p, x, y, z); }
+  static void store_points(float* p, V x, V y, V z) noexcept { store3x8f(p, x, y, z); }
 };
 
 /// quat_product of 2 QuatRegs<T>::cols contiguous quaternion columns a (or, OneA, the one
@@ -649,6 +675,52 @@ EIGEN_ALWAYS_INLINE void quat_product_regs(const T* a, const T* b, T* o) noexcep
     const V w = aw[g] * bw[g] - ax[g] * bx[g] - ay[g] * by[g] - az[g] * bz[g];
     const V k = three_halves - half * ((x * x + y * y) + (z * z + w * w));
     R::store(o + n * g, x * k, y * k, z * k, w * k);
+  }
+}
+
+/// so3_rotate of 2 QuatRegs<T>::cols contiguous points p (8 of doubles, 16 of floats) by the
+/// quaternions of as many contiguous columns q or, OneQ, by the one quaternion q broadcast;
+/// into o (may be p: every point is read before any is written). Two groups per call, all
+/// loads first, as quat_product_regs.
+template <bool OneQ, class T>
+EIGEN_ALWAYS_INLINE void rotate_points_regs(const T* q, const T* p, T* o) noexcept {
+  using R = QuatRegs<T>;
+  using V = typename R::V;
+  constexpr int n = R::cols;
+  V x[2], y[2], z[2], w[2], px[2], py[2], pz[2];
+  for (int g = 0; g < 2; ++g) {
+    if constexpr (OneQ) {
+      x[g] = R::splat(q[0]);
+      y[g] = R::splat(q[1]);
+      z[g] = R::splat(q[2]);
+      w[g] = R::splat(q[3]);
+    } else {
+      R::load_ordered(q + 4 * n * g, x[g], y[g], z[g], w[g]);
+    }
+    R::load_points(p + 3 * n * g, px[g], py[g], pz[g]);
+  }
+  for (int g = 0; g < 2; ++g) {
+    V ox, oy, oz;
+    so3_rotate(x[g], y[g], z[g], w[g], px[g], py[g], pz[g], ox, oy, oz);
+    R::store_points(o + 3 * n * g, ox, oy, oz);
+  }
+}
+
+/// R p + t of 2 QuatRegs<T>::cols contiguous points p for the 3x4 matrix [R t] given row by
+/// row in m, as the staged kernel of batch::transform(pose, ...); o may be p.
+template <class T>
+EIGEN_ALWAYS_INLINE void transform_points_regs(const T (&m)[12], const T* p, T* o) noexcept {
+  using R = QuatRegs<T>;
+  using V = typename R::V;
+  constexpr int n = R::cols;
+  V px[2], py[2], pz[2];
+  for (int g = 0; g < 2; ++g) R::load_points(p + 3 * n * g, px[g], py[g], pz[g]);
+  V r[12];
+  for (int k = 0; k < 12; ++k) r[k] = R::splat(m[k]);
+  for (int g = 0; g < 2; ++g) {
+    const V x = px[g], y = py[g], z = pz[g];
+    R::store_points(o + 3 * n * g, r[0] * x + r[1] * y + r[2] * z + r[3],
+                    r[4] * x + r[5] * y + r[6] * z + r[7], r[8] * x + r[9] * y + r[10] * z + r[11]);
   }
 }
 
@@ -1014,10 +1086,10 @@ void rotate(In<scalar_t<G>, 4> q, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out)
   db::check_cols("rotate", q.cols(), out.cols());
   Eigen::Index i0 = 0;  // the first column left to the staged blocks
 #if defined(RIGID_BATCH_AVX_COLUMNS)
-  if constexpr (std::is_same_v<T, double>)
-    if (q.outerStride() == 4 && p.outerStride() == 3 && out.outerStride() == 3)
-      for (; i0 + 8 <= q.cols(); i0 += 8)
-        db::rotate_points_regs<false>(q.data() + 4 * i0, p.data() + 3 * i0, out.data() + 3 * i0);
+  constexpr Eigen::Index step = 2 * db::QuatRegs<T>::cols;
+  if (q.outerStride() == 4 && p.outerStride() == 3 && out.outerStride() == 3)
+    for (; i0 + step <= q.cols(); i0 += step)
+      db::rotate_points_regs<false>(q.data() + 4 * i0, p.data() + 3 * i0, out.data() + 3 * i0);
 #endif
   db::map2<4, 3, 3>(q.data() + i0 * q.outerStride(), q.outerStride(),
                     p.data() + i0 * p.outerStride(), p.outerStride(),
@@ -1044,12 +1116,11 @@ void rotate(const G& r, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
   const T x = r.coeffs()[0], y = r.coeffs()[1], z = r.coeffs()[2], w = r.coeffs()[3];
   Eigen::Index i0 = 0;  // the first column left to the staged blocks
 #if defined(RIGID_BATCH_AVX_COLUMNS)
-  if constexpr (std::is_same_v<T, double>) {
-    const T c[4] = {x, y, z, w};
-    if (p.outerStride() == 3 && out.outerStride() == 3)
-      for (; i0 + 8 <= p.cols(); i0 += 8)
-        db::rotate_points_regs<true>(c, p.data() + 3 * i0, out.data() + 3 * i0);
-  }
+  constexpr Eigen::Index step = 2 * db::QuatRegs<T>::cols;
+  const T c[4] = {x, y, z, w};
+  if (p.outerStride() == 3 && out.outerStride() == 3)
+    for (; i0 + step <= p.cols(); i0 += step)
+      db::rotate_points_regs<true>(c, p.data() + 3 * i0, out.data() + 3 * i0);
 #endif
   db::map1<3, 3>(p.data() + i0 * p.outerStride(), p.outerStride(),
                  out.data() + i0 * out.outerStride(), out.outerStride(), p.cols() - i0,
@@ -1099,12 +1170,11 @@ void transform(const G& pose, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
   const T r20 = mt(2, 0), r21 = mt(2, 1), r22 = mt(2, 2), t2 = mt(2, 3);
   Eigen::Index i0 = 0;  // the first column left to the staged blocks
 #if defined(RIGID_BATCH_AVX_COLUMNS)
-  if constexpr (std::is_same_v<T, double>) {
-    const T m[12] = {r00, r01, r02, t0, r10, r11, r12, t1, r20, r21, r22, t2};
-    if (p.outerStride() == 3 && out.outerStride() == 3)
-      for (; i0 + 8 <= p.cols(); i0 += 8)
-        db::transform_points_regs(m, p.data() + 3 * i0, out.data() + 3 * i0);
-  }
+  constexpr Eigen::Index step = 2 * db::QuatRegs<T>::cols;
+  const T m[12] = {r00, r01, r02, t0, r10, r11, r12, t1, r20, r21, r22, t2};
+  if (p.outerStride() == 3 && out.outerStride() == 3)
+    for (; i0 + step <= p.cols(); i0 += step)
+      db::transform_points_regs(m, p.data() + 3 * i0, out.data() + 3 * i0);
 #endif
   db::map1<3, 3>(p.data() + i0 * p.outerStride(), p.outerStride(),
                  out.data() + i0 * out.outerStride(), out.outerStride(), p.cols() - i0,

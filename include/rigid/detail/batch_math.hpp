@@ -99,6 +99,14 @@ EIGEN_ALWAYS_INLINE double lane_copysign(double m, double s) noexcept {
 }
 #if defined(RIGID_BATCH_VECTOR_EXT)
 EIGEN_ALWAYS_INLINE VecD splat_as(VecD, double c) noexcept { return splat(c); }
+#if defined(__AVX__)
+/// A register of 8 floats (the same type as __m256), for batch.hpp's AVX register kernels.
+typedef float VecF8 __attribute__((vector_size(32)));
+EIGEN_ALWAYS_INLINE VecF8 splat_as(VecF8, double c) noexcept {
+  const float f = static_cast<float>(c);
+  return VecF8{f, f, f, f, f, f, f, f};
+}
+#endif
 EIGEN_ALWAYS_INLINE VecD widen(VecD x) noexcept { return x; }
 EIGEN_ALWAYS_INLINE VecD lane_abs(VecD x) noexcept {
   return reinterpret_cast<VecD>(reinterpret_cast<VecL>(x) & ~reinterpret_cast<VecL>(splat(-0.0)));
