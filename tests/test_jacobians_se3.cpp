@@ -105,6 +105,16 @@ struct Case {
   Ref size;  // 1 + the largest translation or point magnitude of the case
 };
 
+/// (a, b) as one 6-vector, filled by halves: GCC 12 at -O3 reports a false -Warray-bounds in
+/// Eigen's SSE path for a 3-vector comma-initialised into a 6-vector (the release build).
+template <class T>
+rigid::Vector6<T> stack6(const rigid::Vector3<T>& a, const rigid::Vector3<T>& b) {
+  rigid::Vector6<T> v;
+  v.template head<3>() = a;
+  v.template tail<3>() = b;
+  return v;
+}
+
 template <class T>
 std::vector<Case<T>> cases() {
   using G = rigid::SE3<T>;
@@ -121,24 +131,23 @@ std::vector<Case<T>> cases() {
   };
   add("identity", V6::Zero(), 1.0, default_step());
   for (int i = 0; i < 3; ++i) {
-    V6 xi;
-    xi << rigid_test::random_vec<T, 3>(g, 1.0), rigid_test::random_unit<T>(g) * T(0.5 + i);
+    const V6 xi =
+        stack6<T>(rigid_test::random_vec<T, 3>(g, 1.0), rigid_test::random_unit<T>(g) * T(0.5 + i));
     add("random" + std::to_string(i), xi, 1.0, default_step());
   }
   for (const double a : {1e-10, 1e-6, 1e-3}) {
-    V6 xi;
-    xi << rigid_test::random_vec<T, 3>(g, 1.0), rigid_test::random_unit<T>(g) * T(a);
+    const V6 xi =
+        stack6<T>(rigid_test::random_vec<T, 3>(g, 1.0), rigid_test::random_unit<T>(g) * T(a));
     add("|w|=" + std::to_string(a), xi, 1.0, default_step());
   }
   {
-    V6 xi;
-    xi << rigid_test::random_vec<T, 3>(g, 1.0),
-        rigid_test::random_unit<T>(g) * T(3.141592653589793 - 1e-6);
+    const V6 xi = stack6<T>(rigid_test::random_vec<T, 3>(g, 1.0),
+                            rigid_test::random_unit<T>(g) * T(3.141592653589793 - 1e-6));
     add("|w|=pi-1e-6", xi, 1.0, near_pi_step());
   }
   for (const double s : {1e3, 1e6}) {
-    V6 xi;
-    xi << rigid_test::random_unit<T>(g) * T(s), rigid_test::random_unit<T>(g) * T(1.2);
+    const V6 xi =
+        stack6<T>(rigid_test::random_unit<T>(g) * T(s), rigid_test::random_unit<T>(g) * T(1.2));
     add("|t|=" + std::to_string(s), xi, s, default_step());
   }
   return out;
@@ -521,8 +530,7 @@ TYPED_TEST(SE3JacobianTest, FiniteAtExactlyZeroAndPi) {
   for (const auto& q : half_turns) {
     const G x(
         rigid::SO3<T>::from_quaternion(rigid::Quaternion<T>::from_xyzw(q(0), q(1), q(2), q(3))), t);
-    rigid::Vector6<T> xi;
-    xi << t, rigid::pi<T>() * q.template head<3>();
+    const rigid::Vector6<T> xi = stack6<T>(t, rigid::pi<T>() * q.template head<3>());
     expect_all_jacobians_finite(x, xi, "half turn");
     // At exactly pi: log's Jacobian against J_r^-1 at the log (the static closed form).
     rigid::Matrix6<T> j;
