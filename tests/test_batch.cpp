@@ -600,6 +600,19 @@ TYPED_TEST(BatchTest, SE3VectorOfPosesStride8) {
   Mat<T, 3> w(3, 21);
   rigid::batch::log<rigid::SO3<T>>(rigid::batch::as_matrix(r), w);
   for (int i = 0; i < 21; ++i) EXPECT_LE(ulp_diff(w.col(i), r[std::size_t(i)].log(), 0.0), kTolUlp);
+  // Points transformed in place by the poses of the vector: 16 columns end exactly on a
+  // register group (4 doubles, 8 floats), which stride 8 lets the register path take.
+  const std::vector<P> poses16(orig.begin(), orig.begin() + 16);
+  Mat<T, 3> pts(3, 16);
+  for (int i = 0; i < 16; ++i) pts.col(i) = rigid_test::random_vec<T, 3>(g, 4.0);
+  const Mat<T, 3> pts0 = pts;
+  rigid::batch::transform<P>(rigid::batch::as_matrix(poses16), pts, pts);
+  for (int i = 0; i < 16; ++i) {
+    const rigid::Vector3<T> ref = poses16[std::size_t(i)] * rigid::Vector3<T>(pts0.col(i));
+    const double size =
+        std::max(double(poses16[std::size_t(i)].translation().norm()), double(pts0.col(i).norm()));
+    EXPECT_LE(ulp_diff(pts.col(i), ref, size), kTolUlp) << i;
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

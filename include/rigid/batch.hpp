@@ -557,16 +557,21 @@ EIGEN_ALWAYS_INLINE void store8x4f(float* p, __m256 e0, __m256 e1, __m256 e2, __
   _mm256_storeu_ps(p + 24, _mm256_shuffle_ps(u1, u3, 0xEE));
 }
 
-/// As load8x4f, but in column order (0 1 2 3 | 4 5 6 7), the order of load3x8f's points:
-/// register r is first built as (column r | column r + 4) by a blend of a whole-register
-/// load and a broadcast half. For the kernels that pair quaternions with points.
-EIGEN_ALWAYS_INLINE void load8x4f_ordered(const float* p, __m256& e0, __m256& e1, __m256& e2,
-                                          __m256& e3) noexcept {
+/// The 4 floats p[0..3] in both halves of a register: a load, no shuffle.
+EIGEN_ALWAYS_INLINE __m256 load_quad2(const float* p) noexcept {
+  return _mm256_broadcast_ps(reinterpret_cast<const __m128*>(p));
+}
+
+/// As load8x4f, but in column order (0 1 2 3 | 4 5 6 7), the order of load3x8f's points,
+/// and for any stride s >= 4 between the columns (entries 0..3 of each are read): register r
+/// is first built as (column r | column r + 4) by a blend of a whole-register load and a
+/// broadcast half. For the kernels that pair quaternions with points. Reads up to p + 7 s + 3
+/// and, through the whole-register loads, p + 3 s + 7.
+EIGEN_ALWAYS_INLINE void load8x4f_ordered(const float* p, Index s, __m256& e0, __m256& e1,
+                                          __m256& e2, __m256& e3) noexcept {
   __m256 r[4];
   for (int c = 0; c < 4; ++c)
-    r[c] =
-        _mm256_blend_ps(_mm256_loadu_ps(p + 4 * c),
-                        _mm256_broadcast_ps(reinterpret_cast<const __m128*>(p + 4 * c + 16)), 0xF0);
+    r[c] = _mm256_blend_ps(_mm256_loadu_ps(p + s * c), load_quad2(p + s * (c + 4)), 0xF0);
   // t0 = (x0 x1 y0 y1 | x4 x5 y4 y5), t2 = (x2 x3 y2 y3 | ...); t1, t3 the same for z, w.
   const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
   const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
@@ -574,11 +579,6 @@ EIGEN_ALWAYS_INLINE void load8x4f_ordered(const float* p, __m256& e0, __m256& e1
   e1 = _mm256_shuffle_ps(t0, t2, 0xEE);
   e2 = _mm256_shuffle_ps(t1, t3, 0x44);
   e3 = _mm256_shuffle_ps(t1, t3, 0xEE);
-}
-
-/// The 4 floats p[0..3] in both halves of a register: a load, no shuffle.
-EIGEN_ALWAYS_INLINE __m256 load_quad2(const float* p) noexcept {
-  return _mm256_broadcast_ps(reinterpret_cast<const __m128*>(p));
 }
 
 /// Loads the 8 contiguous 3-float columns (points) at p (24 floats) as the rows x, y, z in
@@ -623,9 +623,9 @@ struct QuatRegs<double> {
   static V splat(double c) noexcept { return _mm256_set1_pd(c); }
   static void load(const double* p, V& x, V& y, V& z, V& w) noexcept { load4x4(p, 4, x, y, z, w); }
   static void store(double* p, V x, V y, V z, V w) noexcept { store4x4(p, 4, x, y, z, w); }
-  /// load, in the column order of load_points.
-  static void load_ordered(const double* p, V& x, V& y, V& z, V& w) noexcept {
-    load4x4(p, 4, x, y, z, w);
+  /// load, in the column order of load_points, for any stride s >= 4 between the columns.
+  static void load_ordered(const double* p, Index s, V& x, V& y, V& z, V& w) noexcept {
+    load4x4(p, s, x, y, z, w);
   }
   static void load_points(const double* p, V& x, V& y, V& z) noexcept { load3x4(p, x, y, z); }
   static void store_points(double* p, V x, V y, V z) noexcept { store3x4(p, x, y, z); }
@@ -637,8 +637,8 @@ struct QuatRegs<float> {
   static V splat(float c) noexcept { return _mm256_set1_ps(c); }
   static void load(const float* p, V& x, V& y, V& z, V& w) noexcept { load8x4f(p, x, y, z, w); }
   static void store(float* p, V x, V y, V z, V w) noexcept { store8x4f(p, x, y, z, w); }
-  static void load_ordered(const float* p, V& x, V& y, V& z, V& w) noexcept {
-    load8x4f_ordered(p, x, y, z, w);
+  static void load_ordered(const float* p, Index s, V& x, V& y, V& z, V& w) noexcept {
+    load8x4f_ordered(p, s, x, y, z, w);
   }
   static void load_points(const float* p, V& x, V& y, V& z) noexcept { load3x8f(p, x, y, z); }
   static void store_points(float* p, V x, V y, V z) noexcept { store3x8f(p, x, y, z); }
@@ -695,7 +695,7 @@ EIGEN_ALWAYS_INLINE void rotate_points_regs(const T* q, const T* p, T* o) noexce
       z[g] = R::splat(q[2]);
       w[g] = R::splat(q[3]);
     } else {
-      R::load_ordered(q + 4 * n * g, x[g], y[g], z[g], w[g]);
+      R::load_ordered(q + 4 * n * g, 4, x[g], y[g], z[g], w[g]);
     }
     R::load_points(p + 3 * n * g, px[g], py[g], pz[g]);
   }
@@ -722,6 +722,23 @@ EIGEN_ALWAYS_INLINE void transform_points_regs(const T (&m)[12], const T* p, T* 
     R::store_points(o + 3 * n * g, r[0] * x + r[1] * y + r[2] * z + r[3],
                     r[4] * x + r[5] * y + r[6] * z + r[7], r[8] * x + r[9] * y + r[10] * z + r[11]);
   }
+}
+
+/// se3_rotate (R p + t) of QuatRegs<T>::cols contiguous points p by the poses of as many
+/// columns at a (stride s >= 7: quaternion, then translation); o may be p. The translations
+/// load as entries 4..7 of each column, so for s = 7 one more column must follow the group
+/// (the caller leaves the last group to the staged blocks). One group per call: the 10 input
+/// rows fill the registers.
+template <class T>
+EIGEN_ALWAYS_INLINE void transform_poses_regs(const T* a, Index s, const T* p, T* o) noexcept {
+  using R = QuatRegs<T>;
+  using V = typename R::V;
+  V x, y, z, w, tx, ty, tz, pad, px, py, pz, ox, oy, oz;
+  R::load_ordered(a, s, x, y, z, w);
+  R::load_ordered(a + 4, s, tx, ty, tz, pad);
+  R::load_points(p, px, py, pz);
+  se3_rotate(x, y, z, w, px, py, pz, tx, ty, tz, ox, oy, oz);
+  R::store_points(o, ox, oy, oz);
 }
 
 /// Shepperd's largest pivot (as SO3::from_matrix and the SoA kernel below) on the 9 entry
@@ -1142,16 +1159,26 @@ void transform(In<scalar_t<G>, 7> poses, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 
   static_assert(detail::is_se3<G>, "batch::transform takes SE3<T>");
   db::check_cols("transform", poses.cols(), p.cols());
   db::check_cols("transform", poses.cols(), out.cols());
-  db::map2<7, 3, 3>(poses.data(), poses.outerStride(), p.data(), p.outerStride(), out.data(),
-                    out.outerStride(), poses.cols(),
-                    [&](const db::Lanes<T, 7>& RIGID_BATCH_RESTRICT x,
-                        const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT y,
-                        db::Lanes<T, 3>& RIGID_BATCH_RESTRICT o, int, Eigen::Index) {
-                      for (int j = 0; j < kBlock; ++j)
-                        db::se3_rotate(x[0][j], x[1][j], x[2][j], x[3][j], y[0][j], y[1][j],
-                                       y[2][j], x[4][j], x[5][j], x[6][j], o[0][j], o[1][j],
-                                       o[2][j]);
-                    });
+  Eigen::Index i0 = 0;  // the first column left to the staged blocks
+#if defined(RIGID_BATCH_AVX_COLUMNS)
+  {
+    constexpr Eigen::Index step = db::QuatRegs<T>::cols;
+    const Eigen::Index s = poses.outerStride(), n = poses.cols();
+    if (s >= 7 && p.outerStride() == 3 && out.outerStride() == 3)
+      for (; i0 + step < n || (s >= 8 && i0 + step == n); i0 += step)
+        db::transform_poses_regs(poses.data() + s * i0, s, p.data() + 3 * i0, out.data() + 3 * i0);
+  }
+#endif
+  db::map2<7, 3, 3>(
+      poses.data() + i0 * poses.outerStride(), poses.outerStride(), p.data() + i0 * p.outerStride(),
+      p.outerStride(), out.data() + i0 * out.outerStride(), out.outerStride(), poses.cols() - i0,
+      [&](const db::Lanes<T, 7>& RIGID_BATCH_RESTRICT x,
+          const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT y, db::Lanes<T, 3>& RIGID_BATCH_RESTRICT o,
+          int, Eigen::Index) {
+        for (int j = 0; j < kBlock; ++j)
+          db::se3_rotate(x[0][j], x[1][j], x[2][j], x[3][j], y[0][j], y[1][j], y[2][j], x[4][j],
+                         x[5][j], x[6][j], o[0][j], o[1][j], o[2][j]);
+      });
 }
 
 /// Transforms many points by one pose: out_i = R p_i + t (3xN), as SE3::transform_points
