@@ -514,20 +514,6 @@ EIGEN_ALWAYS_INLINE void store9x4(double* p, __m256d (&e)[9]) noexcept {
   _mm_storeh_pd(p + 35, hi);
 }
 
-/// SO3::matrix of 4 contiguous quaternion columns q (x, y, z, w) into 4 matrix columns r.
-EIGEN_ALWAYS_INLINE void quat_to_matrix4(const double* q, double* r) noexcept {
-  const __m256d one = _mm256_set1_pd(1.0), two = _mm256_set1_pd(2.0);
-  __m256d x, y, z, w;
-  load4x4(q, 4, x, y, z, w);
-  const __m256d tx = two * x, ty = two * y, tz = two * z;
-  const __m256d twx = tx * w, twy = ty * w, twz = tz * w;
-  const __m256d txx = tx * x, txy = ty * x, txz = tz * x;
-  const __m256d tyy = ty * y, tyz = tz * y, tzz = tz * z;
-  __m256d e[9] = {one - (tyy + tzz), txy + twz, txz - twy, txy - twz,        one - (txx + tzz),
-                  tyz + twx,         txz + twy, tyz - twx, one - (txx + tyy)};
-  store9x4(r, e);
-}
-
 /// Loads the 8 contiguous 4-float columns at p as the rows e_k = (entry k of each column),
 /// in the lane order (0, 2, 4, 6 | 1, 3, 5, 7): each 128-bit half transposes on its own, so
 /// no shuffle crosses halves (those issue once per cycle on Zen 3, in-lane ones twice). An
@@ -611,6 +597,33 @@ EIGEN_ALWAYS_INLINE void store3x8f(float* p, __m256 x, __m256 y, __m256 z) noexc
   _mm256_storeu_ps(p + 16, _mm256_permute2f128_ps(b, c, 0x31));
 }
 
+/// Writes 9 entry vectors e[k] (lanes in load8x4f's order) as 8 contiguous 9-float matrix
+/// columns at p: entries 0..7 by an 8x8 transpose (in-lane unpacks and shuffles, then one
+/// lane swap per column) and one whole store per column, entry 8 by scalar stores.
+EIGEN_ALWAYS_INLINE void store9x8f(float* p, const __m256 (&e)[9]) noexcept {
+  __m256 s[8];
+  for (int h = 0; h < 8; h += 4) {
+    const __m256 t0 = _mm256_unpacklo_ps(e[h], e[h + 1]), t1 = _mm256_unpackhi_ps(e[h], e[h + 1]);
+    const __m256 t2 = _mm256_unpacklo_ps(e[h + 2], e[h + 3]);
+    const __m256 t3 = _mm256_unpackhi_ps(e[h + 2], e[h + 3]);
+    s[h] = _mm256_shuffle_ps(t0, t2, 0x44);
+    s[h + 1] = _mm256_shuffle_ps(t0, t2, 0xEE);
+    s[h + 2] = _mm256_shuffle_ps(t1, t3, 0x44);
+    s[h + 3] = _mm256_shuffle_ps(t1, t3, 0xEE);
+  }
+  // s[j] holds entries 0..3 (low half) of the column in lane j and of the one in lane j + 4
+  // (high half); s[j + 4] entries 4..7 of the same two. Lane j is column 2 j, lane j + 4
+  // column 2 j + 1 (load8x4f).
+  alignas(32) float e8[8];
+  _mm256_store_ps(e8, e[8]);
+  for (int j = 0; j < 4; ++j) {
+    _mm256_storeu_ps(p + 18 * j, _mm256_permute2f128_ps(s[j], s[j + 4], 0x20));
+    _mm256_storeu_ps(p + 18 * j + 9, _mm256_permute2f128_ps(s[j], s[j + 4], 0x31));
+    p[18 * j + 8] = e8[j];
+    p[18 * j + 17] = e8[j + 4];
+  }
+}
+
 /// The AVX register of T and its transposing loads and stores of contiguous columns, `cols`
 /// per register: quaternions (as the rows x, y, z, w; `load` in any lane order, which
 /// element-wise kernels do not see and `store` undoes) and points (x, y, z).
@@ -629,6 +642,8 @@ struct QuatRegs<double> {
   }
   static void load_points(const double* p, V& x, V& y, V& z) noexcept { load3x4(p, x, y, z); }
   static void store_points(double* p, V x, V y, V z) noexcept { store3x4(p, x, y, z); }
+  /// 9 entry vectors (lanes in load's order) as `cols` contiguous 3x3 column-major matrices.
+  static void store_matrices(double* p, V (&e)[9]) noexcept { store9x4(p, e); }
 };
 template <>
 struct QuatRegs<float> {
@@ -642,6 +657,7 @@ struct QuatRegs<float> {
   }
   static void load_points(const float* p, V& x, V& y, V& z) noexcept { load3x8f(p, x, y, z); }
   static void store_points(float* p, V x, V y, V z) noexcept { store3x8f(p, x, y, z); }
+  static void store_matrices(float* p, V (&e)[9]) noexcept { store9x8f(p, e); }
 };
 
 /// quat_product of 2 QuatRegs<T>::cols contiguous quaternion columns a (or, OneA, the one
@@ -739,6 +755,24 @@ EIGEN_ALWAYS_INLINE void transform_poses_regs(const T* a, Index s, const T* p, T
   R::load_points(p, px, py, pz);
   se3_rotate(x, y, z, w, px, py, pz, tx, ty, tz, ox, oy, oz);
   R::store_points(o, ox, oy, oz);
+}
+
+/// SO3::matrix of QuatRegs<T>::cols contiguous quaternion columns q (x, y, z, w) into as many
+/// 9-scalar matrix columns r, the formulas of batch::to_matrix's staged kernel.
+template <class T>
+EIGEN_ALWAYS_INLINE void quat_to_matrix_regs(const T* q, T* r) noexcept {
+  using R = QuatRegs<T>;
+  using V = typename R::V;
+  const V one = R::splat(T(1)), two = R::splat(T(2));
+  V x, y, z, w;
+  R::load(q, x, y, z, w);
+  const V tx = two * x, ty = two * y, tz = two * z;
+  const V twx = tx * w, twy = ty * w, twz = tz * w;
+  const V txx = tx * x, txy = ty * x, txz = tz * x;
+  const V tyy = ty * y, tyz = tz * y, tzz = tz * z;
+  V e[9] = {one - (tyy + tzz), txy + twz, txz - twy, txy - twz,        one - (txx + tzz),
+            tyz + twx,         txz + twy, tyz - twx, one - (txx + tyy)};
+  R::store_matrices(r, e);
 }
 
 /// Shepperd's largest pivot (as SO3::from_matrix and the SoA kernel below) on the 9 entry
@@ -1232,12 +1266,11 @@ void to_matrix(In<scalar_t<G>, traits<G>::params> in, Out<scalar_t<G>, 9> out) {
   if constexpr (detail::is_so3<G>) {
     Eigen::Index i0 = 0;
 #if defined(RIGID_BATCH_AVX_COLUMNS)
-    if constexpr (std::is_same_v<T, double>) {
-      // Contiguous columns (the common case): 4 at a time in registers, the rest below.
-      if (in.outerStride() == 4 && out.outerStride() == 9)
-        for (; i0 + 4 <= in.cols(); i0 += 4)
-          db::quat_to_matrix4(in.data() + 4 * i0, out.data() + 9 * i0);
-    }
+    // Contiguous columns (the common case): 4 doubles or 8 floats at a time in registers.
+    constexpr Eigen::Index step = db::QuatRegs<T>::cols;
+    if (in.outerStride() == 4 && out.outerStride() == 9)
+      for (; i0 + step <= in.cols(); i0 += step)
+        db::quat_to_matrix_regs(in.data() + 4 * i0, out.data() + 9 * i0);
 #endif
     db::map1<4, 9>(in.data() + i0 * in.outerStride(), in.outerStride(),
                    out.data() + i0 * out.outerStride(), out.outerStride(), in.cols() - i0,
