@@ -624,6 +624,31 @@ EIGEN_ALWAYS_INLINE void store9x8f(float* p, const __m256 (&e)[9]) noexcept {
   }
 }
 
+/// Reads 8 contiguous 9-float columns (column-major 3x3 matrices) from p as the 9 vectors
+/// e[k] = (entry k of each column) in load8x4f's lane order (columns 0 2 4 6 | 1 3 5 7), the
+/// inverse of store9x8f: one whole load of entries 0..7 per column (none past p + 70), an
+/// in-lane 4x4 transpose per half, one lane swap per entry; entry 8 by scalar loads.
+EIGEN_ALWAYS_INLINE void load9x8f(const float* p, __m256 (&e)[9]) noexcept {
+  __m256 s[8];
+  for (int h = 0; h < 2; ++h) {  // h = 0: columns 0 2 4 6, h = 1: columns 1 3 5 7
+    const float* q = p + 9 * h;
+    const __m256 r0 = _mm256_loadu_ps(q), r1 = _mm256_loadu_ps(q + 18);
+    const __m256 r2 = _mm256_loadu_ps(q + 36), r3 = _mm256_loadu_ps(q + 54);
+    const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
+    const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
+    // s[4 h + k] = (entry k of the 4 columns | entry k + 4 of them).
+    s[4 * h] = _mm256_shuffle_ps(t0, t2, 0x44);
+    s[4 * h + 1] = _mm256_shuffle_ps(t0, t2, 0xEE);
+    s[4 * h + 2] = _mm256_shuffle_ps(t1, t3, 0x44);
+    s[4 * h + 3] = _mm256_shuffle_ps(t1, t3, 0xEE);
+  }
+  for (int k = 0; k < 4; ++k) {
+    e[k] = _mm256_permute2f128_ps(s[k], s[4 + k], 0x20);
+    e[k + 4] = _mm256_permute2f128_ps(s[k], s[4 + k], 0x31);
+  }
+  e[8] = _mm256_set_ps(p[71], p[53], p[35], p[17], p[62], p[44], p[26], p[8]);
+}
+
 /// The AVX register of T and its transposing loads and stores of contiguous columns, `cols`
 /// per register: quaternions (as the rows x, y, z, w; `load` in any lane order, which
 /// element-wise kernels do not see and `store` undoes) and points (x, y, z).
@@ -644,6 +669,20 @@ struct QuatRegs<double> {
   static void store_points(double* p, V x, V y, V z) noexcept { store3x4(p, x, y, z); }
   /// 9 entry vectors (lanes in load's order) as `cols` contiguous 3x3 column-major matrices.
   static void store_matrices(double* p, V (&e)[9]) noexcept { store9x4(p, e); }
+  /// The inverse of store_matrices.
+  static void load_matrices(const double* p, V (&e)[9]) noexcept { load9x4(p, e); }
+  // Ordered compares (false on NaN), masks and selects, as the scalar code's `&&` and `?:`.
+  static V gt(V a, V b) noexcept { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
+  static V ge(V a, V b) noexcept { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
+  static V mask_and(V a, V b) noexcept { return _mm256_and_pd(a, b); }
+  static V mask_or(V a, V b) noexcept { return _mm256_or_pd(a, b); }
+  static V mask_andnot(V a, V b) noexcept { return _mm256_andnot_pd(a, b); }     // ~a & b
+  static V select(V m, V a, V b) noexcept { return _mm256_blendv_pd(b, a, m); }  // m ? a : b
+  static V sqrt(V a) noexcept { return _mm256_sqrt_pd(a); }
+  /// Whether every lane of a is <= c (false for a NaN lane).
+  static bool all_le(V a, double c) noexcept {
+    return _mm256_movemask_pd(_mm256_cmp_pd(a, splat(c), _CMP_LE_OQ)) == 0xF;
+  }
 };
 template <>
 struct QuatRegs<float> {
@@ -658,6 +697,17 @@ struct QuatRegs<float> {
   static void load_points(const float* p, V& x, V& y, V& z) noexcept { load3x8f(p, x, y, z); }
   static void store_points(float* p, V x, V y, V z) noexcept { store3x8f(p, x, y, z); }
   static void store_matrices(float* p, V (&e)[9]) noexcept { store9x8f(p, e); }
+  static void load_matrices(const float* p, V (&e)[9]) noexcept { load9x8f(p, e); }
+  static V gt(V a, V b) noexcept { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+  static V ge(V a, V b) noexcept { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
+  static V mask_and(V a, V b) noexcept { return _mm256_and_ps(a, b); }
+  static V mask_or(V a, V b) noexcept { return _mm256_or_ps(a, b); }
+  static V mask_andnot(V a, V b) noexcept { return _mm256_andnot_ps(a, b); }
+  static V select(V m, V a, V b) noexcept { return _mm256_blendv_ps(b, a, m); }
+  static V sqrt(V a) noexcept { return _mm256_sqrt_ps(a); }
+  static bool all_le(V a, float c) noexcept {
+    return _mm256_movemask_ps(_mm256_cmp_ps(a, splat(c), _CMP_LE_OQ)) == 0xFF;
+  }
 };
 
 /// quat_product of 2 QuatRegs<T>::cols contiguous quaternion columns a (or, OneA, the one
@@ -776,31 +826,32 @@ EIGEN_ALWAYS_INLINE void quat_to_matrix_regs(const T* q, T* r) noexcept {
 }
 
 /// Shepperd's largest pivot (as SO3::from_matrix and the SoA kernel below) on the 9 entry
-/// vectors m of 4 matrices, written as 4 contiguous quaternion columns to o.
-EIGEN_ALWAYS_INLINE void matrix_to_quat4(const __m256d (&m)[9], double* o) noexcept {
-  const __m256d one = _mm256_set1_pd(1.0);
-  const __m256d m00 = m[0], m10 = m[1], m20 = m[2], m01 = m[3], m11 = m[4], m21 = m[5];
-  const __m256d m02 = m[6], m12 = m[7], m22 = m[8];
-  const __m256d dw = one + m00 + m11 + m22;
-  const __m256d dx = one + m00 - m11 - m22;
-  const __m256d dy = one - m00 + m11 - m22;
-  const __m256d dz = one - m00 - m11 + m22;
-  const __m256d a = m21 - m12, b = m02 - m20, c = m10 - m01;
-  const __m256d d = m01 + m10, e = m02 + m20, f = m12 + m21;
+/// vectors m of QuatRegs<T>::cols matrices (lanes in load_matrices' order), written as as
+/// many contiguous quaternion columns to o.
+template <class T>
+EIGEN_ALWAYS_INLINE void matrix_to_quat_regs(const typename QuatRegs<T>::V (&m)[9], T* o) noexcept {
+  using R = QuatRegs<T>;
+  using V = typename R::V;
+  const V one = R::splat(T(1));
+  const V m00 = m[0], m10 = m[1], m20 = m[2], m01 = m[3], m11 = m[4], m21 = m[5];
+  const V m02 = m[6], m12 = m[7], m22 = m[8];
+  const V dw = one + m00 + m11 + m22;
+  const V dx = one + m00 - m11 - m22;
+  const V dy = one - m00 + m11 - m22;
+  const V dz = one - m00 - m11 + m22;
+  const V a = m21 - m12, b = m02 - m20, c = m10 - m01;
+  const V d = m01 + m10, e = m02 + m20, f = m12 + m21;
   // The scalar's `&&` chain as masks (ordered compares: false on NaN, as there).
-  const __m256d px = _mm256_and_pd(
-      _mm256_cmp_pd(dx, dw, _CMP_GT_OQ),
-      _mm256_and_pd(_mm256_cmp_pd(dx, dy, _CMP_GE_OQ), _mm256_cmp_pd(dx, dz, _CMP_GE_OQ)));
-  const __m256d py = _mm256_andnot_pd(
-      px, _mm256_and_pd(_mm256_cmp_pd(dy, dw, _CMP_GT_OQ), _mm256_cmp_pd(dy, dz, _CMP_GE_OQ)));
-  const __m256d pz = _mm256_andnot_pd(_mm256_or_pd(px, py), _mm256_cmp_pd(dz, dw, _CMP_GT_OQ));
-  auto sel = [&](__m256d vx, __m256d vy, __m256d vz, __m256d vw) {
-    return _mm256_blendv_pd(_mm256_blendv_pd(_mm256_blendv_pd(vw, vz, pz), vy, py), vx, px);
+  const V px = R::mask_and(R::gt(dx, dw), R::mask_and(R::ge(dx, dy), R::ge(dx, dz)));
+  const V py = R::mask_andnot(px, R::mask_and(R::gt(dy, dw), R::ge(dy, dz)));
+  const V pz = R::mask_andnot(R::mask_or(px, py), R::gt(dz, dw));
+  auto sel = [&](V vx, V vy, V vz, V vw) {
+    return R::select(px, vx, R::select(py, vy, R::select(pz, vz, vw)));
   };
-  const __m256d x = sel(dx, d, e, a), y = sel(d, dy, f, b), z = sel(e, f, dz, c);
-  const __m256d w = sel(a, b, c, dw);
-  const __m256d k = one / _mm256_sqrt_pd(x * x + y * y + z * z + w * w);
-  store4x4(o, 4, x * k, y * k, z * k, w * k);
+  const V x = sel(dx, d, e, a), y = sel(d, dy, f, b), z = sel(e, f, dz, c);
+  const V w = sel(a, b, c, dw);
+  const V k = one / R::sqrt(x * x + y * y + z * z + w * w);
+  R::store(o, x * k, y * k, z * k, w * k);
 }
 #endif
 
@@ -1458,27 +1509,22 @@ void from_matrix_impl(In<scalar_t<G>, 9> m, Out<scalar_t<G>, traits<G>::params> 
   [[maybe_unused]] const T tol2 = tol * tol;
   Eigen::Index base = 0;  // the first column left to the SoA blocks below
 #if defined(RIGID_BATCH_AVX_COLUMNS)
-  if constexpr (is_so3<G> && std::is_same_v<T, double>) {
-    // Contiguous columns: 4 at a time in registers. A group with a failed test goes lane by
-    // lane in column order, so the error names the first bad column as the SoA path does.
+  if constexpr (is_so3<G>) {
+    // Contiguous columns: 4 doubles or 8 floats at a time in registers.
+    using R = db::QuatRegs<T>;
+    using V = typename R::V;
+    constexpr Eigen::Index step = R::cols;
     if (m.outerStride() == 9 && out.outerStride() == 4) {
-      for (; base + 4 <= m.cols(); base += 4) {
-        const double* p = m.data() + 9 * base;
-        double* o = out.data() + 4 * base;
-        __m256d e[9];
-        db::load9x4(p, e);
+      for (; base + step <= m.cols(); base += step) {
+        const T* p = m.data() + 9 * base;
+        T* o = out.data() + 4 * base;
+        V e[9];
+        R::load_matrices(p, e);
         if constexpr (Checked) {
-          const __m256d e2 =
-              rigid::detail::rotation_error2(e, _mm256_set1_pd(1.0), _mm256_set1_pd(2.0));
-          const int ok = _mm256_movemask_pd(_mm256_cmp_pd(e2, _mm256_set1_pd(tol2), _CMP_LE_OQ));
-          if (ok != 0xF) {
-            alignas(32) double q4[16];
-            db::matrix_to_quat4(e, q4);
-            for (int c = 0; c < 4; ++c) {
-              if ((ok >> c) & 1) {
-                for (int r = 0; r < 4; ++r) o[4 * c + r] = q4[4 * c + r];
-                continue;
-              }
+          if (!R::all_le(rigid::detail::rotation_error2(e, R::splat(T(1)), R::splat(T(2))), tol2)) {
+            // A failed test (rare: it throws): the group column by column through the scalar
+            // factory, which names the first bad column as the SoA path does.
+            for (Eigen::Index c = 0; c < step; ++c) {
               try {
                 const Matrix3<T> mj = Eigen::Map<const Matrix3<T>>(p + 9 * c);
                 Eigen::Map<Eigen::Matrix<T, 4, 1>>(o + 4 * c) =
@@ -1490,7 +1536,7 @@ void from_matrix_impl(In<scalar_t<G>, 9> m, Out<scalar_t<G>, traits<G>::params> 
             continue;
           }
         }
-        db::matrix_to_quat4(e, o);
+        db::matrix_to_quat_regs<T>(e, o);
       }
     }
   }
