@@ -36,11 +36,12 @@
 // branches, and so the loops scalar, without AVX-512 and at -O2.
 //
 // Not every kernel is staged: where a column is only a few multiply-adds, moving it into the
-// SoA buffers and back costs more than the arithmetic saves. SO3 compose and, for double
-// under AVX, quaternion <-> matrix therefore work on 4 contiguous columns at a time in
-// registers (the transposes done by unpacks and in-lane blends, see detail::batch::load4x4),
-// with the same formulas; strided arrays, float and the last n % 4 columns take the SoA
-// blocks (or, for compose, a plain column loop).
+// SoA buffers and back costs more than the arithmetic saves. Under AVX, SO3 compose,
+// quaternion <-> matrix, rotate, and SE3 transform therefore work on contiguous columns in
+// registers, 4 doubles or 8 floats a register (detail::batch::QuatRegs: the transposes by
+// blends of whole and broadcast loads, unpacks and in-lane shuffles), with the same formulas;
+// strided arrays and the last columns take the SoA blocks (or, for SO3 compose, a plain
+// column loop).
 #pragma once
 
 #include <Eigen/Core>
