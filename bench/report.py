@@ -40,18 +40,30 @@ NS_PER_UNIT = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 NOISY_CV = 0.10
 
 
-def load(path):
-    """Return the parsed JSON document, or raise SystemExit with a message."""
+class BadInput(Exception):
+    """An input file that cannot be read or is not Google Benchmark's JSON."""
+
+
+def parse(path):
+    """Return the parsed JSON document, or raise BadInput with a message."""
     try:
         with open(path, encoding="utf-8") as f:
             data = json.load(f)
     except OSError as e:
-        sys.exit(f"report.py: cannot read {path}: {e.strerror}")
+        raise BadInput(f"cannot read {path}: {e.strerror}") from e
     except (ValueError, UnicodeDecodeError) as e:
-        sys.exit(f"report.py: {path} is not valid JSON: {e}")
+        raise BadInput(f"{path} is not valid JSON: {e}") from e
     if not isinstance(data, dict) or not isinstance(data.get("benchmarks"), list):
-        sys.exit(f"report.py: {path} is not a Google Benchmark JSON file (no 'benchmarks' list)")
+        raise BadInput(f"{path} is not a Google Benchmark JSON file (no 'benchmarks' list)")
     return data
+
+
+def load(path):
+    """Return the parsed JSON document, or raise SystemExit with a message."""
+    try:
+        return parse(path)
+    except BadInput as e:
+        sys.exit(f"report.py: {e}")
 
 
 def is_number(x):
@@ -379,8 +391,14 @@ def main(argv=None):
     data = load(args.json)
     previous = None
     if args.previous:
+        # Only context: a run that was interrupted leaves a truncated JSON, which the next run
+        # keeps as its previous one; that must not cost the report.
         if os.path.exists(args.previous):
-            previous = load(args.previous)
+            try:
+                previous = parse(args.previous)
+            except BadInput as e:
+                print(f"report.py: ignoring the previous run: {e}; no before/after column",
+                      file=sys.stderr)
         else:
             print(f"report.py: no previous file {args.previous}; no before/after column",
                   file=sys.stderr)

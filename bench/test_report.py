@@ -133,6 +133,16 @@ class ReportTest(unittest.TestCase):
                 self.assertIn("Bar chart of the ratios: `r.png`.", text)
             else:
                 self.assertIn("No bar chart: matplotlib is not available", text)
+            # A truncated previous run (an interrupted one) costs only the before/after column.
+            prev = os.path.join(d, "previous.json")
+            with open(prev, "w", encoding="utf-8") as f:
+                f.write(json.dumps(document(self.benchmarks))[:200])
+            ok = subprocess.run([sys.executable, script, path, "--output", out, "--previous",
+                                 prev], capture_output=True)
+            self.assertEqual(ok.returncode, 0)
+            self.assertIn(b"ignoring the previous run", ok.stderr)
+            with open(out, encoding="utf-8") as f:
+                self.assertNotIn("ratio before", f.read())
             with open(path, "w", encoding="utf-8") as f:
                 f.write("{not json")
             bad = subprocess.run([sys.executable, script, path], capture_output=True)
