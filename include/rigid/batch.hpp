@@ -515,6 +515,18 @@ EIGEN_ALWAYS_INLINE void store9x4(double* p, __m256d (&e)[9]) noexcept {
   _mm_storeh_pd(p + 35, hi);
 }
 
+/// In each 128-bit half on its own, the 4x4 transpose of the rows r0..r3: one unpack and
+/// one shuffle per row, none crossing halves. The one transpose of the float kernels below.
+EIGEN_ALWAYS_INLINE void transpose4_halves(__m256& r0, __m256& r1, __m256& r2,
+                                           __m256& r3) noexcept {
+  const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
+  const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
+  r0 = _mm256_shuffle_ps(t0, t2, 0x44);
+  r1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+  r2 = _mm256_shuffle_ps(t1, t3, 0x44);
+  r3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+}
+
 /// Loads the 8 contiguous 4-float columns at p as the rows e_k = (entry k of each column),
 /// in the lane order (0, 2, 4, 6 | 1, 3, 5, 7): each 128-bit half transposes on its own, so
 /// no shuffle crosses halves (those issue once per cycle on Zen 3, in-lane ones twice). An
@@ -522,26 +534,20 @@ EIGEN_ALWAYS_INLINE void store9x4(double* p, __m256d (&e)[9]) noexcept {
 EIGEN_ALWAYS_INLINE void load8x4f(const float* p, __m256& e0, __m256& e1, __m256& e2,
                                   __m256& e3) noexcept {
   // Register r holds columns 2r (low half) and 2r + 1 (high half).
-  const __m256 r0 = _mm256_loadu_ps(p), r1 = _mm256_loadu_ps(p + 8);
-  const __m256 r2 = _mm256_loadu_ps(p + 16), r3 = _mm256_loadu_ps(p + 24);
-  // t0 = (x0 x2 y0 y2 | x1 x3 y1 y3), t1 = (z0 z2 w0 w2 | ...); t2, t3 the same for r2, r3.
-  const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
-  const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
-  e0 = _mm256_shuffle_ps(t0, t2, 0x44);
-  e1 = _mm256_shuffle_ps(t0, t2, 0xEE);
-  e2 = _mm256_shuffle_ps(t1, t3, 0x44);
-  e3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+  e0 = _mm256_loadu_ps(p);
+  e1 = _mm256_loadu_ps(p + 8);
+  e2 = _mm256_loadu_ps(p + 16);
+  e3 = _mm256_loadu_ps(p + 24);
+  transpose4_halves(e0, e1, e2, e3);
 }
 
 /// The inverse of load8x4f: the 8 columns written back to p as 4 whole registers.
 EIGEN_ALWAYS_INLINE void store8x4f(float* p, __m256 e0, __m256 e1, __m256 e2, __m256 e3) noexcept {
-  // u0 = (x0 y0 x2 y2 | x1 y1 x3 y3), u1 = (x4 y4 x6 y6 | ...); u2, u3 the same for z, w.
-  const __m256 u0 = _mm256_unpacklo_ps(e0, e1), u1 = _mm256_unpackhi_ps(e0, e1);
-  const __m256 u2 = _mm256_unpacklo_ps(e2, e3), u3 = _mm256_unpackhi_ps(e2, e3);
-  _mm256_storeu_ps(p, _mm256_shuffle_ps(u0, u2, 0x44));
-  _mm256_storeu_ps(p + 8, _mm256_shuffle_ps(u0, u2, 0xEE));
-  _mm256_storeu_ps(p + 16, _mm256_shuffle_ps(u1, u3, 0x44));
-  _mm256_storeu_ps(p + 24, _mm256_shuffle_ps(u1, u3, 0xEE));
+  transpose4_halves(e0, e1, e2, e3);  // its own inverse
+  _mm256_storeu_ps(p, e0);
+  _mm256_storeu_ps(p + 8, e1);
+  _mm256_storeu_ps(p + 16, e2);
+  _mm256_storeu_ps(p + 24, e3);
 }
 
 /// The 4 floats p[0..3] in both halves of a register: a load, no shuffle.
@@ -556,16 +562,14 @@ EIGEN_ALWAYS_INLINE __m256 load_quad2(const float* p) noexcept {
 /// and, through the whole-register loads, p + 3 s + 7.
 EIGEN_ALWAYS_INLINE void load8x4f_ordered(const float* p, Index s, __m256& e0, __m256& e1,
                                           __m256& e2, __m256& e3) noexcept {
-  __m256 r[4];
-  for (int c = 0; c < 4; ++c)
-    r[c] = _mm256_blend_ps(_mm256_loadu_ps(p + s * c), load_quad2(p + s * (c + 4)), 0xF0);
-  // t0 = (x0 x1 y0 y1 | x4 x5 y4 y5), t2 = (x2 x3 y2 y3 | ...); t1, t3 the same for z, w.
-  const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
-  const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
-  e0 = _mm256_shuffle_ps(t0, t2, 0x44);
-  e1 = _mm256_shuffle_ps(t0, t2, 0xEE);
-  e2 = _mm256_shuffle_ps(t1, t3, 0x44);
-  e3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+  auto pair = [&](int c) {
+    return _mm256_blend_ps(_mm256_loadu_ps(p + s * c), load_quad2(p + s * (c + 4)), 0xF0);
+  };
+  e0 = pair(0);
+  e1 = pair(1);
+  e2 = pair(2);
+  e3 = pair(3);
+  transpose4_halves(e0, e1, e2, e3);
 }
 
 /// Loads the 8 contiguous 3-float columns (points) at p (24 floats) as the rows x, y, z in
@@ -603,15 +607,9 @@ EIGEN_ALWAYS_INLINE void store3x8f(float* p, __m256 x, __m256 y, __m256 z) noexc
 /// lane swap per column) and one whole store per column, entry 8 by scalar stores.
 EIGEN_ALWAYS_INLINE void store9x8f(float* p, const __m256 (&e)[9]) noexcept {
   __m256 s[8];
-  for (int h = 0; h < 8; h += 4) {
-    const __m256 t0 = _mm256_unpacklo_ps(e[h], e[h + 1]), t1 = _mm256_unpackhi_ps(e[h], e[h + 1]);
-    const __m256 t2 = _mm256_unpacklo_ps(e[h + 2], e[h + 3]);
-    const __m256 t3 = _mm256_unpackhi_ps(e[h + 2], e[h + 3]);
-    s[h] = _mm256_shuffle_ps(t0, t2, 0x44);
-    s[h + 1] = _mm256_shuffle_ps(t0, t2, 0xEE);
-    s[h + 2] = _mm256_shuffle_ps(t1, t3, 0x44);
-    s[h + 3] = _mm256_shuffle_ps(t1, t3, 0xEE);
-  }
+  for (int k = 0; k < 8; ++k) s[k] = e[k];
+  transpose4_halves(s[0], s[1], s[2], s[3]);
+  transpose4_halves(s[4], s[5], s[6], s[7]);
   // s[j] holds entries 0..3 (low half) of the column in lane j and of the one in lane j + 4
   // (high half); s[j + 4] entries 4..7 of the same two. Lane j is column 2 j, lane j + 4
   // column 2 j + 1 (load8x4f).
@@ -631,17 +629,11 @@ EIGEN_ALWAYS_INLINE void store9x8f(float* p, const __m256 (&e)[9]) noexcept {
 /// in-lane 4x4 transpose per half, one lane swap per entry; entry 8 by scalar loads.
 EIGEN_ALWAYS_INLINE void load9x8f(const float* p, __m256 (&e)[9]) noexcept {
   __m256 s[8];
-  for (int h = 0; h < 2; ++h) {  // h = 0: columns 0 2 4 6, h = 1: columns 1 3 5 7
-    const float* q = p + 9 * h;
-    const __m256 r0 = _mm256_loadu_ps(q), r1 = _mm256_loadu_ps(q + 18);
-    const __m256 r2 = _mm256_loadu_ps(q + 36), r3 = _mm256_loadu_ps(q + 54);
-    const __m256 t0 = _mm256_unpacklo_ps(r0, r1), t1 = _mm256_unpackhi_ps(r0, r1);
-    const __m256 t2 = _mm256_unpacklo_ps(r2, r3), t3 = _mm256_unpackhi_ps(r2, r3);
-    // s[4 h + k] = (entry k of the 4 columns | entry k + 4 of them).
-    s[4 * h] = _mm256_shuffle_ps(t0, t2, 0x44);
-    s[4 * h + 1] = _mm256_shuffle_ps(t0, t2, 0xEE);
-    s[4 * h + 2] = _mm256_shuffle_ps(t1, t3, 0x44);
-    s[4 * h + 3] = _mm256_shuffle_ps(t1, t3, 0xEE);
+  // s[4 h + k] = (entry k of 4 columns | entry k + 4 of them): columns 0 2 4 6 for h = 0,
+  // 1 3 5 7 for h = 1.
+  for (int h = 0; h < 2; ++h) {
+    for (int c = 0; c < 4; ++c) s[4 * h + c] = _mm256_loadu_ps(p + 9 * h + 18 * c);
+    transpose4_halves(s[4 * h], s[4 * h + 1], s[4 * h + 2], s[4 * h + 3]);
   }
   for (int k = 0; k < 4; ++k) {
     e[k] = _mm256_permute2f128_ps(s[k], s[4 + k], 0x20);
