@@ -38,7 +38,7 @@
 // Not every kernel is staged: where a column is only a few multiply-adds, moving it into the
 // SoA buffers and back costs more than the arithmetic saves. Under AVX, SO3 compose,
 // quaternion <-> matrix, rotate, and SE3 transform therefore work on contiguous columns in
-// registers, 4 doubles or 8 floats a register (detail::batch::QuatRegs: the transposes by
+// registers, 4 doubles or 8 floats a register (detail::batch::AvxRegs: the transposes by
 // blends of whole and broadcast loads, unpacks and in-lane shuffles), with the same formulas;
 // strided arrays and the last columns take the SoA blocks (or, for SO3 compose, a plain
 // column loop).
@@ -644,11 +644,14 @@ EIGEN_ALWAYS_INLINE void load9x8f(const float* p, __m256 (&e)[9]) noexcept {
 
 /// The AVX register of T and its transposing loads and stores of contiguous columns, `cols`
 /// per register: quaternions (as the rows x, y, z, w; `load` in any lane order, which
-/// element-wise kernels do not see and `store` undoes) and points (x, y, z).
+/// element-wise kernels do not see and `store` undoes), points (x, y, z) and 3x3 matrices
+/// (9 entries); plus the masks and selects of Shepperd's pivot. The register kernels below
+/// are written once over it; the two specialisations are the same members over the _pd and
+/// _ps intrinsics.
 template <class T>
-struct QuatRegs;
+struct AvxRegs;
 template <>
-struct QuatRegs<double> {
+struct AvxRegs<double> {
   using V = __m256d;
   static constexpr int cols = 4;
   static V splat(double c) noexcept { return _mm256_set1_pd(c); }
@@ -678,7 +681,7 @@ struct QuatRegs<double> {
   }
 };
 template <>
-struct QuatRegs<float> {
+struct AvxRegs<float> {
   using V = __m256;
   static constexpr int cols = 8;
   static V splat(float c) noexcept { return _mm256_set1_ps(c); }
@@ -703,14 +706,14 @@ struct QuatRegs<float> {
   }
 };
 
-/// quat_product of 2 QuatRegs<T>::cols contiguous quaternion columns a (or, OneA, the one
+/// quat_product of 2 AvxRegs<T>::cols contiguous quaternion columns a (or, OneA, the one
 /// quaternion a broadcast) and b into o (8 doubles or 16 floats): the columns are transposed
 /// in registers, so the loads and stores are whole vectors (the loop vectoriser's own
 /// 8-lane interleaving is slower than Eigen). Every column is read before any is written,
 /// so o may be a or b.
 template <bool OneA, class T>
 EIGEN_ALWAYS_INLINE void quat_product_regs(const T* a, const T* b, T* o) noexcept {
-  using R = QuatRegs<T>;
+  using R = AvxRegs<T>;
   using V = typename R::V;
   constexpr int n = 4 * R::cols;  // scalars per group
   // Two groups per call, all loads first: more independent work in flight.
@@ -737,13 +740,13 @@ EIGEN_ALWAYS_INLINE void quat_product_regs(const T* a, const T* b, T* o) noexcep
   }
 }
 
-/// so3_rotate of 2 QuatRegs<T>::cols contiguous points p (8 of doubles, 16 of floats) by the
+/// so3_rotate of 2 AvxRegs<T>::cols contiguous points p (8 of doubles, 16 of floats) by the
 /// quaternions of as many contiguous columns q or, OneQ, by the one quaternion q broadcast;
 /// into o (may be p: every point is read before any is written). Two groups per call, all
 /// loads first, as quat_product_regs.
 template <bool OneQ, class T>
 EIGEN_ALWAYS_INLINE void rotate_points_regs(const T* q, const T* p, T* o) noexcept {
-  using R = QuatRegs<T>;
+  using R = AvxRegs<T>;
   using V = typename R::V;
   constexpr int n = R::cols;
   V x[2], y[2], z[2], w[2], px[2], py[2], pz[2];
@@ -765,11 +768,11 @@ EIGEN_ALWAYS_INLINE void rotate_points_regs(const T* q, const T* p, T* o) noexce
   }
 }
 
-/// R p + t of 2 QuatRegs<T>::cols contiguous points p for the 3x4 matrix [R t] given row by
+/// R p + t of 2 AvxRegs<T>::cols contiguous points p for the 3x4 matrix [R t] given row by
 /// row in m, as the staged kernel of batch::transform(pose, ...); o may be p.
 template <class T>
 EIGEN_ALWAYS_INLINE void transform_points_regs(const T (&m)[12], const T* p, T* o) noexcept {
-  using R = QuatRegs<T>;
+  using R = AvxRegs<T>;
   using V = typename R::V;
   constexpr int n = R::cols;
   V px[2], py[2], pz[2];
@@ -783,14 +786,14 @@ EIGEN_ALWAYS_INLINE void transform_points_regs(const T (&m)[12], const T* p, T* 
   }
 }
 
-/// se3_rotate (R p + t) of QuatRegs<T>::cols contiguous points p by the poses of as many
+/// se3_rotate (R p + t) of AvxRegs<T>::cols contiguous points p by the poses of as many
 /// columns at a (stride s >= 7: quaternion, then translation); o may be p. The translations
 /// load as entries 4..7 of each column, so for s = 7 one more column must follow the group
 /// (the caller leaves the last group to the staged blocks). One group per call: the 10 input
 /// rows fill the registers.
 template <class T>
 EIGEN_ALWAYS_INLINE void transform_poses_regs(const T* a, Index s, const T* p, T* o) noexcept {
-  using R = QuatRegs<T>;
+  using R = AvxRegs<T>;
   using V = typename R::V;
   V x, y, z, w, tx, ty, tz, pad, px, py, pz, ox, oy, oz;
   R::load_ordered(a, s, x, y, z, w);
@@ -800,11 +803,11 @@ EIGEN_ALWAYS_INLINE void transform_poses_regs(const T* a, Index s, const T* p, T
   R::store_points(o, ox, oy, oz);
 }
 
-/// SO3::matrix of QuatRegs<T>::cols contiguous quaternion columns q (x, y, z, w) into as many
+/// SO3::matrix of AvxRegs<T>::cols contiguous quaternion columns q (x, y, z, w) into as many
 /// 9-scalar matrix columns r, the formulas of batch::to_matrix's staged kernel.
 template <class T>
 EIGEN_ALWAYS_INLINE void quat_to_matrix_regs(const T* q, T* r) noexcept {
-  using R = QuatRegs<T>;
+  using R = AvxRegs<T>;
   using V = typename R::V;
   const V one = R::splat(T(1)), two = R::splat(T(2));
   V x, y, z, w;
@@ -819,11 +822,11 @@ EIGEN_ALWAYS_INLINE void quat_to_matrix_regs(const T* q, T* r) noexcept {
 }
 
 /// Shepperd's largest pivot (as SO3::from_matrix and the SoA kernel below) on the 9 entry
-/// vectors m of QuatRegs<T>::cols matrices (lanes in load_matrices' order), written as as
+/// vectors m of AvxRegs<T>::cols matrices (lanes in load_matrices' order), written as as
 /// many contiguous quaternion columns to o.
 template <class T>
-EIGEN_ALWAYS_INLINE void matrix_to_quat_regs(const typename QuatRegs<T>::V (&m)[9], T* o) noexcept {
-  using R = QuatRegs<T>;
+EIGEN_ALWAYS_INLINE void matrix_to_quat_regs(const typename AvxRegs<T>::V (&m)[9], T* o) noexcept {
+  using R = AvxRegs<T>;
   using V = typename R::V;
   const V one = R::splat(T(1));
   const V m00 = m[0], m10 = m[1], m20 = m[2], m01 = m[3], m11 = m[4], m21 = m[5];
@@ -1056,7 +1059,7 @@ void compose(In<scalar_t<G>, traits<G>::params> a, In<scalar_t<G>, traits<G>::pa
     if (sa == 4 && sb == 4 && so == 4) {
       Eigen::Index i = 0;
 #if defined(RIGID_BATCH_AVX_COLUMNS)
-      constexpr Eigen::Index step = 2 * db::QuatRegs<T>::cols;
+      constexpr Eigen::Index step = 2 * db::AvxRegs<T>::cols;
       for (; i + step <= a.cols(); i += step)
         db::quat_product_regs<false>(pa + 4 * i, pb + 4 * i, po + 4 * i);
 #endif
@@ -1099,7 +1102,7 @@ void compose(const G& a, In<scalar_t<G>, traits<G>::params> b,
     if (sb == 4 && so == 4) {
       Eigen::Index i = 0;
 #if defined(RIGID_BATCH_AVX_COLUMNS)
-      constexpr Eigen::Index step = 2 * db::QuatRegs<T>::cols;
+      constexpr Eigen::Index step = 2 * db::AvxRegs<T>::cols;
       for (; i + step <= b.cols(); i += step)
         db::quat_product_regs<true>(c, b.data() + 4 * i, out.data() + 4 * i);
 #endif
@@ -1181,7 +1184,7 @@ void rotate(In<scalar_t<G>, 4> q, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out)
   db::check_cols("rotate", q.cols(), out.cols());
   Eigen::Index i0 = 0;  // the first column left to the staged blocks
 #if defined(RIGID_BATCH_AVX_COLUMNS)
-  constexpr Eigen::Index step = 2 * db::QuatRegs<T>::cols;
+  constexpr Eigen::Index step = 2 * db::AvxRegs<T>::cols;
   if (q.outerStride() == 4 && p.outerStride() == 3 && out.outerStride() == 3)
     for (; i0 + step <= q.cols(); i0 += step)
       db::rotate_points_regs<false>(q.data() + 4 * i0, p.data() + 3 * i0, out.data() + 3 * i0);
@@ -1211,7 +1214,7 @@ void rotate(const G& r, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
   const T x = r.coeffs()[0], y = r.coeffs()[1], z = r.coeffs()[2], w = r.coeffs()[3];
   Eigen::Index i0 = 0;  // the first column left to the staged blocks
 #if defined(RIGID_BATCH_AVX_COLUMNS)
-  constexpr Eigen::Index step = 2 * db::QuatRegs<T>::cols;
+  constexpr Eigen::Index step = 2 * db::AvxRegs<T>::cols;
   const T c[4] = {x, y, z, w};
   if (p.outerStride() == 3 && out.outerStride() == 3)
     for (; i0 + step <= p.cols(); i0 += step)
@@ -1240,7 +1243,7 @@ void transform(In<scalar_t<G>, 7> poses, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 
   Eigen::Index i0 = 0;  // the first column left to the staged blocks
 #if defined(RIGID_BATCH_AVX_COLUMNS)
   {
-    constexpr Eigen::Index step = db::QuatRegs<T>::cols;
+    constexpr Eigen::Index step = db::AvxRegs<T>::cols;
     const Eigen::Index s = poses.outerStride(), n = poses.cols();
     if (s >= 7 && p.outerStride() == 3 && out.outerStride() == 3)
       for (; i0 + step < n || (s >= 8 && i0 + step == n); i0 += step)
@@ -1275,7 +1278,7 @@ void transform(const G& pose, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
   const T r20 = mt(2, 0), r21 = mt(2, 1), r22 = mt(2, 2), t2 = mt(2, 3);
   Eigen::Index i0 = 0;  // the first column left to the staged blocks
 #if defined(RIGID_BATCH_AVX_COLUMNS)
-  constexpr Eigen::Index step = 2 * db::QuatRegs<T>::cols;
+  constexpr Eigen::Index step = 2 * db::AvxRegs<T>::cols;
   const T m[12] = {r00, r01, r02, t0, r10, r11, r12, t1, r20, r21, r22, t2};
   if (p.outerStride() == 3 && out.outerStride() == 3)
     for (; i0 + step <= p.cols(); i0 += step)
@@ -1311,7 +1314,7 @@ void to_matrix(In<scalar_t<G>, traits<G>::params> in, Out<scalar_t<G>, 9> out) {
     Eigen::Index i0 = 0;
 #if defined(RIGID_BATCH_AVX_COLUMNS)
     // Contiguous columns (the common case): 4 doubles or 8 floats at a time in registers.
-    constexpr Eigen::Index step = db::QuatRegs<T>::cols;
+    constexpr Eigen::Index step = db::AvxRegs<T>::cols;
     if (in.outerStride() == 4 && out.outerStride() == 9)
       for (; i0 + step <= in.cols(); i0 += step)
         db::quat_to_matrix_regs(in.data() + 4 * i0, out.data() + 9 * i0);
@@ -1504,7 +1507,7 @@ void from_matrix_impl(In<scalar_t<G>, 9> m, Out<scalar_t<G>, traits<G>::params> 
 #if defined(RIGID_BATCH_AVX_COLUMNS)
   if constexpr (is_so3<G>) {
     // Contiguous columns: 4 doubles or 8 floats at a time in registers.
-    using R = db::QuatRegs<T>;
+    using R = db::AvxRegs<T>;
     using V = typename R::V;
     constexpr Eigen::Index step = R::cols;
     if (m.outerStride() == 9 && out.outerStride() == 4) {
