@@ -167,7 +167,9 @@ inline void check_cols(const char* who, Index a, Index b) {
 
 // Gather/scatter of the block starting at column i0 (m <= kBlock columns). S > 0 is the
 // outer stride known at compile time (contiguous columns, the common case: the compiler then
-// turns the transposition into vector loads and shuffles), S = 0 the runtime `stride`.
+// turns the transposition into vector loads and shuffles), S = 0 the runtime `stride`. The
+// loop over the K rows is unrolled by hand: -O2 (GCC 12) keeps it as a loop of about five
+// instructions per scalar, which took half the time of the staged SO3 exp there.
 template <int K, int S, class T>
 EIGEN_ALWAYS_INLINE void gather(const T* p, Index stride, Index i0, int m,
                                 Lanes<T, K>& a) noexcept {
@@ -175,9 +177,11 @@ EIGEN_ALWAYS_INLINE void gather(const T* p, Index stride, Index i0, int m,
   const T* q = p + i0 * s;
   if (m == kBlock) {
     for (int j = 0; j < kBlock; ++j)
+#pragma GCC unroll 16
       for (int r = 0; r < K; ++r) a[r][j] = q[j * s + r];
   } else {
     for (int j = 0; j < m; ++j)
+#pragma GCC unroll 16
       for (int r = 0; r < K; ++r) a[r][j] = q[j * s + r];
   }
 }
@@ -189,9 +193,11 @@ EIGEN_ALWAYS_INLINE void scatter(T* p, Index stride, Index i0, int m,
   T* q = p + i0 * s;
   if (m == kBlock) {
     for (int j = 0; j < kBlock; ++j)
+#pragma GCC unroll 16
       for (int r = 0; r < K; ++r) q[j * s + r] = a[r][j];
   } else {
     for (int j = 0; j < m; ++j)
+#pragma GCC unroll 16
       for (int r = 0; r < K; ++r) q[j * s + r] = a[r][j];
   }
 }
@@ -902,9 +908,13 @@ void exp(In<scalar_t<G>, traits<G>::dof> tangents, Out<scalar_t<G>, traits<G>::p
                    tangents.cols(),
                    [&](const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT w,
                        db::Lanes<T, 4>& RIGID_BATCH_RESTRICT q, int m, Eigen::Index) {
+                     // h2 kept per lane, so that the domain check below is one compare a
+                     // lane rather than the norm again (scalar code at -O2).
+                     alignas(64) T h2a[kBlock];
                      for (int j = 0; j < kBlock; ++j) {
                        const T w0 = w[0][j], w1 = w[1][j], w2 = w[2][j];
                        const T h2 = (w0 * w0 + w1 * w1 + w2 * w2) / T(4);
+                       h2a[j] = h2;
                        T cw, s;
                        rigid::detail::unit_exp_series(h2, cw, s);
                        const T k = s / T(2);
@@ -913,11 +923,9 @@ void exp(In<scalar_t<G>, traits<G>::dof> tangents, Out<scalar_t<G>, traits<G>::p
                        q[2][j] = k * w2;
                        q[3][j] = cw;
                      }
-                     for (int j = 0; j < m; ++j) {
-                       const T w0 = w[0][j], w1 = w[1][j], w2 = w[2][j];
-                       if (!((w0 * w0 + w1 * w1 + w2 * w2) / T(4) <= lim))
+                     for (int j = 0; j < m; ++j)
+                       if (!(h2a[j] <= lim))
                          db::set_lane(q, j, SO3<T>::exp(db::lane(w, j)).coeffs());
-                     }
                    });
   } else {
     static_assert(detail::is_se3<G>, "batch::exp takes SO3<T> or SE3<T>");
