@@ -456,6 +456,25 @@ TYPED_TEST(BatchTest, SO3MatrixConversions) {
   });
 }
 
+// The pivot ties of the 24 cube rotations (see test_so3's FromMatrixAtPivotTies) through
+// the batch factories: 27 columns, so that the register groups and the SoA tail both see them.
+TYPED_TEST(BatchTest, SO3FromMatrixAtPivotTies) {
+  using T = TypeParam;
+  using S = rigid::SO3<T>;
+  const auto cube = rigid_test::cube_rotations<T>();
+  Mat<T, 9> m(9, 27);
+  for (Eigen::Index i = 0; i < m.cols(); ++i)
+    m.col(i) = Eigen::Map<const Eigen::Matrix<T, 9, 1>>(cube[std::size_t(i) % 24].data());
+  Mat<T, 4> out(4, m.cols()), out_u(4, m.cols());
+  rigid::batch::from_matrix<S>(m, out);
+  rigid::batch::from_matrix_unchecked<S>(m, out_u);
+  for (Eigen::Index i = 0; i < m.cols(); ++i) {
+    const rigid::Matrix3<T> r = Eigen::Map<const rigid::Matrix3<T>>(m.col(i).data());
+    EXPECT_LE(ulp_diff_q(out.col(i), S::from_matrix(r).coeffs()), kTolUlp) << i;
+    EXPECT_LE(ulp_diff_q(out_u.col(i), S::from_matrix_unchecked(r).coeffs()), kTolUlp) << i;
+  }
+}
+
 TYPED_TEST(BatchTest, SO3FromMatrixValidates) {
   using T = TypeParam;
   using S = rigid::SO3<T>;

@@ -481,6 +481,21 @@ TYPED_TEST(SO3Test, FactoriesValidateTheirInput) {
       R::from_matrix(perturbed).is_approx(R::from_matrix(r), rigid::default_tolerance<T>()));
 }
 
+// Shepperd's pivot at its ties: each of the 24 cube rotations (exact entries) comes back as
+// a unit quaternion whose matrix is the input to rounding, by both factories.
+TYPED_TEST(SO3Test, FromMatrixAtPivotTies) {
+  using T = TypeParam;
+  using R = rigid::SO3<T>;
+  const auto cube = rigid_test::cube_rotations<T>();
+  ASSERT_EQ(cube.size(), 24u);
+  for (const M3<T>& m : cube) {
+    for (const R& r : {R::from_matrix(m), R::from_matrix_unchecked(m)}) {
+      EXPECT_LE(std::abs(r.coeffs().norm() - T(1)), 2 * eps<T>()) << m;
+      EXPECT_LE((r.matrix() - m).cwiseAbs().maxCoeff(), 4 * eps<T>()) << m;
+    }
+  }
+}
+
 TYPED_TEST(SO3Test, TryFactoriesAgreeWithTheThrowingOnes) {
   using T = TypeParam;
   using R = rigid::SO3<T>;

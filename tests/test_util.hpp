@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace rigid_test {
 
@@ -77,6 +79,27 @@ Eigen::Matrix<S, M, N> numeric_jacobian(F&& f, const Eigen::Matrix<S, N, 1>& x, 
 /// Step of a long double central difference: cbrt(eps) balances the O(h^2) truncation and
 /// the O(eps/h) rounding, leaving an error near eps_ld^(2/3) = 2e-13 (about 1000 double
 /// eps): tolerances of tests that use it allow 1e-11 on top of the scalar's own rounding.
+/// The 24 rotations of the cube: the signed permutation matrices with det +1. Their
+/// entries are exact, and every tie of Shepperd's pivot (1 + tr R against 1 + 2 R_ii - tr R)
+/// occurs among them: the identity, half turns about an axis (one pivot) or a face diagonal
+/// (two equal pivots), and third turns about a body diagonal (all four equal).
+template <class T>
+std::vector<Eigen::Matrix<T, 3, 3>> cube_rotations() {
+  std::vector<Eigen::Matrix<T, 3, 3>> out;
+  int perm[3] = {0, 1, 2};
+  do {
+    for (int signs = 0; signs < 8; ++signs) {
+      Eigen::Matrix<T, 3, 3> m = Eigen::Matrix<T, 3, 3>::Zero();
+      for (int i = 0; i < 3; ++i) m(i, perm[i]) = (signs >> i) & 1 ? T(-1) : T(1);
+      const T det = m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) -
+                    m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
+                    m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
+      if (det > T(0)) out.push_back(m);
+    }
+  } while (std::next_permutation(perm, perm + 3));
+  return out;
+}
+
 inline Ref ref_step() { return std::cbrt(std::numeric_limits<Ref>::epsilon()); }
 
 }  // namespace rigid_test
