@@ -1161,13 +1161,31 @@ void inverse(In<scalar_t<G>, 4> q, Out<scalar_t<G>, 4> out) {
 
 /// Rescales each quaternion (4xN, in place) to unit norm, q / |q|, as SO3::normalize (undoes
 /// the drift of long product chains or of data stored in lower precision). Never throws.
+/// Computed as q (1 / |q|): one division a column instead of four (the divider is the
+/// bottleneck: one 256-bit division per 4.2 cycles on Zen 3), within an ulp of the scalar's
+/// q / |q|. Contiguous columns under AVX go through registers, as compose.
 template <class G>
 void normalize(Out<scalar_t<G>, 4> q) {
   using T = scalar_t<G>;
   namespace db = rigid::detail::batch;
   using db::kBlock;
   static_assert(detail::is_so3<G>, "batch::normalize takes SO3<T>");
-  db::map1<4, 4>(q.data(), q.outerStride(), q.data(), q.outerStride(), q.cols(),
+  Eigen::Index base = 0;  // the first column left to the SoA blocks below
+#if defined(RIGID_BATCH_AVX_COLUMNS)
+  if (q.outerStride() == 4) {
+    using R = db::AvxRegs<T>;
+    using V = typename R::V;
+    for (; base + R::cols <= q.cols(); base += R::cols) {
+      T* p = q.data() + 4 * base;
+      V x, y, z, w;
+      R::load(p, x, y, z, w);
+      const V k = R::splat(T(1)) / R::sqrt((x * x + z * z) + (y * y + w * w));
+      R::store(p, x * k, y * k, z * k, w * k);
+    }
+  }
+#endif
+  T* const p = q.data() + base * q.outerStride();
+  db::map1<4, 4>(p, q.outerStride(), p, q.outerStride(), q.cols() - base,
                  [&](const db::Lanes<T, 4>& RIGID_BATCH_RESTRICT x,
                      db::Lanes<T, 4>& RIGID_BATCH_RESTRICT o, int, Eigen::Index) {
                    alignas(64) T n2[kBlock], n[kBlock];
@@ -1175,8 +1193,10 @@ void normalize(Out<scalar_t<G>, 4> q) {
                      n2[j] = (x[0][j] * x[0][j] + x[2][j] * x[2][j]) +
                              (x[1][j] * x[1][j] + x[3][j] * x[3][j]);
                    db::sqrt_lanes(n2, n);
-                   for (int j = 0; j < kBlock; ++j)
-                     for (int r = 0; r < 4; ++r) o[r][j] = x[r][j] / n[j];
+                   for (int j = 0; j < kBlock; ++j) {
+                     const T k = T(1) / n[j];
+                     for (int r = 0; r < 4; ++r) o[r][j] = x[r][j] * k;
+                   }
                  });
 }
 
