@@ -651,9 +651,9 @@ EIGEN_ALWAYS_INLINE void load9x8f(const float* p, __m256 (&e)[9]) noexcept {
 /// The AVX register of T and its transposing loads and stores of contiguous columns, `cols`
 /// per register: quaternions (as the rows x, y, z, w; `load` in any lane order, which
 /// element-wise kernels do not see and `store` undoes), points (x, y, z) and 3x3 matrices
-/// (9 entries); plus the masks and selects of Shepperd's pivot. The register kernels below
-/// are written once over it; the two specialisations are the same members over the _pd and
-/// _ps intrinsics.
+/// (9 entries); plain unaligned loads and stores of a register (loadu, storeu); plus the masks
+/// and selects of Shepperd's pivot. The register kernels below are written once over it; the
+/// two specialisations are the same members over the _pd and _ps intrinsics.
 template <class T>
 struct AvxRegs;
 template <>
@@ -661,6 +661,8 @@ struct AvxRegs<double> {
   using V = __m256d;
   static constexpr int cols = 4;
   static V splat(double c) noexcept { return _mm256_set1_pd(c); }
+  static V loadu(const double* p) noexcept { return _mm256_loadu_pd(p); }
+  static void storeu(double* p, V v) noexcept { _mm256_storeu_pd(p, v); }
   static void load(const double* p, V& x, V& y, V& z, V& w) noexcept { load4x4(p, 4, x, y, z, w); }
   static void store(double* p, V x, V y, V z, V w) noexcept { store4x4(p, 4, x, y, z, w); }
   /// load, in the column order of load_points, for any stride s >= 4 between the columns.
@@ -691,6 +693,8 @@ struct AvxRegs<float> {
   using V = __m256;
   static constexpr int cols = 8;
   static V splat(float c) noexcept { return _mm256_set1_ps(c); }
+  static V loadu(const float* p) noexcept { return _mm256_loadu_ps(p); }
+  static void storeu(float* p, V v) noexcept { _mm256_storeu_ps(p, v); }
   static void load(const float* p, V& x, V& y, V& z, V& w) noexcept { load8x4f(p, x, y, z, w); }
   static void store(float* p, V x, V y, V z, V w) noexcept { store8x4f(p, x, y, z, w); }
   static void load_ordered(const float* p, Index s, V& x, V& y, V& z, V& w) noexcept {
@@ -1139,14 +1143,23 @@ void inverse(In<scalar_t<G>, 4> q, Out<scalar_t<G>, 4> out) {
   namespace db = rigid::detail::batch;
   static_assert(detail::is_so3<G>, "batch::inverse takes SO3<T>");
   db::check_cols("inverse", q.cols(), out.cols());
-  // A sign flip needs no staging. Contiguous columns are one flat array, where the loop
-  // vectoriser flips the signs of several columns per register; otherwise column by column
-  // through Eigen (a 4-vector is one or two SIMD packets). Both read each column before
-  // writing it (in place).
+  // A sign flip needs no staging. Contiguous columns are one flat array: under AVX whole
+  // registers (1 double or 2 float columns) times the sign pattern; the loop vectoriser's
+  // own interleaving of the scalar loop below took twice the time of Eigen's conjugate()
+  // loop. Otherwise column by column through Eigen (a 4-vector is one or two SIMD
+  // packets). Every path reads each column before writing it (in place).
   if (q.outerStride() == 4 && out.outerStride() == 4) {
     const T* a = q.data();
     T* o = out.data();
-    for (Eigen::Index k = 0; k < 4 * q.cols(); k += 4) {
+    Eigen::Index k = 0;
+#if defined(RIGID_BATCH_AVX_COLUMNS)
+    using R = db::AvxRegs<T>;
+    constexpr int L = R::cols;  // scalars per register, a multiple of 4
+    alignas(32) static constexpr T pattern[8] = {-1, -1, -1, 1, -1, -1, -1, 1};
+    const typename R::V sign = R::loadu(pattern);
+    for (; k + L <= 4 * q.cols(); k += L) R::storeu(o + k, R::loadu(a + k) * sign);
+#endif
+    for (; k < 4 * q.cols(); k += 4) {
       const T x = a[k], y = a[k + 1], z = a[k + 2], w = a[k + 3];
       o[k] = -x;
       o[k + 1] = -y;
