@@ -41,6 +41,8 @@ using Mat = Eigen::Matrix<T, K, Eigen::Dynamic>;
 //   conversions, whose scalar path uses the same fdlibm polynomials through detail/trig3.hpp).
 //   They can differ only by FMA contraction and summation order: one rounding per output
 //   component each side (0.5 + 0.5 ulp), plus as much again in an intermediate product.
+//   normalise multiplies by 1 / |q| where the scalar divides by |q|: the one extra rounding
+//   is that intermediate.
 // - kTolLibmUlp: kernels where the scalar calls libm (SO3/SE3 log: atan; SE3 exp: sin, cos)
 //   and the batch a polynomial. glibc's functions are correctly rounded in practice and the
 //   polynomials are within 1 ulp (the sweeps below assert it), so the angle (or sin, cos)
