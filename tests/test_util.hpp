@@ -76,9 +76,6 @@ Eigen::Matrix<S, M, N> numeric_jacobian(F&& f, const Eigen::Matrix<S, N, 1>& x, 
   return j;
 }
 
-/// Step of a long double central difference: cbrt(eps) balances the O(h^2) truncation and
-/// the O(eps/h) rounding, leaving an error near eps_ld^(2/3) = 2e-13 (about 1000 double
-/// eps): tolerances of tests that use it allow 1e-11 on top of the scalar's own rounding.
 /// The 24 rotations of the cube: the signed permutation matrices with det +1. Their
 /// entries are exact, and every tie of Shepperd's pivot (1 + tr R against 1 + 2 R_ii - tr R)
 /// occurs among them: the identity, half turns about an axis (one pivot) or a face diagonal
@@ -100,6 +97,9 @@ std::vector<Eigen::Matrix<T, 3, 3>> cube_rotations() {
   return out;
 }
 
+/// Step of a long double central difference: cbrt(eps) balances the O(h^2) truncation and
+/// the O(eps/h) rounding, leaving an error near eps_ld^(2/3) = 2e-13 (about 1000 double
+/// eps): tolerances of tests that use it allow 1e-11 on top of the scalar's own rounding.
 inline Ref ref_step() { return std::cbrt(std::numeric_limits<Ref>::epsilon()); }
 
 }  // namespace rigid_test
