@@ -814,24 +814,18 @@ EIGEN_ALWAYS_INLINE void transform_poses_regs(const T* a, Index s, const T* p, T
 }
 
 /// SO3::matrix of AvxRegs<T>::cols contiguous quaternion columns q (x, y, z, w) into as many
-/// 9-scalar matrix columns r, the formulas of batch::to_matrix's staged kernel.
+/// 9-scalar matrix columns r (detail::quat_to_matrix_entries).
 template <class T>
 EIGEN_ALWAYS_INLINE void quat_to_matrix_regs(const T* q, T* r) noexcept {
   using R = AvxRegs<T>;
   using V = typename R::V;
-  const V one = R::splat(T(1)), two = R::splat(T(2));
-  V x, y, z, w;
+  V x, y, z, w, e[9];
   R::load(q, x, y, z, w);
-  const V tx = two * x, ty = two * y, tz = two * z;
-  const V twx = tx * w, twy = ty * w, twz = tz * w;
-  const V txx = tx * x, txy = ty * x, txz = tz * x;
-  const V tyy = ty * y, tyz = tz * y, tzz = tz * z;
-  V e[9] = {one - (tyy + tzz), txy + twz, txz - twy, txy - twz,        one - (txx + tzz),
-            tyz + twx,         txz + twy, tyz - twx, one - (txx + tyy)};
+  rigid::detail::quat_to_matrix_entries(x, y, z, w, e, R::splat(T(1)), R::splat(T(2)));
   R::store_matrices(r, e);
 }
 
-/// Shepperd's largest pivot (as SO3::from_matrix and the SoA kernel below) on the 9 entry
+/// Shepperd's largest pivot (detail::shepperd_row, as SO3::from_matrix) on the 9 entry
 /// vectors m of AvxRegs<T>::cols matrices (lanes in load_matrices' order), written as as
 /// many contiguous quaternion columns to o.
 template <class T>
@@ -839,23 +833,8 @@ EIGEN_ALWAYS_INLINE void matrix_to_quat_regs(const typename AvxRegs<T>::V (&m)[9
   using R = AvxRegs<T>;
   using V = typename R::V;
   const V one = R::splat(T(1));
-  const V m00 = m[0], m10 = m[1], m20 = m[2], m01 = m[3], m11 = m[4], m21 = m[5];
-  const V m02 = m[6], m12 = m[7], m22 = m[8];
-  const V dw = one + m00 + m11 + m22;
-  const V dx = one + m00 - m11 - m22;
-  const V dy = one - m00 + m11 - m22;
-  const V dz = one - m00 - m11 + m22;
-  const V a = m21 - m12, b = m02 - m20, c = m10 - m01;
-  const V d = m01 + m10, e = m02 + m20, f = m12 + m21;
-  // The scalar's `&&` chain as masks (ordered compares: false on NaN, as there).
-  const V px = R::mask_and(R::gt(dx, dw), R::mask_and(R::ge(dx, dy), R::ge(dx, dz)));
-  const V py = R::mask_andnot(px, R::mask_and(R::gt(dy, dw), R::ge(dy, dz)));
-  const V pz = R::mask_andnot(R::mask_or(px, py), R::gt(dz, dw));
-  auto sel = [&](V vx, V vy, V vz, V vw) {
-    return R::select(px, vx, R::select(py, vy, R::select(pz, vz, vw)));
-  };
-  const V x = sel(dx, d, e, a), y = sel(d, dy, f, b), z = sel(e, f, dz, c);
-  const V w = sel(a, b, c, dw);
+  V x, y, z, w;
+  rigid::detail::shepperd_row<R>(m, one, x, y, z, w);
   const V k = one / R::sqrt(x * x + y * y + z * z + w * w);
   R::store(o, x * k, y * k, z * k, w * k);
 }
@@ -1365,20 +1344,9 @@ void to_matrix(In<scalar_t<G>, traits<G>::params> in, Out<scalar_t<G>, 9> out) {
                    [&](const db::Lanes<T, 4>& RIGID_BATCH_RESTRICT q,
                        db::Lanes<T, 9>& RIGID_BATCH_RESTRICT r, int, Eigen::Index) {
                      for (int j = 0; j < kBlock; ++j) {
-                       const T x = q[0][j], y = q[1][j], z = q[2][j], w = q[3][j];
-                       const T tx = T(2) * x, ty = T(2) * y, tz = T(2) * z;
-                       const T twx = tx * w, twy = ty * w, twz = tz * w;
-                       const T txx = tx * x, txy = ty * x, txz = tz * x;
-                       const T tyy = ty * y, tyz = tz * y, tzz = tz * z;
-                       r[0][j] = T(1) - (tyy + tzz);
-                       r[1][j] = txy + twz;
-                       r[2][j] = txz - twy;
-                       r[3][j] = txy - twz;
-                       r[4][j] = T(1) - (txx + tzz);
-                       r[5][j] = tyz + twx;
-                       r[6][j] = txz + twy;
-                       r[7][j] = tyz - twx;
-                       r[8][j] = T(1) - (txx + tyy);
+                       T e[9];
+                       rigid::detail::quat_to_matrix_entries(q[0][j], q[1][j], q[2][j], q[3][j], e);
+                       for (int k = 0; k < 9; ++k) r[k][j] = e[k];
                      }
                    });
   } else {
@@ -1594,24 +1562,11 @@ void from_matrix_impl(In<scalar_t<G>, 9> m, Out<scalar_t<G>, traits<G>::params> 
           }
         }
         if constexpr (is_so3<G>) {
-          // Shepperd's largest pivot, as SO3::from_matrix (see its comment in so3.hpp).
+          // Shepperd's largest pivot, as SO3::from_matrix (detail::shepperd_row).
           for (int j = 0; j < kBlock; ++j) {
-            const T m00 = r[0][j], m10 = r[1][j], m20 = r[2][j];
-            const T m01 = r[3][j], m11 = r[4][j], m21 = r[5][j];
-            const T m02 = r[6][j], m12 = r[7][j], m22 = r[8][j];
-            const T dw = T(1) + m00 + m11 + m22;
-            const T dx = T(1) + m00 - m11 - m22;
-            const T dy = T(1) - m00 + m11 - m22;
-            const T dz = T(1) - m00 - m11 + m22;
-            const T a = m21 - m12, b = m02 - m20, c = m10 - m01;
-            const T d = m01 + m10, e = m02 + m20, f = m12 + m21;
-            const bool px = dx > dw && dx >= dy && dx >= dz;
-            const bool py = !px && dy > dw && dy >= dz;
-            const bool pz = !px && !py && dz > dw;
-            const T x = px ? dx : py ? d : pz ? e : a;
-            const T y = px ? d : py ? dy : pz ? f : b;
-            const T z = px ? e : py ? f : pz ? dz : c;
-            const T w = px ? a : py ? b : pz ? c : dw;
+            T mj[9], x, y, z, w;
+            for (int k = 0; k < 9; ++k) mj[k] = r[k][j];
+            rigid::detail::shepperd_row<rigid::detail::ScalarMasks<T>>(mj, T(1), x, y, z, w);
             o[0][j] = x;
             o[1][j] = y;
             o[2][j] = z;

@@ -110,6 +110,69 @@ EIGEN_ALWAYS_INLINE T rotation_error2(const T* m, T one = T(1), T two = T(2)) no
   return d00 * d00 + d11 * d11 + two * d01 * d01 + ((e0 * e0 + e1 * e1) + e2 * e2);
 }
 
+/// R(q) for q = (x, y, z, w), written to e as its 9 entries in column-major order: the one
+/// formula of SO3::matrix and of the batch kernels. T is a scalar or a SIMD vector of lanes
+/// (then `one`, `two` the broadcast constants).
+template <class T>
+EIGEN_ALWAYS_INLINE void quat_to_matrix_entries(T x, T y, T z, T w, T* e, T one = T(1),
+                                                T two = T(2)) noexcept {
+  const T tx = two * x, ty = two * y, tz = two * z;
+  const T twx = tx * w, twy = ty * w, twz = tz * w;
+  const T txx = tx * x, txy = ty * x, txz = tz * x;
+  const T tyy = ty * y, tyz = tz * y, tzz = tz * z;
+  e[0] = one - (tyy + tzz);
+  e[1] = txy + twz;
+  e[2] = txz - twy;
+  e[3] = txy - twz;
+  e[4] = one - (txx + tzz);
+  e[5] = tyz + twx;
+  e[6] = txz + twy;
+  e[7] = tyz - twx;
+  e[8] = one - (txx + tyy);
+}
+
+/// The compares, masks and select of shepperd_row on scalars; AvxRegs (batch.hpp) has the
+/// same members on SIMD lanes.
+template <class T>
+struct ScalarMasks {
+  static bool gt(T a, T b) noexcept { return a > b; }
+  static bool ge(T a, T b) noexcept { return a >= b; }
+  static bool mask_and(bool a, bool b) noexcept { return a && b; }
+  static bool mask_or(bool a, bool b) noexcept { return a || b; }
+  static bool mask_andnot(bool a, bool b) noexcept { return !a && b; }
+  static T select(bool m, T a, T b) noexcept { return m ? a : b; }
+};
+
+/// Shepperd's largest pivot for R given as its 9 entries m in column-major order, the formula
+/// of the batch kernels (SoA lanes and AVX registers) and, spelled with && and ?:, of
+/// SO3::from_matrix (see SO3::shepperd). With d_w = 1 + tr R and
+/// d_x = 1 + R00 - R11 - R22 (d_y, d_z alike), 4 q_p q is, for the pivot p:
+/// w -> (A, B, C, d_w), x -> (d_x, D, E, A), y -> (D, d_y, F, B), z -> (E, F, d_z, C), where
+/// A, B, C = R21 - R12, R02 - R20, R10 - R01 and D, E, F = R01 + R10, R02 + R20, R12 + R21.
+/// The largest d (>= 1, as the four sum to 4; ties to w, then x, y) is the pivot, so no
+/// component comes from cancellation; the row is returned unnormalised in (x, y, z, w).
+/// Selects instead of branches: the pivot is unpredictable. M supplies the compares (ordered:
+/// false on NaN), masks and select over T (ScalarMasks, or batch's AvxRegs).
+template <class M, class T>
+EIGEN_ALWAYS_INLINE void shepperd_row(const T* m, T one, T& x, T& y, T& z, T& w) noexcept {
+  const T dw = one + m[0] + m[4] + m[8];
+  const T dx = one + m[0] - m[4] - m[8];
+  const T dy = one - m[0] + m[4] - m[8];
+  const T dz = one - m[0] - m[4] + m[8];
+  const T a = m[5] - m[7], b = m[6] - m[2], c = m[1] - m[3];
+  const T d = m[3] + m[1], e = m[6] + m[2], f = m[7] + m[5];
+  const auto px = M::mask_and(M::gt(dx, dw), M::mask_and(M::ge(dx, dy), M::ge(dx, dz)));
+  const auto py = M::mask_andnot(px, M::mask_and(M::gt(dy, dw), M::ge(dy, dz)));
+  const auto pz = M::mask_andnot(M::mask_or(px, py), M::gt(dz, dw));
+  auto sel = [&](T vx, T vy, T vz, T vw) {
+    return M::select(px, vx, M::select(py, vy, M::select(pz, vz, vw)));
+  };
+  x = sel(dx, d, e, a);
+  y = sel(d, dy, f, b);
+  z = sel(e, f, dz, c);
+  w = sel(a, b, c, dw);
+}
+
 /// rotation_error2 of a 3x3 matrix expression (any storage order).
 template <class D>
 EIGEN_ALWAYS_INLINE typename D::Scalar rotation_error2(const Eigen::MatrixBase<D>& m) noexcept {
@@ -196,15 +259,8 @@ class SO3Base {
   /// vec(R hat(e_i)), whose j-th 3-block is R (e_i x e_j).
   Matrix3 matrix(OptionalJacobian<T, 9, 3> J = {}) const noexcept {
     const auto& c = coeffs();
-    const T x = c[0], y = c[1], z = c[2], w = c[3];
-    const T tx = T(2) * x, ty = T(2) * y, tz = T(2) * z;
-    const T twx = tx * w, twy = ty * w, twz = tz * w;
-    const T txx = tx * x, txy = ty * x, txz = tz * x;
-    const T tyy = ty * y, tyz = tz * y, tzz = tz * z;
     Matrix3 r;
-    r << T(1) - (tyy + tzz), txy - twz, txz + twy,  //
-        txy + twz, T(1) - (txx + tzz), tyz - twx,   //
-        txz - twy, tyz + twx, T(1) - (txx + tyy);
+    detail::quat_to_matrix_entries(c[0], c[1], c[2], c[3], r.data());
     if (J) {
       auto j = *J;
       j.template block<3, 1>(0, 0).setZero();
@@ -753,13 +809,10 @@ class SO3 : public SO3MutableBase<SO3<T>> {
     return SO3(q);
   }
 
-  // Unit quaternion (x, y, z, w) of a rotation matrix by the largest pivot (Shepperd).
-  // With d_w = 1 + tr R and d_x = 1 + R00 - R11 - R22 (d_y, d_z alike), 4 q_p q is, for
-  // the pivot p: w -> (A, B, C, d_w), x -> (d_x, D, E, A), y -> (D, d_y, F, B),
-  // z -> (E, F, d_z, C), where A, B, C = R21 - R12, R02 - R20, R10 - R01 and
-  // D, E, F = R01 + R10, R02 + R20, R12 + R21. The largest d (>= 1, as the four sum to 4)
-  // is the pivot, so no component comes from cancellation; dividing that vector by its norm
-  // gives q exactly normalised. Selects instead of branches: the pivot is unpredictable.
+  // Unit quaternion (x, y, z, w) of a rotation matrix by detail::shepperd_row's pivot,
+  // divided by its norm, so q is exactly normalised. The chain is written out here with &&
+  // and ?: rather than through ScalarMasks: GCC 12 compiles this form of it to 92
+  // instructions against 114, and from_matrix ran 10% faster (Zen 3, both measured).
   template <class D>
   EIGEN_ALWAYS_INLINE static Vector4<T> shepperd(const Eigen::MatrixBase<D>& m) noexcept {
     using std::sqrt;
