@@ -1346,6 +1346,7 @@ void to_matrix(In<scalar_t<G>, traits<G>::params> in, Out<scalar_t<G>, 9> out) {
                      for (int j = 0; j < kBlock; ++j) {
                        T e[9];
                        rigid::detail::quat_to_matrix_entries(q[0][j], q[1][j], q[2][j], q[3][j], e);
+#pragma GCC unroll 16  // as gather: at -O2 GCC otherwise keeps the copy a loop
                        for (int k = 0; k < 9; ++k) r[k][j] = e[k];
                      }
                    });
@@ -1557,6 +1558,7 @@ void from_matrix_impl(In<scalar_t<G>, 9> m, Out<scalar_t<G>, traits<G>::params> 
         if constexpr (Checked) {
           for (int j = 0; j < kBlock; ++j) {
             T mj[9];
+#pragma GCC unroll 16  // as gather
             for (int k = 0; k < 9; ++k) mj[k] = r[k][j];
             e2[j] = rigid::detail::rotation_error2(mj);
           }
@@ -1565,6 +1567,7 @@ void from_matrix_impl(In<scalar_t<G>, 9> m, Out<scalar_t<G>, traits<G>::params> 
           // Shepperd's largest pivot, as SO3::from_matrix (detail::shepperd_row).
           for (int j = 0; j < kBlock; ++j) {
             T mj[9], x, y, z, w;
+#pragma GCC unroll 16  // as gather
             for (int k = 0; k < 9; ++k) mj[k] = r[k][j];
             rigid::detail::shepperd_row<rigid::detail::ScalarMasks<T>>(mj, T(1), x, y, z, w);
             o[0][j] = x;
