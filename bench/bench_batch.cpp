@@ -1,5 +1,6 @@
 // The batch kernels (rigid/batch.hpp) against Eigen's scalar code for the same job in a loop
-// over the same 1024 elements: GROUP/KERNEL_batch/rigid next to GROUP/KERNEL_batch/eigen.
+// over the same 1024 elements (for matrix -> quaternion, the same kPool batches of 1024 in
+// turn: see rigid_bench::kPool): GROUP/KERNEL_batch/rigid next to GROUP/KERNEL_batch/eigen.
 // Each iteration maps the whole batch; items/s count elements. The targets (double) are the
 // throughput ratios of issue 7; kernels it gives none carry none. Where Eigen has no such
 // kernel (SE3 exp and log) the baseline is the documented stand-in of bench_se3.cpp: Eigen's
@@ -32,6 +33,7 @@ using rigid_bench::target_for;
 template <class T, int K>
 using Mat = Eigen::Matrix<T, K, Eigen::Dynamic>;
 constexpr auto kN = static_cast<Eigen::Index>(kBatch);
+constexpr auto kPoolCols = static_cast<Eigen::Index>(rigid_bench::kPool) * kN;
 
 /// Runs `f()` (which maps the whole batch into `out`) every iteration; records kN items.
 template <class Out, class F>
@@ -42,6 +44,20 @@ void run_batch(benchmark::State& state, Out& out, F&& f, Eigen::Index n = kN) {
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(n));
+}
+
+/// As run_batch over kPool batches (see rigid_bench::kPool): iteration k calls `f(c)` with
+/// c = k mod kPool times kN, the first column of its batch, which it maps into `out`.
+template <class Out, class F>
+void run_pool(benchmark::State& state, Out& out, F&& f) {
+  Eigen::Index first = 0;
+  for (auto _ : state) {
+    f(first);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    first = first + kN == kPoolCols ? 0 : first + kN;
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(kN));
 }
 
 template <class T>
@@ -119,6 +135,20 @@ Mat<T, 9> matrices() {
   rigid::batch::to_matrix<rigid::SO3<T>>(quats<T>(0), m);
   return m;
 }
+/// kPool batches of uniform rotation matrices for the matrix -> quaternion pairs (see
+/// rigid_bench::kPool), from their own generator.
+template <class T>
+const Mat<T, 9>& matrix_pool() {
+  static const Mat<T, 9> m = [] {
+    Mat<T, 4> q(4, kPoolCols);
+    std::mt19937_64 g(7);
+    for (Eigen::Index i = 0; i < kPoolCols; ++i) q.col(i) = rigid::SO3<T>::random(g).coeffs();
+    Mat<T, 9> r(9, kPoolCols);
+    rigid::batch::to_matrix<rigid::SO3<T>>(q, r);
+    return r;
+  }();
+  return m;
+}
 
 template <class T>
 void register_batch() {
@@ -182,38 +212,34 @@ void register_batch() {
       for (std::size_t i = 0; i < kBatch; ++i) out[i] = q[i].toRotationMatrix();
     });
   });
+  // Over kPool batches (see rigid_bench::kPool): Eigen's Quaternion(R) branches on the data.
   add(
       so3 + "/from_matrix_batch/rigid",
       [](benchmark::State& s) {
-        const Mat<T, 9> m = matrices<T>();
         Mat<T, 4> out(4, kN);
-        run_batch(s, out, [&] { rigid::batch::from_matrix<S>(m, out); });
+        run_pool(s, out, [&](Eigen::Index c) {
+          rigid::batch::from_matrix<S>(matrix_pool<T>().middleCols(c, kN), out);
+        });
       },
       target_for<T>(1.5));
-  add(so3 + "/from_matrix_batch/eigen", [](benchmark::State& s) {
-    const Mat<T, 9> m = matrices<T>();
-    std::vector<EQ> out(kBatch);
-    run_batch(s, out, [&] {
-      for (Eigen::Index i = 0; i < kN; ++i)
-        out[std::size_t(i)] = EQ(Eigen::Map<const M3>(m.col(i).data()));
-    });
-  });
   add(
       so3 + "/from_matrix_unchecked_batch/rigid",
       [](benchmark::State& s) {
-        const Mat<T, 9> m = matrices<T>();
         Mat<T, 4> out(4, kN);
-        run_batch(s, out, [&] { rigid::batch::from_matrix_unchecked<S>(m, out); });
+        run_pool(s, out, [&](Eigen::Index c) {
+          rigid::batch::from_matrix_unchecked<S>(matrix_pool<T>().middleCols(c, kN), out);
+        });
       },
       target_for<T>(1.5));
-  add(so3 + "/from_matrix_unchecked_batch/eigen", [](benchmark::State& s) {
-    const Mat<T, 9> m = matrices<T>();
+  auto eigen_from_matrix = [](benchmark::State& s) {
     std::vector<EQ> out(kBatch);
-    run_batch(s, out, [&] {
+    run_pool(s, out, [&](Eigen::Index c) {
       for (Eigen::Index i = 0; i < kN; ++i)
-        out[std::size_t(i)] = EQ(Eigen::Map<const M3>(m.col(i).data()));
+        out[std::size_t(i)] = EQ(Eigen::Map<const M3>(matrix_pool<T>().col(c + i).data()));
     });
-  });
+  };
+  add(so3 + "/from_matrix_batch/eigen", eigen_from_matrix);
+  add(so3 + "/from_matrix_unchecked_batch/eigen", eigen_from_matrix);
 
   // ---- products, inverse, normalise, rotations ----
   add(

@@ -25,6 +25,7 @@ using rigid_bench::group;
 using rigid_bench::kBatch;
 using rigid_bench::make_batch;
 using rigid_bench::run_map;
+using rigid_bench::run_map_pool;
 using rigid_bench::run_zip;
 using rigid_bench::run_zip3;
 using rigid_bench::target_for;
@@ -49,6 +50,19 @@ const std::vector<rigid::SE3<T>>& poses(int which) {
   static const auto ta = convert(a, [](const rigid::SE3d& p) { return p.cast<T>(); });
   static const auto tb = convert(b, [](const rigid::SE3d& p) { return p.cast<T>(); });
   return which == 0 ? ta : tb;
+}
+/// kPool batches of pose matrices (as poses(), from their own generator) for the from_matrix
+/// pairs (see kPool).
+template <class T>
+const std::vector<rigid::Matrix4<T>>& matrix_pool() {
+  static const auto v = [] {
+    std::mt19937_64 g(8);
+    std::vector<rigid::Matrix4<T>> m;
+    for (std::size_t i = 0; i < rigid_bench::kPool * kBatch; ++i)
+      m.push_back(rigid::SE3d::random(g, 2.0).cast<T>().matrix());
+    return m;
+  }();
+  return v;
 }
 template <class T>
 std::vector<Iso<T>> isometries(int which) {
@@ -214,29 +228,23 @@ void register_se3() {
   });
 
   // The validating factory against Eigen's unvalidated Quaternion(R) and translation copy;
-  // from_matrix_unchecked is the like-for-like pair.
+  // from_matrix_unchecked is the like-for-like pair. Over kPool batches (see kPool): Eigen's
+  // Quaternion(R) branches on the data.
+  auto eigen_pose = [](const rigid::Matrix4<T>& x) {
+    return QT<T>(EQ(M3<T>(x.template topLeftCorner<3, 3>())),
+                 V3<T>(x.template topRightCorner<3, 1>()));
+  };
   add(g + "/from_matrix/rigid", [](benchmark::State& s) {
-    const auto m = convert(poses<T>(0), [](const P& x) { return x.matrix(); });
-    run_map(s, m, [](const rigid::Matrix4<T>& x) { return P::from_matrix(x); });
+    run_map_pool(s, matrix_pool<T>(), [](const rigid::Matrix4<T>& x) { return P::from_matrix(x); });
   });
-  add(g + "/from_matrix/eigen", [](benchmark::State& s) {
-    const auto m = convert(poses<T>(0), [](const P& x) { return x.matrix(); });
-    run_map(s, m, [](const rigid::Matrix4<T>& x) {
-      return QT<T>(EQ(M3<T>(x.template topLeftCorner<3, 3>())),
-                   V3<T>(x.template topRightCorner<3, 1>()));
-    });
-  });
+  add(g + "/from_matrix/eigen",
+      [eigen_pose](benchmark::State& s) { run_map_pool(s, matrix_pool<T>(), eigen_pose); });
   add(g + "/from_matrix_unchecked/rigid", [](benchmark::State& s) {
-    const auto m = convert(poses<T>(0), [](const P& x) { return x.matrix(); });
-    run_map(s, m, [](const rigid::Matrix4<T>& x) { return P::from_matrix_unchecked(x); });
+    run_map_pool(s, matrix_pool<T>(),
+                 [](const rigid::Matrix4<T>& x) { return P::from_matrix_unchecked(x); });
   });
-  add(g + "/from_matrix_unchecked/eigen", [](benchmark::State& s) {
-    const auto m = convert(poses<T>(0), [](const P& x) { return x.matrix(); });
-    run_map(s, m, [](const rigid::Matrix4<T>& x) {
-      return QT<T>(EQ(M3<T>(x.template topLeftCorner<3, 3>())),
-                   V3<T>(x.template topRightCorner<3, 1>()));
-    });
-  });
+  add(g + "/from_matrix_unchecked/eigen",
+      [eigen_pose](benchmark::State& s) { run_map_pool(s, matrix_pool<T>(), eigen_pose); });
 
   // Stand-in (Eigen has no SE3 adjoint): [[R, hat(t) R], [0, R]] with Eigen blocks.
   add(g + "/adjoint/rigid",

@@ -18,6 +18,7 @@ using rigid_bench::convert;
 using rigid_bench::group;
 using rigid_bench::make_batch;
 using rigid_bench::run_map;
+using rigid_bench::run_map_pool;
 using rigid_bench::run_zip;
 using rigid_bench::run_zip3;
 using rigid_bench::target_for;
@@ -80,6 +81,19 @@ const std::vector<T>& fractions() {
 template <class T>
 std::vector<M3<T>> matrices() {
   return convert(rotations<T>(0), [](const rigid::SO3<T>& r) { return r.matrix(); });
+}
+/// kPool batches of uniform rotation matrices for the from_matrix pairs (see kPool); their
+/// own generator, so the other inputs stay as they were.
+template <class T>
+const std::vector<M3<T>>& matrix_pool() {
+  static const auto v = [] {
+    std::mt19937_64 g(7);
+    std::vector<M3<T>> m;
+    for (std::size_t i = 0; i < rigid_bench::kPool * rigid_bench::kBatch; ++i)
+      m.push_back(rigid::SO3d::random(g).cast<T>().matrix());
+    return m;
+  }();
+  return v;
 }
 
 template <class T>
@@ -270,17 +284,17 @@ void register_so3() {
   add(
       g + "/from_matrix/rigid",
       [](benchmark::State& s) {
-        run_map(s, matrices<T>(), [](const M3<T>& r) { return R::from_matrix(r); });
+        run_map_pool(s, matrix_pool<T>(), [](const M3<T>& r) { return R::from_matrix(r); });
       },
       target_for<T>(0.7));
   add(g + "/from_matrix/eigen", [](benchmark::State& s) {
-    run_map(s, matrices<T>(), [](const M3<T>& r) { return EQ<T>(r); });
+    run_map_pool(s, matrix_pool<T>(), [](const M3<T>& r) { return EQ<T>(r); });
   });
   add(g + "/from_matrix_unchecked/rigid", [](benchmark::State& s) {
-    run_map(s, matrices<T>(), [](const M3<T>& r) { return R::from_matrix_unchecked(r); });
+    run_map_pool(s, matrix_pool<T>(), [](const M3<T>& r) { return R::from_matrix_unchecked(r); });
   });
   add(g + "/from_matrix_unchecked/eigen", [](benchmark::State& s) {
-    run_map(s, matrices<T>(), [](const M3<T>& r) { return EQ<T>(r); });
+    run_map_pool(s, matrix_pool<T>(), [](const M3<T>& r) { return EQ<T>(r); });
   });
 
   // A quaternion of any norm to a rotation (validated, normalised) against normalized().

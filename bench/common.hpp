@@ -22,6 +22,17 @@ namespace rigid_bench {
 /// Batch size of every kernel (fits in L1/L2 with the outputs).
 inline constexpr std::size_t kBatch = 1024;
 
+/// Inputs of the kernels whose time depends on branches taken by the data (Eigen's
+/// Quaternion(Matrix3), a Shepperd with a branch per pivot test, and our scalar one):
+/// kPool batches, one of them per iteration in turn. Over one fixed batch, converted again
+/// and again, Zen 3's branch predictor learns the outcome sequence of all 1024 matrices in
+/// some processes and not in others: Eigen's loop took 18.3-19.3k TSC ticks per 1024 in one
+/// and 28.7-30.7k in another (min of 300 calls), pools of up to 16 batches alike, and
+/// 33.0-33.3k in both with 64 batches, the cost of a stream that never repeats. The pool
+/// (4.7 MB of double matrices) is in L3; the batch kernel ran as fast from it as from one
+/// batch. Both sides of a pair read the same pool.
+inline constexpr std::size_t kPool = 64;
+
 /// A fixed-seed generator so that every run sees the same inputs.
 inline std::mt19937_64& rng() {
   static std::mt19937_64 gen(20261212);
@@ -63,6 +74,21 @@ template <class In, class F>
 void run_map(benchmark::State& state, const std::vector<In>& in, F&& f) {
   std::vector<std::decay_t<decltype(f(in.front()))>> out(in.size());
   run_map(state, in, out, std::forward<F>(f));
+}
+
+/// As run_map over `pool` (kPool batches back to back): iteration k maps batch k mod kPool
+/// into the one output batch; items/s count kBatch a iteration.
+template <class In, class F>
+void run_map_pool(benchmark::State& state, const std::vector<In>& pool, F&& f) {
+  std::vector<std::decay_t<decltype(f(pool.front()))>> out(kBatch);
+  std::size_t first = 0;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kBatch; ++i) out[i] = f(pool[first + i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    first = first + kBatch == pool.size() ? 0 : first + kBatch;
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(kBatch));
 }
 
 /// Runs `out[i] = f(a[i], b[i])` over the batch for every iteration and records items/s.
