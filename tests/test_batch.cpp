@@ -50,11 +50,12 @@ using Mat = Eigen::Matrix<T, K, Eigen::Dynamic>;
 //   side (the division by |v| and the product with v: eps relative between the two sides
 //   each), for at most 3 eps relative if every rounding went the same way: that derived
 //   bound is the assert. The issue asks for 2 ulp; measured with GCC (with and without
-//   -march=native) the gap is at most 1.86 ulp, but with Clang SE3 exp's translation of one
-//   input differs by 2.24 ulp (double, FMA) / 2.003 ulp (float) with each side within 1.6 ulp
-//   of a long double reference, on opposite sides. How close each side is to the exact
-//   value is the accuracy table's business (tests/accuracy: batch::exp<SE3>, batch::log<...>
-//   rows against a 113-bit reference, within the same bounds as the scalar rows).
+//   -march=native) the gap is at most 1.97 ulp (SE3 log), but with Clang SE3 exp's
+//   translation of one input differs by 2.24 ulp (double, FMA) / 2.003 ulp (float) with
+//   each side within 1.6 ulp of a long double reference, on opposite sides. How close each
+//   side is to the exact value is the accuracy table's business (tests/accuracy:
+//   batch::exp<SE3>, batch::log<...> rows against a 113-bit reference, within the same
+//   bounds as the scalar rows).
 constexpr double kTolUlp = 2.0;
 constexpr double kTolLibmUlp = 3.0;
 

@@ -16,12 +16,13 @@
 //
 // Results equal the scalar API (SO3::exp, SE3::log, Euler::to_quaternion, ...): the kernels
 // evaluate the scalar's own formulas (bit for bit without FMA contraction, within 2 ulp of
-// the result's norm with it), except where the scalar calls libm (atan in log, sin/cos in SE3
-// exp), whose polynomial replacements keep the results within 2 ulp too (measured <= 1.86;
-// asserted at 2 in tests/test_batch.cpp, which compares every kernel on random and
-// near-singular inputs). An output may be the very same array as an input (in place, e.g.
-// normalize, inverse, rotate of points into themselves); partially overlapping arrays are
-// not supported. The column counts are checked (std::invalid_argument) once per call.
+// the result's norm with it), except where the scalar calls libm (atan in log, sin/cos in
+// SE3 exp), whose polynomial replacements keep the results within 3 ulp, the bound derived
+// in tests/test_batch.cpp (measured <= 1.97 with GCC; one SE3 exp input 2.24 with Clang),
+// which compares every kernel on random and near-singular inputs. An output may be the very
+// same array as an input (in place, e.g. normalize, inverse, rotate of points into
+// themselves); partially overlapping arrays are not supported. The column counts are
+// checked (std::invalid_argument) once per call.
 //
 // How it is fast: the columns are staged block by block (detail::batch::kBlock = 16) into
 // structure-of-arrays buffers on the stack, and each kernel is a fixed-length loop over the
@@ -30,10 +31,13 @@
 // the compiler vectorises. Inputs outside a polynomial's domain (|w| > pi for SO3 exp, angles
 // beyond +-7 rad, Euler angles within a few ulp of gimbal lock, invalid matrices or
 // quaternions) are rare; their lanes are recomputed by the scalar API after the block, so
-// every case has exactly the scalar semantics. The SO3 log and the Euler <-> quaternion kernels
-// of doubles run their lanes on vector registers themselves (detail::batch::for_lanes, VecD:
-// GCC's and Clang's vector extensions): written as scalars, GCC leaves their selects as
-// branches, and so the loops scalar, without AVX-512 and at -O2.
+// every case has exactly the scalar semantics. The SO3 log and every Euler kernel run their
+// lanes on vector registers themselves (detail::batch::for_lanes: VecD for double, VecF for
+// float, widened to VecD for the polynomials; GCC's and Clang's vector extensions): written
+// as scalars, GCC leaves their selects as branches, and so the loops scalar, without
+// AVX-512 and at -O2. (Measured, AVX2: the Euler -> matrix kernel of doubles 56 -> 18 us per
+// 1024, matrix -> Euler 62 -> 28 us; floats' Euler -> quaternion 56 -> 18 us, their log
+// 15 -> 8 us.)
 //
 // Not every kernel is staged: where a column is only a few multiply-adds, moving it into the
 // SoA buffers and back costs more than the arithmetic saves. Under AVX, SO3 compose,
@@ -372,7 +376,7 @@ template <class S, class T>
 EIGEN_ALWAYS_INLINE void so3_log_lanes(T x, T y, T z, T qw, T n2, T n, T& w0, T& w1, T& w2, T& c,
                                        T& aw) noexcept {
   aw = lane_abs(qw);
-  const T h = static_cast<T>(atan2<true>(widen(n), widen(aw)));
+  const T h = narrow<T>(atan2<true>(widen(n), widen(aw)));
   // c = (1 - n2/(3 aw^2))/aw for n2 < eps, else h/n: the operands selected, one division.
   const auto small = n2 < epsilon<S>();
   const T num_small = S(1) - n2 / (S(3) * aw * aw);
@@ -843,11 +847,16 @@ EIGEN_ALWAYS_INLINE void matrix_to_quat_regs(const typename AvxRegs<T>::V (&m)[9
 template <class E>
 using EulerAxesOf = rigid::detail::EulerAxes<E::axis0, E::axis1, E::axis2>;
 
-/// Entry (a, b) of P^T R P (Euler::ref_entry) from the column-major lanes of R.
+/// Entry (a, b) of P^T R P (Euler::ref_entry) from the column-major lanes of R: lane j as T,
+/// or lanes j.. as the lane type V (for_lanes).
+template <class E, int A, int B, class V, class T>
+EIGEN_ALWAYS_INLINE V ref_lanes(const Lanes<T, 9>& m, int j) noexcept {
+  using Axes = EulerAxesOf<E>;
+  return signed_by<Axes::s[A] * Axes::s[B]>(ld<V>(m[Axes::p[A] + 3 * Axes::p[B]], j));
+}
 template <class E, int A, int B, class T>
 EIGEN_ALWAYS_INLINE T ref_entry(const Lanes<T, 9>& m, int j) noexcept {
-  using Axes = EulerAxesOf<E>;
-  return signed_by<Axes::s[A] * Axes::s[B]>(T(m[Axes::p[A] + 3 * Axes::p[B]][j]));
+  return ref_lanes<E, A, B, T>(m, j);
 }
 
 }  // namespace rigid::detail::batch
@@ -922,32 +931,34 @@ void exp(In<scalar_t<G>, traits<G>::dof> tangents, Out<scalar_t<G>, traits<G>::p
             t2a[j] = (w0 * w0 + w1 * w1) + w2 * w2;
           }
           db::sqrt_lanes(t2a, ta);
-          for (int j = 0; j < kBlock; ++j) {
-            const T v0 = xi[0][j], v1 = xi[1][j], v2 = xi[2][j];
-            const T w0 = xi[3][j], w1 = xi[4][j], w2 = xi[5][j];
-            const T t2 = t2a[j], t = ta[j];
+          db::for_lanes<T>([&](int j, auto lanes) RIGID_LANES_INLINE {
+            using V = decltype(lanes);
+            const V v0 = db::ld<V>(xi[0], j), v1 = db::ld<V>(xi[1], j), v2 = db::ld<V>(xi[2], j);
+            const V w0 = db::ld<V>(xi[3], j), w1 = db::ld<V>(xi[4], j), w2 = db::ld<V>(xi[5], j);
+            const V t2 = db::ld<V>(t2a, j), t = db::ld<V>(ta, j);
             // detail::se3_exp_coefficients: cos and sin of the half angle h (as libm there).
-            const T h2 = t2 / T(4);
-            const T h = t / T(2);
-            double sd, cd;
-            db::sincos_small(static_cast<double>(h), sd, cd);
-            const T cos_half = h2 < epsilon<T>() ? T(T(1) - h2 / T(2)) : T(cd);
-            const T sinc_half = h2 < epsilon<T>() ? T(T(1) - h2 / T(6)) : T(T(sd) / h);
-            const T a = sinc_half * sinc_half / T(2);
-            const T b_big = (t - T(2) * (sinc_half * h) * cos_half) / (t2 * t);
-            const T b_small = rigid::detail::t_minus_sin_over_t3_series(t2);
-            const T b = t2 < T(4) ? b_small : b_big;
-            const T k = sinc_half / T(2);
-            const T c0 = w1 * v2 - w2 * v1, c1 = w2 * v0 - w0 * v2, c2 = w0 * v1 - w1 * v0;
-            const T d0 = w1 * c2 - w2 * c1, d1 = w2 * c0 - w0 * c2, d2 = w0 * c1 - w1 * c0;
-            p[0][j] = k * w0;
-            p[1][j] = k * w1;
-            p[2][j] = k * w2;
-            p[3][j] = cos_half;
-            p[4][j] = v0 + a * c0 + b * d0;
-            p[5][j] = v1 + a * c1 + b * d1;
-            p[6][j] = v2 + a * c2 + b * d2;
-          }
+            const V h2 = t2 / T(4);
+            const V h = t / T(2);
+            decltype(db::widen(lanes)) sd, cd;
+            db::sincos_small(db::widen(h), sd, cd);
+            const auto tiny = h2 < epsilon<T>();
+            const V cos_half = tiny ? V(T(1) - h2 / T(2)) : db::narrow<V>(cd);
+            const V sinc_half = tiny ? V(T(1) - h2 / T(6)) : V(db::narrow<V>(sd) / h);
+            const V a = sinc_half * sinc_half / T(2);
+            const V b_big = (t - T(2) * (sinc_half * h) * cos_half) / (t2 * t);
+            const V b_small = rigid::detail::t_minus_sin_over_t3_series(t2);
+            const V b = t2 < T(4) ? b_small : b_big;
+            const V k = sinc_half / T(2);
+            const V c0 = w1 * v2 - w2 * v1, c1 = w2 * v0 - w0 * v2, c2 = w0 * v1 - w1 * v0;
+            const V d0 = w1 * c2 - w2 * c1, d1 = w2 * c0 - w0 * c2, d2 = w0 * c1 - w1 * c0;
+            db::st(p[0], j, V(k * w0));
+            db::st(p[1], j, V(k * w1));
+            db::st(p[2], j, V(k * w2));
+            db::st(p[3], j, cos_half);
+            db::st(p[4], j, V(v0 + a * c0 + b * d0));
+            db::st(p[5], j, V(v1 + a * c1 + b * d1));
+            db::st(p[6], j, V(v2 + a * c2 + b * d2));
+          });
           for (int j = 0; j < m; ++j)
             // Beyond the domain of sincos_small (h > 7, |w| > 14): the scalar path.
             if (!(t2a[j] <= T(196))) db::set_lane(p, j, SE3<T>::exp(db::lane(xi, j)).coeffs());
@@ -975,42 +986,30 @@ void log(In<scalar_t<G>, traits<G>::params> elements, Out<scalar_t<G>, traits<G>
       n2a[j] = x * x + y * y + z * z;
     }
     db::sqrt_lanes(n2a, na);
-    if constexpr (KO == 3) {
-      db::for_lanes<T>(
-          [&](int j, auto lanes) RIGID_LANES_INLINE {  // VecD lanes for double (see for_lanes)
-            using V = decltype(lanes);
-            V w0, w1, w2, c, aw;
-            db::so3_log_lanes<T>(db::ld<V>(q[0], j), db::ld<V>(q[1], j), db::ld<V>(q[2], j),
-                                 db::ld<V>(q[3], j), db::ld<V>(n2a, j), db::ld<V>(na, j), w0, w1,
-                                 w2, c, aw);
-            db::st(o[0], j, w0);
-            db::st(o[1], j, w1);
-            db::st(o[2], j, w2);
-          });
-    } else {
-      // SE3: lane by lane in T (the series below is scalar code), which the compiler
-      // vectorises where it can if-convert the selects (AVX-512 here; not AVX2 or -O2).
-      for (int j = 0; j < kBlock; ++j) {
-        const T x = q[0][j], y = q[1][j], z = q[2][j];
-        T w0, w1, w2, c, aw;
-        db::so3_log_lanes<T>(x, y, z, q[3][j], n2a[j], na[j], w0, w1, w2, c, aw);
+    db::for_lanes<T>([&](int j, auto lanes) RIGID_LANES_INLINE {  // see for_lanes
+      using V = decltype(lanes);
+      V w0, w1, w2, c, aw;
+      db::so3_log_lanes<T>(db::ld<V>(q[0], j), db::ld<V>(q[1], j), db::ld<V>(q[2], j),
+                           db::ld<V>(q[3], j), db::ld<V>(n2a, j), db::ld<V>(na, j), w0, w1, w2, c,
+                           aw);
+      db::st(o[KO - 3], j, w0);
+      db::st(o[KO - 2], j, w1);
+      db::st(o[KO - 1], j, w2);
+      if constexpr (KO == 6) {
         // v = J_l(w)^-1 t = t - w x t / 2 + cinv w x (w x t), cinv as
         // detail::inverse_jacobian_coefficient_from_cot(|w|^2, c |qw|).
-        const T t2 = (w0 * w0 + w1 * w1) + w2 * w2;
-        const T cinv_small = rigid::detail::inverse_jacobian_series(t2);
-        const T cinv_big = (T(1) - c * aw) / t2;
-        const T cinv = t2 < T(4) ? cinv_small : cinv_big;
-        const T p0 = q[4][j], p1 = q[5][j], p2 = q[6][j];
-        const T c0 = w1 * p2 - w2 * p1, c1 = w2 * p0 - w0 * p2, c2 = w0 * p1 - w1 * p0;
-        const T d0 = w1 * c2 - w2 * c1, d1 = w2 * c0 - w0 * c2, d2 = w0 * c1 - w1 * c0;
-        o[0][j] = p0 - c0 / T(2) + cinv * d0;
-        o[1][j] = p1 - c1 / T(2) + cinv * d1;
-        o[2][j] = p2 - c2 / T(2) + cinv * d2;
-        o[3][j] = w0;
-        o[4][j] = w1;
-        o[5][j] = w2;
+        const V t2 = (w0 * w0 + w1 * w1) + w2 * w2;
+        const V cinv_small = rigid::detail::inverse_jacobian_series(t2);
+        const V cinv_big = (T(1) - c * aw) / t2;
+        const V cinv = t2 < T(4) ? cinv_small : cinv_big;
+        const V p0 = db::ld<V>(q[4], j), p1 = db::ld<V>(q[5], j), p2 = db::ld<V>(q[6], j);
+        const V c0 = w1 * p2 - w2 * p1, c1 = w2 * p0 - w0 * p2, c2 = w0 * p1 - w1 * p0;
+        const V d0 = w1 * c2 - w2 * c1, d1 = w2 * c0 - w0 * c2, d2 = w0 * c1 - w1 * c0;
+        db::st(o[0], j, V(p0 - c0 / T(2) + cinv * d0));
+        db::st(o[1], j, V(p1 - c1 / T(2) + cinv * d1));
+        db::st(o[2], j, V(p2 - c2 / T(2) + cinv * d2));
       }
-    }
+    });
   };
   static_assert(!detail::is_euler<G>, "batch::log takes SO3<T> or SE3<T>");
   db::map1<KI, KO>(elements.data(), elements.outerStride(), out.data(), out.outerStride(),
@@ -1357,20 +1356,21 @@ void to_matrix(In<scalar_t<G>, traits<G>::params> in, Out<scalar_t<G>, 9> out) {
         in.data(), in.outerStride(), out.data(), out.outerStride(), in.cols(),
         [&](const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT e, db::Lanes<T, 9>& RIGID_BATCH_RESTRICT r,
             int m, Eigen::Index) {
-          for (int j = 0; j < kBlock; ++j) {
-            double sd[3], cd[3];
-            db::sincos_small(static_cast<double>(e[0][j]), sd[0], cd[0]);
-            db::sincos_small(static_cast<double>(e[1][j]), sd[1], cd[1]);
-            db::sincos_small(static_cast<double>(e[2][j]), sd[2], cd[2]);
-            const T sa = T(sd[0]), ca = T(cd[0]), sb = T(sd[1]), cb = T(cd[1]), cc = T(cd[2]);
-            const T sc = rigid::detail::signed_by<Axes::third_sign>(T(sd[2]));
-            T mm[3][3];
+          db::for_lanes<T>([&](int j, auto lanes) RIGID_LANES_INLINE {
+            using V = decltype(lanes);
+            decltype(db::widen(lanes)) sd[3], cd[3];
+            for (int a = 0; a < 3; ++a)
+              db::sincos_small(db::widen(db::ld<V>(e[a], j)), sd[a], cd[a]);
+            const V sa = db::narrow<V>(sd[0]), ca = db::narrow<V>(cd[0]), sb = db::narrow<V>(sd[1]);
+            const V cb = db::narrow<V>(cd[1]), cc = db::narrow<V>(cd[2]);
+            const V sc = rigid::detail::signed_by<Axes::third_sign>(db::narrow<V>(sd[2]));
+            V mm[3][3];
             G::canonical_matrix(sa, ca, sb, cb, sc, cc, mm);
             for (int a = 0; a < 3; ++a)
               for (int b = 0; b < 3; ++b)
-                r[Axes::p[a] + 3 * Axes::p[b]][j] =
-                    Axes::s[a] * Axes::s[b] > 0 ? mm[a][b] : T(-mm[a][b]);
-          }
+                db::st(r[Axes::p[a] + 3 * Axes::p[b]], j,
+                       Axes::s[a] * Axes::s[b] > 0 ? mm[a][b] : V(-mm[a][b]));
+          });
           for (int j = 0; j < m; ++j) {
             const T lim = T(7);
             if (!(std::abs(e[0][j]) <= lim && std::abs(e[1][j]) <= lim &&
@@ -1404,8 +1404,9 @@ void to_quaternion(In<scalar_t<E>, 3> angles, Out<scalar_t<E>, 4> out) {
           decltype(db::widen(lanes)) sd[3], cd[3];
           for (int a = 0; a < 3; ++a)
             db::sincos_small(db::widen(V(T(0.5) * db::ld<V>(e[a], j))), sd[a], cd[a]);
-          const V sa = V(sd[0]), ca = V(cd[0]), sb = V(sd[1]), cb = V(cd[1]), cc = V(cd[2]);
-          const V sc = rigid::detail::signed_by<Axes::third_sign>(V(sd[2]));
+          const V sa = db::narrow<V>(sd[0]), ca = db::narrow<V>(cd[0]), sb = db::narrow<V>(sd[1]);
+          const V cb = db::narrow<V>(cd[1]), cc = db::narrow<V>(cd[2]);
+          const V sc = rigid::detail::signed_by<Axes::third_sign>(db::narrow<V>(sd[2]));
           V v[3], w;
           if constexpr (E::is_proper) {
             const V cs = ca * cc - sa * sc, sp = ca * sc + sa * cc;
@@ -1475,9 +1476,9 @@ void from_quaternion(In<scalar_t<E>, 4> q, Out<scalar_t<E>, 3> out) {
           const V qw = E::is_proper ? w : V(w - v1), qx = E::is_proper ? v0 : V(v0 - v2);
           const V qy = E::is_proper ? v1 : V(v1 + w), qz = E::is_proper ? v2 : V(v2 + v0);
           const V n_wx = db::ld<V>(sa[0], j), n_yz = db::ld<V>(sa[1], j);
-          const V a0 = V(db::atan2_trig3(db::widen(n_yz), db::widen(n_wx)));
-          const V h = V(db::atan2_trig3(db::widen(qx), db::widen(qw)));
-          const V d = V(db::atan2_trig3(db::widen(qz), db::widen(qy)));
+          const V a0 = db::narrow<V>(db::atan2_trig3(db::widen(n_yz), db::widen(n_wx)));
+          const V h = db::narrow<V>(db::atan2_trig3(db::widen(qx), db::widen(qw)));
+          const V d = db::narrow<V>(db::atan2_trig3(db::widen(qz), db::widen(qy)));
           const V b = T(2) * a0;
           const V be = E::is_proper ? b : V(b - pi<T>() / T(2));
           const V al = h + d;
@@ -1603,33 +1604,34 @@ void from_matrix_impl(In<scalar_t<G>, 9> m, Out<scalar_t<G>, traits<G>::params> 
             s2[j] = G::is_proper ? T(m01 * m01 + m02 * m02) : T(m00 * m00 + m01 * m01);
           }
           db::sqrt_lanes(s2, s);
-          for (int j = 0; j < kBlock; ++j) {
-            const T m00 = db::ref_entry<G, 0, 0>(r, j), m01 = db::ref_entry<G, 0, 1>(r, j);
-            const T m02 = db::ref_entry<G, 0, 2>(r, j);
-            const T n = s[j];
+          db::for_lanes<T>([&](int j, auto lanes) RIGID_LANES_INLINE {
+            using V = decltype(lanes);
+            const auto atan2v = [](V y, V x) {
+              return db::narrow<V>(db::atan2_trig3(db::widen(y), db::widen(x)));
+            };
+            const V m00 = db::ref_lanes<G, 0, 0, V>(r, j), m01 = db::ref_lanes<G, 0, 1, V>(r, j),
+                    m02 = db::ref_lanes<G, 0, 2, V>(r, j);
+            const V n = db::ld<V>(s, j);
+            const V one = db::splat_as(n, 1.0), minus_one = db::splat_as(n, -1.0);
             if constexpr (G::is_proper) {
-              const T sg = m00 >= T(0) ? T(1) : T(-1);
-              const T y2 = T(db::ref_entry<G, 2, 1>(r, j) - sg * db::ref_entry<G, 1, 2>(r, j));
-              const T x2 = T(db::ref_entry<G, 1, 1>(r, j) + sg * db::ref_entry<G, 2, 2>(r, j));
-              const T a0 = T(db::atan2_trig3(static_cast<double>(n), static_cast<double>(m00)));
-              const T a1 = T(db::atan2_trig3(static_cast<double>(m01), static_cast<double>(m02)));
-              const T a2 = T(db::atan2_trig3(static_cast<double>(y2), static_cast<double>(x2)));
-              const T ga = db::wrap_once_select(a1);
-              o[0][j] = db::wrap_once_select(T(a2 - sg * ga));
-              o[1][j] = a0;
-              o[2][j] = ga;
+              const V sg = m00 >= T(0) ? one : minus_one;
+              const V y2 = db::ref_lanes<G, 2, 1, V>(r, j) - sg * db::ref_lanes<G, 1, 2, V>(r, j);
+              const V x2 = db::ref_lanes<G, 1, 1, V>(r, j) + sg * db::ref_lanes<G, 2, 2, V>(r, j);
+              const V a0 = atan2v(n, m00), a1 = atan2v(m01, m02), a2 = atan2v(y2, x2);
+              const V ga = db::wrap_once_select(a1);
+              db::st(o[0], j, db::wrap_once_select(V(a2 - sg * ga)));
+              db::st(o[1], j, a0);
+              db::st(o[2], j, ga);
             } else {
-              const T sg = m02 >= T(0) ? T(1) : T(-1);
-              const T y2 = T(db::ref_entry<G, 1, 0>(r, j) + sg * db::ref_entry<G, 2, 1>(r, j));
-              const T x2 = T(db::ref_entry<G, 1, 1>(r, j) - sg * db::ref_entry<G, 2, 0>(r, j));
-              const T a0 = T(db::atan2_trig3(static_cast<double>(m02), static_cast<double>(n)));
-              const T g = T(db::atan2_trig3(static_cast<double>(-m01), static_cast<double>(m00)));
-              const T a2 = T(db::atan2_trig3(static_cast<double>(y2), static_cast<double>(x2)));
-              o[0][j] = db::wrap_once_select(T(sg * (a2 - g)));
-              o[1][j] = a0;
-              o[2][j] = db::wrap_once_select(rigid::detail::signed_by<Axes::parity>(g));
+              const V sg = m02 >= T(0) ? one : minus_one;
+              const V y2 = db::ref_lanes<G, 1, 0, V>(r, j) + sg * db::ref_lanes<G, 2, 1, V>(r, j);
+              const V x2 = db::ref_lanes<G, 1, 1, V>(r, j) - sg * db::ref_lanes<G, 2, 0, V>(r, j);
+              const V a0 = atan2v(m02, n), g = atan2v(-m01, m00), a2 = atan2v(y2, x2);
+              db::st(o[0], j, db::wrap_once_select(V(sg * (a2 - g))));
+              db::st(o[1], j, a0);
+              db::st(o[2], j, db::wrap_once_select(rigid::detail::signed_by<Axes::parity>(g)));
             }
-          }
+          });
           for (int j = 0; j < mm; ++j) {
             const bool bad = Checked && !(e2[j] <= tol2);
             if (bad || s[j] <= T(4) * lt) {

@@ -464,14 +464,13 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   /// Angle number i in sequence order (0 <= i < 3, precondition).
   T operator[](int i) const noexcept { return angles_[i]; }
 
-  /// The rotation matrix R = R_A0(al) R_A1(be) R_A2(ga), by its closed form (three sin/cos
-  /// pairs computed together, see detail/trig3.hpp, and 14 products; no matrix product).
-  /// Entries within 4 eps of the exact product.
   /// The entries m[i][j] of the canonical rotation R_x(al) R_y(be) R_z(ga) (Tait-Bryan) or
   /// R_x(al) R_y(be) R_x(ga) (proper), from the sines and cosines of the three angles (the
   /// third sine already signed by the sequence's parity). The one statement of this product,
-  /// shared by matrix() and the batch kernels (rigid/batch.hpp).
-  static void canonical_matrix(T sa, T ca, T sb, T cb, T sc, T cc, T (&m)[3][3]) noexcept {
+  /// shared by matrix() and the batch kernels (rigid/batch.hpp). V is T or a SIMD vector of
+  /// lanes of it.
+  template <class V>
+  static void canonical_matrix(V sa, V ca, V sb, V cb, V sc, V cc, V (&m)[3][3]) noexcept {
     if constexpr (is_proper) {
       m[0][0] = cb;
       m[0][1] = sb * sc;
@@ -483,7 +482,7 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
       m[2][1] = sa * cc + ca * cb * sc;
       m[2][2] = -sa * sc + ca * cb * cc;
     } else {
-      const T sasb = sa * sb, casb = ca * sb;
+      const V sasb = sa * sb, casb = ca * sb;
       m[0][0] = cb * cc;
       m[0][1] = -cb * sc;
       m[0][2] = sb;
@@ -496,6 +495,9 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
     }
   }
 
+  /// The rotation matrix R = R_A0(al) R_A1(be) R_A2(ga), by its closed form (three sin/cos
+  /// pairs computed together, see detail/trig3.hpp, and 14 products; no matrix product).
+  /// Entries within 4 eps of the exact product.
   Matrix3 matrix() const noexcept {
     T sa, ca, sb, cb, sc, cc;
     sin_cos(T(1), sa, ca, sb, cb, sc, cc);

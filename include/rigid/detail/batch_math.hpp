@@ -31,6 +31,8 @@
 #include <cmath>
 #include <type_traits>
 
+#include "rigid/detail/math.hpp"
+
 namespace rigid::detail::batch {
 
 /// Elements per structure-of-arrays block: 16 lanes fill 4 AVX2 (2 AVX-512, 8 SSE2)
@@ -56,6 +58,10 @@ inline constexpr int kVecLanes = 2;
 #endif
 typedef double VecD __attribute__((vector_size(8 * kVecLanes)));
 typedef long long VecL __attribute__((vector_size(8 * kVecLanes)));
+/// The float lanes of the same kernels: kVecLanes floats, which widen to one VecD (the
+/// polynomials run in double, as for float scalars) and narrow back.
+typedef float VecF __attribute__((vector_size(4 * kVecLanes)));
+typedef int VecI __attribute__((vector_size(4 * kVecLanes)));
 
 EIGEN_ALWAYS_INLINE VecD splat(double c) noexcept {
   VecD v{};  // (not VecD{} + c, which turns -0.0 into +0.0)
@@ -68,6 +74,12 @@ EIGEN_ALWAYS_INLINE VecD vload(const double* p) noexcept {
   return v;
 }
 EIGEN_ALWAYS_INLINE void vstore(double* p, VecD v) noexcept { __builtin_memcpy(p, &v, sizeof v); }
+EIGEN_ALWAYS_INLINE VecF vload(const float* p) noexcept {
+  VecF v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+EIGEN_ALWAYS_INLINE void vstore(float* p, VecF v) noexcept { __builtin_memcpy(p, &v, sizeof v); }
 #endif
 
 /// The scalar of a lane type: float, double, or double for VecD.
@@ -79,6 +91,10 @@ struct lane_scalar {
 template <>
 struct lane_scalar<VecD> {
   using type = double;
+};
+template <>
+struct lane_scalar<VecF> {
+  using type = float;
 };
 #endif
 template <class V>
@@ -108,8 +124,16 @@ EIGEN_ALWAYS_INLINE VecF8 splat_as(VecF8, double c) noexcept {
 }
 #endif
 EIGEN_ALWAYS_INLINE VecD widen(VecD x) noexcept { return x; }
+EIGEN_ALWAYS_INLINE VecD widen(VecF x) noexcept { return __builtin_convertvector(x, VecD); }
+EIGEN_ALWAYS_INLINE VecF splat_as(VecF, double c) noexcept {
+  return __builtin_convertvector(splat(c), VecF);
+}
 EIGEN_ALWAYS_INLINE VecD lane_abs(VecD x) noexcept {
   return reinterpret_cast<VecD>(reinterpret_cast<VecL>(x) & ~reinterpret_cast<VecL>(splat(-0.0)));
+}
+EIGEN_ALWAYS_INLINE VecF lane_abs(VecF x) noexcept {
+  return reinterpret_cast<VecF>(reinterpret_cast<VecI>(x) &
+                                ~reinterpret_cast<VecI>(splat_as(VecF{}, -0.0)));
 }
 EIGEN_ALWAYS_INLINE VecD lane_copysign(VecD m, VecD s) noexcept {
   const VecL sign = reinterpret_cast<VecL>(splat(-0.0));
@@ -117,6 +141,21 @@ EIGEN_ALWAYS_INLINE VecD lane_copysign(VecD m, VecD s) noexcept {
                                 (reinterpret_cast<VecL>(s) & sign));
 }
 #endif
+
+/// The inverse of widen for the lane type V: a double (or VecD) result of the double
+/// polynomials rounded to V's lanes (float, VecF), or kept (double, VecD).
+template <class V, class W>
+EIGEN_ALWAYS_INLINE V narrow(W x) noexcept {
+  if constexpr (std::is_same_v<V, W>) {
+    return x;
+#if defined(RIGID_BATCH_VECTOR_EXT)
+  } else if constexpr (std::is_same_v<V, VecF>) {
+    return __builtin_convertvector(x, VecF);
+#endif
+  } else {
+    return static_cast<V>(x);
+  }
+}
 
 /// sin(x) and cos(x) for |x| <= 7 (precondition), < 1 ulp; see the header comment. (These
 /// three are forced inline: GCC -O2 otherwise calls them from the lane loops.)
@@ -310,13 +349,18 @@ EIGEN_ALWAYS_INLINE V atan2_trig3(V y, V x) noexcept {
 #endif
 
 /// The lane loop of a block: f(j, V{}) for each group of lanes starting at j, with V = VecD
-/// (kVecLanes lanes) for double where the vector extensions exist, else V = T (one lane). The
-/// kernels' lane code is written once, generic in V, and reads and writes lanes by ld and st.
+/// for double and VecF for float (kVecLanes lanes) where the vector extensions exist, else
+/// V = T (one lane). The kernels' lane code is written once, generic in V, reads and writes
+/// lanes by ld and st, and goes to double and back by widen and narrow. (With V = float the
+/// loop vectoriser left these lanes scalar: the selects, as for double.)
 template <class T, class F>
 EIGEN_ALWAYS_INLINE void for_lanes(F&& f) {
 #if defined(RIGID_BATCH_VECTOR_EXT)
   if constexpr (std::is_same_v<T, double>) {
     for (int j = 0; j < kBlock; j += kVecLanes) f(j, VecD{});
+    return;
+  } else if constexpr (std::is_same_v<T, float>) {
+    for (int j = 0; j < kBlock; j += kVecLanes) f(j, VecF{});
     return;
   }
 #endif
@@ -340,3 +384,23 @@ EIGEN_ALWAYS_INLINE void st(T* p, int j, V v) noexcept {
 }
 
 }  // namespace rigid::detail::batch
+
+namespace rigid::detail {
+#if defined(RIGID_BATCH_VECTOR_EXT)
+/// The series constants of detail/math.hpp in the lane types: rounded once to the lane's
+/// scalar, as T(v) there.
+template <>
+struct LaneConstant<batch::VecD> {
+  static batch::VecD of(long double v) noexcept { return batch::splat(static_cast<double>(v)); }
+};
+template <>
+struct LaneConstant<batch::VecF> {
+  static batch::VecF of(long double v) noexcept {
+    const float f = static_cast<float>(v);
+    batch::VecF r{};
+    for (int i = 0; i < batch::kVecLanes; ++i) r[i] = f;
+    return r;
+  }
+};
+#endif
+}  // namespace rigid::detail

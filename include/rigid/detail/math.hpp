@@ -11,6 +11,14 @@
 
 namespace rigid::detail {
 
+/// The constant v in the lane type T: T(v) for a scalar. detail/batch_math.hpp specialises it
+/// for its SIMD lane types, so that the pure-arithmetic series below (those the batch kernels
+/// call) serve scalars and lanes alike.
+template <class T>
+struct LaneConstant {
+  static T of(long double v) noexcept { return T(v); }
+};
+
 /// Euclidean norm of a 3-vector without overflow or underflow: the plain formula when the
 /// squared norm is a normal number far from overflow, else scaled by the largest component.
 template <class T>
@@ -201,7 +209,7 @@ EIGEN_ALWAYS_INLINE T estrin(T x, T a0, const long double (&hi)[N]) noexcept {
   T c[N + 1];
   c[0] = a0;
 #pragma GCC unroll 32
-  for (std::size_t i = 0; i < N; ++i) c[i + 1] = T(hi[N - 1 - i]);
+  for (std::size_t i = 0; i < N; ++i) c[i + 1] = LaneConstant<T>::of(hi[N - 1 - i]);
   return estrin_reduce(c, x);
 }
 
@@ -217,7 +225,8 @@ EIGEN_ALWAYS_INLINE T inverse_jacobian_series(T t2) {
       3.389680296322582866830e-13L, 1.338253653068467883283e-11L, 5.284190138687493184848e-10L,
       2.087675698786809897921e-8L,  8.267195767195767195767e-7L,  3.306878306878306878307e-5L,
       1.388888888888888888889e-3L};
-  return estrin(t2, T(T(1) / T(12)), c);  // straight-line code: loops over it vectorise
+  // Straight-line code: loops over it vectorise.
+  return estrin(t2, T(LaneConstant<T>::of(1) / LaneConstant<T>::of(12)), c);
 }
 
 /// (1 - (t/2) cot(t/2))/t^2 from t^2: the hat(w)^2 coefficient of the inverse SO3 Jacobian,
@@ -253,10 +262,11 @@ T t_minus_sin_over_t3_series(T t2) {
       1.957294106339126123085e-20L, 8.220635246624329716956e-18L, 2.811457254345520763199e-15L,
       7.647163731819816475901e-13L, 1.605904383682161459939e-10L, 2.505210838544171877505e-8L,
       2.755731922398589065256e-6L,  1.984126984126984126984e-4L,  8.333333333333333333333e-3L};
-  T r = T(c[0]);
+  using C = LaneConstant<T>;
+  T r = C::of(c[0]);
 #pragma GCC unroll 16  // straight-line code, so that loops over it vectorise even at -O2
-  for (int i = 1; i < 12; ++i) r = T(c[i]) - t2 * r;
-  return T(1) / T(6) - t2 * r;
+  for (int i = 1; i < 12; ++i) r = C::of(c[i]) - t2 * r;
+  return C::of(1) / C::of(6) - t2 * r;
 }
 
 /// Every coefficient of SE3's exp from one sine-cosine pair of the half angle h = t/2, given
