@@ -31,13 +31,13 @@
 // the compiler vectorises. Inputs outside a polynomial's domain (|w| > pi for SO3 exp, angles
 // beyond +-7 rad, Euler angles within a few ulp of gimbal lock, invalid matrices or
 // quaternions) are rare; their lanes are recomputed by the scalar API after the block, so
-// every case has exactly the scalar semantics. The SO3 log and every Euler kernel run their
-// lanes on vector registers themselves (detail::batch::for_lanes: VecD for double, VecF for
-// float, widened to VecD for the polynomials; GCC's and Clang's vector extensions): written
-// as scalars, GCC leaves their selects as branches, and so the loops scalar, without
-// AVX-512 and at -O2. (Measured, AVX2: the Euler -> matrix kernel of doubles 56 -> 18 us per
-// 1024, matrix -> Euler 62 -> 28 us; floats' Euler -> quaternion 56 -> 18 us, their log
-// 15 -> 8 us.)
+// every case has exactly the scalar semantics. The SO3 and SE3 log, the SE3 exp and every
+// Euler kernel run their lanes on vector registers themselves (detail::batch::for_lanes:
+// VecD for double, VecF for float, widened to VecD for the polynomials; GCC's and Clang's
+// vector extensions): written as scalars, GCC leaves their selects as branches, and so the
+// loops scalar, without AVX-512 and at -O2. (Measured, AVX2, us per 1024: Euler -> matrix of
+// doubles 56 -> 18, matrix -> Euler 62 -> 28, SE3 exp 39 -> 15; floats' Euler -> quaternion
+// 56 -> 18, their log 15 -> 8.)
 //
 // Not every kernel is staged: where a column is only a few multiply-adds, moving it into the
 // SoA buffers and back costs more than the arithmetic saves. Under AVX, SO3 compose,
