@@ -143,16 +143,17 @@ struct ScalarMasks {
   static T select(bool m, T a, T b) noexcept { return m ? a : b; }
 };
 
-/// Shepperd's largest pivot for R given as its 9 entries m in column-major order, the formula
-/// of the batch kernels (SoA lanes and AVX registers) and, spelled with && and ?:, of
-/// SO3::from_matrix (see SO3::shepperd). With d_w = 1 + tr R and
-/// d_x = 1 + R00 - R11 - R22 (d_y, d_z alike), 4 q_p q is, for the pivot p:
+/// Shepperd's largest pivot for R given as its 9 entries m in column-major order, the one
+/// formula of SO3::from_matrix (SO3::shepperd) and of the batch kernels (SoA lanes and AVX
+/// registers). With d_w = 1 + tr R and d_x = 1 + R00 - R11 - R22 (d_y, d_z alike), 4 q_p q
+/// is, for the pivot p:
 /// w -> (A, B, C, d_w), x -> (d_x, D, E, A), y -> (D, d_y, F, B), z -> (E, F, d_z, C), where
 /// A, B, C = R21 - R12, R02 - R20, R10 - R01 and D, E, F = R01 + R10, R02 + R20, R12 + R21.
 /// The largest d (>= 1, as the four sum to 4; ties to w, then x, y) is the pivot, so no
 /// component comes from cancellation; the row is returned unnormalised in (x, y, z, w).
-/// Selects instead of branches: the pivot is unpredictable. M supplies the compares (ordered:
-/// false on NaN), masks and select over T (ScalarMasks, or batch's AvxRegs).
+/// Selects instead of branches: the pivot is unpredictable (on SIMD lanes they stay selects;
+/// on scalars the compiler may branch). M supplies the compares (ordered: false on NaN),
+/// masks and select over T (ScalarMasks, or batch's AvxRegs).
 template <class M, class T>
 EIGEN_ALWAYS_INLINE void shepperd_row(const T* m, T one, T& x, T& y, T& z, T& w) noexcept {
   const T dw = one + m[0] + m[4] + m[8];
@@ -810,25 +811,17 @@ class SO3 : public SO3MutableBase<SO3<T>> {
   }
 
   // Unit quaternion (x, y, z, w) of a rotation matrix by detail::shepperd_row's pivot,
-  // divided by its norm, so q is exactly normalised. The chain is written out here with &&
-  // and ?: rather than through ScalarMasks: GCC 12 compiles this form of it to 92
-  // instructions against 114, and from_matrix ran 10% faster (Zen 3, both measured).
+  // divided by its norm, so q is exactly normalised. (On scalars GCC compiles the selects
+  // as branches either way; a spelling of its own with && and ?: was 4% faster over one
+  // batch of matrices whose branches the predictor had learned, and 2-4% slower on a
+  // stream of them, so the one formula serves here too.)
   template <class D>
   EIGEN_ALWAYS_INLINE static Vector4<T> shepperd(const Eigen::MatrixBase<D>& m) noexcept {
     using std::sqrt;
-    const T dw = T(1) + m(0, 0) + m(1, 1) + m(2, 2);
-    const T dx = T(1) + m(0, 0) - m(1, 1) - m(2, 2);
-    const T dy = T(1) - m(0, 0) + m(1, 1) - m(2, 2);
-    const T dz = T(1) - m(0, 0) - m(1, 1) + m(2, 2);
-    const T a = m(2, 1) - m(1, 2), b = m(0, 2) - m(2, 0), c = m(1, 0) - m(0, 1);
-    const T d = m(0, 1) + m(1, 0), e = m(0, 2) + m(2, 0), f = m(1, 2) + m(2, 1);
-    const bool px = dx > dw && dx >= dy && dx >= dz;
-    const bool py = !px && dy > dw && dy >= dz;
-    const bool pz = !px && !py && dz > dw;
-    const T x = px ? dx : py ? d : pz ? e : a;
-    const T y = px ? d : py ? dy : pz ? f : b;
-    const T z = px ? e : py ? f : pz ? dz : c;
-    const T w = px ? a : py ? b : pz ? c : dw;
+    const T e[9] = {T(m(0, 0)), T(m(1, 0)), T(m(2, 0)), T(m(0, 1)), T(m(1, 1)),
+                    T(m(2, 1)), T(m(0, 2)), T(m(1, 2)), T(m(2, 2))};
+    T x, y, z, w;
+    detail::shepperd_row<detail::ScalarMasks<T>>(e, T(1), x, y, z, w);
     const T k = T(1) / sqrt(x * x + y * y + z * z + w * w);
     return Vector4<T>(x * k, y * k, z * k, w * k);
   }
