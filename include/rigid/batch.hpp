@@ -859,6 +859,19 @@ EIGEN_ALWAYS_INLINE T ref_entry(const Lanes<T, 9>& m, int j) noexcept {
   return ref_lanes<E, A, B, T>(m, j);
 }
 
+/// Euler::sin_cos on lanes j.. of the 3xN angles e (as the lane type V): the sines and
+/// cosines of f times each angle (f = 1 for the matrix, 1/2 for the quaternion), by
+/// sincos_small in double, the third sine signed by the sequence's parity.
+template <class E, class V, class T>
+EIGEN_ALWAYS_INLINE void euler_sin_cos_lanes(const Lanes<T, 3>& e, int j, T f, V& sa, V& ca, V& sb,
+                                             V& cb, V& sc, V& cc) noexcept {
+  decltype(widen(V{})) sd[3], cd[3];
+  for (int a = 0; a < 3; ++a) sincos_small(widen(V(f * ld<V>(e[a], j))), sd[a], cd[a]);
+  sa = narrow<V>(sd[0]), ca = narrow<V>(cd[0]), sb = narrow<V>(sd[1]), cb = narrow<V>(cd[1]);
+  cc = narrow<V>(cd[2]);
+  sc = signed_by<EulerAxesOf<E>::third_sign>(narrow<V>(sd[2]));
+}
+
 }  // namespace rigid::detail::batch
 
 namespace rigid::batch {
@@ -1352,35 +1365,30 @@ void to_matrix(In<scalar_t<G>, traits<G>::params> in, Out<scalar_t<G>, 9> out) {
   } else {
     static_assert(detail::is_euler<G>, "batch::to_matrix takes SO3<T> or an Euler type");
     using Axes = db::EulerAxesOf<G>;
-    db::map1<3, 9>(
-        in.data(), in.outerStride(), out.data(), out.outerStride(), in.cols(),
-        [&](const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT e, db::Lanes<T, 9>& RIGID_BATCH_RESTRICT r,
-            int m, Eigen::Index) {
-          db::for_lanes<T>([&](int j, auto lanes) RIGID_LANES_INLINE {
-            using V = decltype(lanes);
-            decltype(db::widen(lanes)) sd[3], cd[3];
-            for (int a = 0; a < 3; ++a)
-              db::sincos_small(db::widen(db::ld<V>(e[a], j)), sd[a], cd[a]);
-            const V sa = db::narrow<V>(sd[0]), ca = db::narrow<V>(cd[0]), sb = db::narrow<V>(sd[1]);
-            const V cb = db::narrow<V>(cd[1]), cc = db::narrow<V>(cd[2]);
-            const V sc = rigid::detail::signed_by<Axes::third_sign>(db::narrow<V>(sd[2]));
-            V mm[3][3];
-            G::canonical_matrix(sa, ca, sb, cb, sc, cc, mm);
-            for (int a = 0; a < 3; ++a)
-              for (int b = 0; b < 3; ++b)
-                db::st(r[Axes::p[a] + 3 * Axes::p[b]], j,
-                       Axes::s[a] * Axes::s[b] > 0 ? mm[a][b] : V(-mm[a][b]));
-          });
-          for (int j = 0; j < m; ++j) {
-            const T lim = T(7);
-            if (!(std::abs(e[0][j]) <= lim && std::abs(e[1][j]) <= lim &&
-                  std::abs(e[2][j]) <= lim) &&
-                std::isfinite(e[0][j]) && std::isfinite(e[1][j]) && std::isfinite(e[2][j])) {
-              const Matrix3<T> mr = G(e[0][j], e[1][j], e[2][j]).matrix();
-              for (int k = 0; k < 9; ++k) r[k][j] = mr.data()[k];
-            }
-          }
-        });
+    db::map1<3, 9>(in.data(), in.outerStride(), out.data(), out.outerStride(), in.cols(),
+                   [&](const db::Lanes<T, 3>& RIGID_BATCH_RESTRICT e,
+                       db::Lanes<T, 9>& RIGID_BATCH_RESTRICT r, int m, Eigen::Index) {
+                     db::for_lanes<T>([&](int j, auto lanes) RIGID_LANES_INLINE {
+                       using V = decltype(lanes);
+                       V sa, ca, sb, cb, sc, cc, mm[3][3];
+                       db::euler_sin_cos_lanes<G>(e, j, T(1), sa, ca, sb, cb, sc, cc);
+                       G::canonical_matrix(sa, ca, sb, cb, sc, cc, mm);
+                       for (int a = 0; a < 3; ++a)
+                         for (int b = 0; b < 3; ++b)
+                           db::st(r[Axes::p[a] + 3 * Axes::p[b]], j,
+                                  Axes::s[a] * Axes::s[b] > 0 ? mm[a][b] : V(-mm[a][b]));
+                     });
+                     for (int j = 0; j < m; ++j) {
+                       const T lim = T(7);
+                       if (!(std::abs(e[0][j]) <= lim && std::abs(e[1][j]) <= lim &&
+                             std::abs(e[2][j]) <= lim) &&
+                           std::isfinite(e[0][j]) && std::isfinite(e[1][j]) &&
+                           std::isfinite(e[2][j])) {
+                         const Matrix3<T> mr = G(e[0][j], e[1][j], e[2][j]).matrix();
+                         for (int k = 0; k < 9; ++k) r[k][j] = mr.data()[k];
+                       }
+                     }
+                   });
   }
 }
 
@@ -1401,13 +1409,8 @@ void to_quaternion(In<scalar_t<E>, 3> angles, Out<scalar_t<E>, 4> out) {
           int m, Eigen::Index) {
         db::for_lanes<T>([&](int j, auto lanes) RIGID_LANES_INLINE {
           using V = decltype(lanes);
-          decltype(db::widen(lanes)) sd[3], cd[3];
-          for (int a = 0; a < 3; ++a)
-            db::sincos_small(db::widen(V(T(0.5) * db::ld<V>(e[a], j))), sd[a], cd[a]);
-          const V sa = db::narrow<V>(sd[0]), ca = db::narrow<V>(cd[0]), sb = db::narrow<V>(sd[1]);
-          const V cb = db::narrow<V>(cd[1]), cc = db::narrow<V>(cd[2]);
-          const V sc = rigid::detail::signed_by<Axes::third_sign>(db::narrow<V>(sd[2]));
-          V v[3], w;
+          V sa, ca, sb, cb, sc, cc, v[3], w;
+          db::euler_sin_cos_lanes<E>(e, j, T(0.5), sa, ca, sb, cb, sc, cc);
           if constexpr (E::is_proper) {
             const V cs = ca * cc - sa * sc, sp = ca * sc + sa * cc;
             const V cdd = ca * cc + sa * sc, sdd = sa * cc - ca * sc;
