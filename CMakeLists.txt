@@ -1,10 +1,25 @@
 cmake_minimum_required(VERSION 3.25)
 
+# The version is written once, in include/rigid/version.hpp; project() takes it from there.
+file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/include/rigid/version.hpp" _rigid_version_lines
+     REGEX "^#define RIGID_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
+foreach(_part IN ITEMS MAJOR MINOR PATCH)
+  string(REGEX MATCH "RIGID_VERSION_${_part} ([0-9]+)" _match "${_rigid_version_lines}")
+  if(NOT _match)
+    message(FATAL_ERROR "include/rigid/version.hpp: no '#define RIGID_VERSION_${_part} <n>'")
+  endif()
+  set(_rigid_version_${_part} "${CMAKE_MATCH_1}")
+endforeach()
+
 project(
   rigid
-  VERSION 0.1.0
-  DESCRIPTION "Header-only rigid-body geometry (SO3, SE3, quaternions, Euler angles) over Eigen"
+  VERSION ${_rigid_version_MAJOR}.${_rigid_version_MINOR}.${_rigid_version_PATCH}
+  DESCRIPTION
+    "Header-only rigid-body geometry (SO3, SE3, quaternions, Euler angles) over Eigen; MIT licence"
   LANGUAGES CXX)
+
+# The licence of the code, installed with it (share/doc/rigid/LICENSE).
+set(RIGID_LICENSE "MIT")
 
 include(GNUInstallDirs)
 
@@ -73,7 +88,7 @@ if(RIGID_BUILD_FUZZERS)
 endif()
 
 # ---------------------------------------------------------------------------------------------
-# Installation: headers, rigidTargets (rigid::rigid), rigidConfig + version file
+# Installation: headers, rigidTargets (rigid::rigid), rigidConfig + version file, LICENSE
 # ---------------------------------------------------------------------------------------------
 if(RIGID_INSTALL)
   include(CMakePackageConfigHelpers)
@@ -97,4 +112,5 @@ if(RIGID_INSTALL)
   install(FILES "${PROJECT_BINARY_DIR}/rigidConfig.cmake"
                 "${PROJECT_BINARY_DIR}/rigidConfigVersion.cmake"
           DESTINATION "${RIGID_INSTALL_CMAKEDIR}")
+  install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" DESTINATION "${CMAKE_INSTALL_DOCDIR}")
 endif()

@@ -30,10 +30,29 @@ function(rigid_add_example name)
                                            "${RIGID_EXAMPLES_OUTPUT_DIRECTORY}")
 endfunction()
 
-# CLI11 from the system (Debian libcli11-dev installs its config under /usr/share/cmake/CLI11).
-find_package(CLI11 CONFIG REQUIRED)
-
+# The tour needs nothing but rigid (and Eigen).
 rigid_add_example(rigid-tour tour.cpp)
+
+# run-tour builds the tour and runs it: the build target of the `tour` workflow preset, so that
+# `cmake --workflow --preset tour` on a fresh clone compiles this one program and prints it.
+add_custom_target(
+  run-tour
+  COMMAND rigid-tour
+  COMMENT "Running rigid-tour"
+  USES_TERMINAL VERBATIM)
+
+# The command-line tools parse their options with CLI11 (Debian libcli11-dev installs its config
+# under /usr/share/cmake/CLI11). Their tests need them, so with tests CLI11 is required; without
+# (the tour preset) the tools are skipped when CLI11 is missing.
+if(RIGID_BUILD_TESTS)
+  find_package(CLI11 CONFIG REQUIRED)
+else()
+  find_package(CLI11 CONFIG QUIET)
+  if(NOT CLI11_FOUND)
+    message(STATUS "CLI11 not found: building the tour only, not the command-line tools")
+    return()
+  endif()
+endif()
 
 rigid_add_example(rigid-convert convert.cpp)
 target_link_libraries(rigid-convert PRIVATE CLI11::CLI11)

@@ -9,3 +9,4 @@
 #include "rigid/rigid_body.hpp"
 #include "rigid/se3.hpp"
 #include "rigid/so3.hpp"
+#include "rigid/version.hpp"
