@@ -73,6 +73,8 @@ endif()
 if(RIGID_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # The version header and the docs' code blocks (tests/project/CMakeLists.txt).
+  add_subdirectory(tests/project)
 endif()
 
 if(RIGID_BUILD_BENCHMARKS)

@@ -2,7 +2,7 @@
 // over the same 1024 elements (for matrix -> quaternion, the same kPool batches of 1024 in
 // turn: see rigid_bench::kPool): GROUP/KERNEL_batch/rigid next to GROUP/KERNEL_batch/eigen.
 // Each iteration maps the whole batch; items/s count elements. The targets (double) are the
-// throughput ratios of issue 7; kernels it gives none carry none. Where Eigen has no such
+// required throughput ratios; kernels without a requirement carry none. Where Eigen has no such
 // kernel (SE3 exp and log) the baseline is the documented stand-in of bench_se3.cpp: Eigen's
 // SO3 part of the job alone (`eigen_so3_exp`, `eigen_so3_log`), a lower bound on what a full
 // SE3 exp or log would cost.

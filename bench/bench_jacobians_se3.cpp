@@ -1,9 +1,10 @@
-// SE3 Jacobian benchmarks (issue 6). For log, exp, compose and act: the call with its
+// SE3 Jacobian benchmarks. For log, exp, compose and act: the call with its
 // Jacobians (`se3/KERNEL_jac/rigid`) against the same call without them (`.../nojac`), so the
 // ratio nojac/rigid is the inverse of the Jacobians' cost; and the call without Jacobians
 // (`se3/log_opt/rigid`, `se3/exp_opt/rigid`) against the same mathematics written without the
-// OptionalJacobian parameter (`.../direct`, a copy of the pre-Jacobian code over the same
-// detail:: kernels), which must be 1.0 within noise: the empty OptionalJacobian costs nothing.
+// OptionalJacobian parameter (`.../direct`, the same formulas written without optional
+// arguments over the same detail:: kernels), which must be 1.0 within noise: the empty
+// OptionalJacobian costs nothing.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>

@@ -1,11 +1,11 @@
-// SO3 Jacobians (issue 6): the cost of asking for a Jacobian, and proof that not asking costs
+// SO3 Jacobians: the cost of asking for a Jacobian, and proof that not asking costs
 // nothing. GROUP/KERNEL/IMPL pairs (bench/report.py, ratio = baseline ns / rigid ns):
 // - so3/K_jac/rigid (the call with its Jacobians) against so3/K_jac/nojac (the same call
 //   without): the ratio is 1 / (relative cost of the Jacobians); target 0.625 for log (the
-//   issue's "log with its Jacobian at most 1.6x the plain log"), none for the others.
+//   requirement "log with its Jacobian at most 1.6x the plain log"), none for the others.
 // - so3/K_opt/rigid (the call without Jacobians, through the OptionalJacobian defaults)
-//   against so3/K_opt/direct (the same mathematics written out without them, as before the
-//   Jacobians existed): must be 1.0 within noise, target 0.9.
+//   against so3/K_opt/direct (the same mathematics written out without the optional
+//   arguments): must be 1.0 within noise, target 0.9.
 #include <cmath>
 #include <vector>
 

@@ -4,7 +4,7 @@
 // bench/report.py can pair them. Double is the plain group name, float appends `f` to the
 // group (`so3f/exp/rigid`, `so3f/exp/eigen`): one scheme everywhere, see group<T>(). A
 // rigid entry carries its required throughput ratio as the user counter `target`; targets
-// are set on the double entries (the figures the issues quote), float rows are informative.
+// are set on the double entries (the required figures), float rows are informative.
 #pragma once
 
 #include <benchmark/benchmark.h>
@@ -25,12 +25,11 @@ inline constexpr std::size_t kBatch = 1024;
 /// Inputs of the kernels whose time depends on branches taken by the data (Eigen's
 /// Quaternion(Matrix3), a Shepperd with a branch per pivot test, and our scalar one):
 /// kPool batches, one of them per iteration in turn. Over one fixed batch, converted again
-/// and again, Zen 3's branch predictor learns the outcome sequence of all 1024 matrices in
-/// some processes and not in others: Eigen's loop took 18.3-19.3k TSC ticks per 1024 in one
-/// and 28.7-30.7k in another (min of 300 calls), pools of up to 16 batches alike, and
-/// 33.0-33.3k in both with 64 batches, the cost of a stream that never repeats. The pool
-/// (4.7 MB of double matrices) is in L3; the batch kernel ran as fast from it as from one
-/// batch. Both sides of a pair read the same pool.
+/// and again, a branch predictor can learn the outcome sequence of all 1024 matrices in some
+/// processes and not in others, so the figure would depend on the process; 64 batches cost
+/// what a stream that never repeats costs (docs/benchmarks.md, design measurements). The
+/// pool (4.7 MB of double matrices) sits in L3, which the batch kernel does not mind. Both
+/// sides of a pair read the same pool.
 inline constexpr std::size_t kPool = 64;
 
 /// A fixed-seed generator so that every run sees the same inputs.
