@@ -18,9 +18,6 @@ project(
     "Header-only rigid-body geometry (SO3, SE3, quaternions, Euler angles) over Eigen; MIT licence"
   LANGUAGES CXX)
 
-# The licence of the code, installed with it (share/doc/rigid/LICENSE).
-set(RIGID_LICENSE "MIT")
-
 include(GNUInstallDirs)
 
 # Everything beyond the library target itself is opt-in for projects that embed rigid with

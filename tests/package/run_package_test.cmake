@@ -63,6 +63,11 @@ if(NOT rigid_dir STREQUAL "${prefix}/share/cmake/rigid")
                       "expected '${prefix}/share/cmake/rigid'")
 endif()
 
+# The licence travels with the headers.
+if(NOT EXISTS "${prefix}/share/doc/rigid/LICENSE")
+  message(FATAL_ERROR "package test: ${prefix}/share/doc/rigid/LICENSE was not installed")
+endif()
+
 run_step("build the consumer" "${CMAKE_COMMAND}" --build "${consumer_build}" ${config_args})
 run_step("run the consumer" "${consumer_bin}/consumer${EXECUTABLE_SUFFIX}")
 message(STATUS "package test: passed")

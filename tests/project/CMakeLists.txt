@@ -62,7 +62,8 @@ function(rigid_docs_snippet unit source)
   add_executable(${exe} "${source}")
   target_link_libraries(${exe} PRIVATE rigid::rigid rigid_warnings ${libraries})
   # A snippet shows a result without always using it.
-  target_compile_options(${exe} PRIVATE -Wno-unused-variable -Wno-unused-but-set-variable)
+  target_compile_options(
+    ${exe} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-unused-variable;-Wno-unused-but-set-variable>)
   add_test(NAME ${unit} COMMAND ${exe})
   set_tests_properties(${unit} PROPERTIES LABELS docs)
 endfunction()
