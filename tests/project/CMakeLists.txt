@@ -39,6 +39,13 @@ endif()
 # target a block links.
 set(_rigid_docs_requirement_ceres Ceres Ceres::ceres)
 
+# A snippet shows a result without always using it. Clang applies warning flags in order, so
+# these come after rigid_warnings' -Wall: an interface target linked after it.
+add_library(rigid_docs_flags INTERFACE)
+target_compile_options(
+  rigid_docs_flags
+  INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-unused-variable;-Wno-unused-but-set-variable>)
+
 # rigid_docs_snippet(<unit> <source> [<requirement>...]), called by the generated snippets.cmake.
 function(rigid_docs_snippet unit source)
   set(libraries)
@@ -60,10 +67,7 @@ function(rigid_docs_snippet unit source)
   endforeach()
   set(exe "rigid_${unit}")
   add_executable(${exe} "${source}")
-  target_link_libraries(${exe} PRIVATE rigid::rigid rigid_warnings ${libraries})
-  # A snippet shows a result without always using it.
-  target_compile_options(
-    ${exe} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-unused-variable;-Wno-unused-but-set-variable>)
+  target_link_libraries(${exe} PRIVATE rigid::rigid rigid_warnings rigid_docs_flags ${libraries})
   add_test(NAME ${unit} COMMAND ${exe})
   set_tests_properties(${unit} PROPERTIES LABELS docs)
 endfunction()
