@@ -1,5 +1,6 @@
-# Checks of the project's own files: the version header against project(), and every ```cpp
-# block of README.md and docs/*.md compiled (and run) as C++, so the docs cannot rot.
+# Checks of the project's own files: the version header against project(), the README's
+# commands against .ci/run, and every ```cpp block of README.md and docs/*.md compiled (and
+# run) as C++, so the docs cannot rot.
 
 # ---------------------------------------------------------------------------------------------
 # version.hpp: its macros against the version CMake read from it (a parse error shows here).
@@ -15,11 +16,20 @@ target_compile_definitions(
 add_test(NAME version COMMAND rigid_version_check)
 set_tests_properties(version PROPERTIES LABELS project)
 
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# ---------------------------------------------------------------------------------------------
+# A newcomer who copies the README's commands runs what CI runs (standard library only).
+# ---------------------------------------------------------------------------------------------
+add_test(NAME readme_commands
+         COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/check_readme_commands.py"
+                 "${PROJECT_SOURCE_DIR}/README.md" "${PROJECT_SOURCE_DIR}/.ci/run")
+set_tests_properties(readme_commands PROPERTIES LABELS project)
+
 # ---------------------------------------------------------------------------------------------
 # The docs' code blocks. extract_snippets.py (its docstring states the fence words) writes the
 # sources at configure time; editing a page re-runs the configure step of the next build.
 # ---------------------------------------------------------------------------------------------
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 file(GLOB _rigid_doc_pages CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/docs/*.md")
 set(_rigid_doc_pages "${PROJECT_SOURCE_DIR}/README.md" ${_rigid_doc_pages})
 set(_rigid_extract "${CMAKE_CURRENT_SOURCE_DIR}/extract_snippets.py")
