@@ -70,7 +70,7 @@ endif()
 if(RIGID_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-  # The version header and the docs' code blocks (tests/project/CMakeLists.txt).
+  # The project's own files: version header, README commands, docs' code blocks.
   add_subdirectory(tests/project)
 endif()
 
