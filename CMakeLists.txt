@@ -19,6 +19,12 @@ option(RIGID_TEST_NATIVE
        "Also build the tests of the SIMD code paths with -march=native (rigid_tests_native)" OFF)
 option(RIGID_WARNINGS_AS_ERRORS "Add -Werror to the warnings of rigid's own targets" ON)
 option(RIGID_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (Clang only)" OFF)
+# The Python module (python/): on by default for the top-level build when pybind11 and a
+# Python 3 with NumPy are found. The interpreter is searched for as Debian's /usr/bin/python3
+# first: an interpreter earlier on PATH (pyenv, a venv) may lack NumPy. Sanitizer builds skip
+# it: an ASan-instrumented extension cannot be imported by a plain python3.
+option(RIGID_BUILD_PYTHON "Build the rigid Python module (needs pybind11, Python 3, NumPy)"
+       ${PROJECT_IS_TOP_LEVEL})
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
@@ -70,6 +76,27 @@ endif()
 
 if(RIGID_BUILD_FUZZERS)
   add_subdirectory(fuzz)
+endif()
+
+if(RIGID_BUILD_PYTHON)
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    message(STATUS "rigid: the Python module is skipped in this sanitizer build "
+                   "(python3 cannot load an ASan-instrumented extension)")
+  else()
+    if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+      set(Python3_EXECUTABLE /usr/bin/python3)
+    endif()
+    find_package(Python3 3.8 COMPONENTS Interpreter Development.Module NumPy)
+    find_package(pybind11 2.10 CONFIG QUIET)
+    if(Python3_FOUND
+       AND Python3_NumPy_FOUND
+       AND pybind11_FOUND)
+      add_subdirectory(python)
+    else()
+      message(STATUS "rigid: the Python module is skipped (needs pybind11, Python 3 and NumPy: "
+                     "apt-get install pybind11-dev python3-dev python3-numpy)")
+    endif()
+  endif()
 endif()
 
 # ---------------------------------------------------------------------------------------------

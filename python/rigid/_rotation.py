@@ -1,0 +1,181 @@
+"""The parts of rigid.Rotation written in Python (Euler angles, indexing, random, ...).
+
+The class itself is compiled (rigid._core.Rotation: construction from and conversion to
+quaternions, rotation vectors and matrices, composition, inverse, apply, magnitude), so that
+a call on one rotation costs no more than SciPy's; the methods here are attached to it.
+"""
+
+import numpy as np
+
+from . import _core
+
+Rotation = _core.Rotation
+
+_PI = np.pi
+
+
+def _parse_seq(seq, exact):
+    """(upper-case intrinsic sequence, extrinsic?) for a SciPy sequence string."""
+    if not isinstance(seq, str) or not 1 <= len(seq) <= 3 or (exact and len(seq) != 3):
+        want = "3 characters" if exact else "1 to 3 characters"
+        raise ValueError(f"rigid.Rotation: expected the axis sequence as a string of {want}, "
+                         f"got {seq!r}")
+    if not (set(seq) <= set("xyz") or set(seq) <= set("XYZ")):
+        raise ValueError("rigid.Rotation: expected the axes from 'xyz' (extrinsic) or 'XYZ' "
+                         f"(intrinsic), all of one case, got {seq!r}")
+    if any(a == b for a, b in zip(seq, seq[1:])):
+        raise ValueError(f"rigid.Rotation: expected consecutive axes to differ, got {seq!r}")
+    return seq.upper(), seq.islower()
+
+
+def _dtype_of(x):
+    return np.float32 if isinstance(x, np.ndarray) and x.dtype == np.float32 else np.float64
+
+
+def _from_euler(cls, seq, angles, degrees=False):
+    """Rotations from Euler angles (SciPy's from_euler): seq of 1 to 3 axes, upper case
+    intrinsic (R = R_a(al) R_b(be) R_c(ga), rotations about the moving axes), lower case
+    extrinsic (about the fixed axes, the first applied first). Angles (k,) or (N, k) for k
+    axes (a scalar or (N,) for one axis), radians unless degrees=True. ValueError for a
+    non-finite angle."""
+    s, extrinsic = _parse_seq(seq, exact=False)
+    k = len(s)
+    a = np.asarray(angles, dtype=_dtype_of(angles))
+    if k == 1 and a.ndim <= 1:
+        single = a.ndim == 0
+        a = a.reshape(-1, 1)
+    elif a.ndim in (1, 2) and a.shape[-1] == k:
+        single = a.ndim == 1
+        a = a.reshape(-1, k)
+    else:
+        want = "a scalar, (N,) or (N, 1)" if k == 1 else f"({k},) or (N, {k})"
+        raise ValueError(f"rigid.Rotation.from_euler: expected angles of shape {want} for the "
+                         f"sequence {seq!r}, got shape {a.shape}")
+    if degrees:
+        a = np.deg2rad(a)
+    if extrinsic:  # the extrinsic a-b-c is the intrinsic c-b-a with the angles reversed
+        s, a = s[::-1], a[:, ::-1]
+    if k < 3:  # pad with zero angles about axes that keep the sequence valid
+        axes = ["XYZ".index(c) for c in s]
+        while len(axes) < 3:
+            axes.append(3 - axes[-1] - axes[-2] if len(axes) == 2 else (axes[-1] + 1) % 3)
+        s = "".join("XYZ"[i] for i in axes)
+        a = np.concatenate([a, np.zeros((a.shape[0], 3 - k), a.dtype)], axis=1)
+    q = _core._euler_to_quat(s, np.ascontiguousarray(a))
+    return Rotation._from_raw(q, single)
+
+
+def _intrinsic_angles(self, seq):
+    s, extrinsic = _parse_seq(seq, exact=True)
+    if extrinsic:
+        s = s[::-1]
+    return s, extrinsic, _core._euler_from_quat(s, self._quat)
+
+
+def _as_euler(self, seq, degrees=False):
+    """The principal Euler angles (SciPy's as_euler and ranges: first and third in
+    (-pi, pi], the middle in [-pi/2, pi/2] or [0, pi] for proper sequences). At gimbal lock
+    the last angle of the sequence as written is 0, as SciPy; see gimbal_locked for the mask
+    (no warning). The lock is the middle angle within 4 ulp of it: a rotation 1e-9 from the
+    lock is a regular case whose angles reproduce it to a few ulp."""
+    s, extrinsic, a = _intrinsic_angles(self, seq)
+    if extrinsic:
+        locked = _core._euler_locked(s, a)
+        if locked.any():
+            # rigid's lock solution (al, be, 0) of the intrinsic s = ABC is R_A(al) R_B(be) =
+            # R_B(be) R_C(sg al): SciPy's extrinsic solution puts the free angle last in the
+            # intrinsic order, first in the extrinsic, i.e. (0, be, sg al).
+            i, j = "XYZ".index(s[0]), "XYZ".index(s[1])
+            be = a[locked, 1]
+            if s[0] == s[2]:
+                sg = np.where(np.cos(be) >= 0, 1.0, -1.0)
+            else:
+                sg = (1.0 if j == (i + 1) % 3 else -1.0) * np.where(be >= 0, 1.0, -1.0)
+            g = (sg * a[locked, 0]).astype(a.dtype)
+            a[locked, 2] = np.where(g <= -_PI, g + 2 * _PI, g)
+            a[locked, 0] = 0
+        a = np.ascontiguousarray(a[:, ::-1])
+    if degrees:
+        a = np.rad2deg(a)
+    return a[0] if self.single else a
+
+
+def _gimbal_locked(self, seq):
+    """True where the rotation is at gimbal lock for seq (the middle angle within 4 ulp of
+    +-pi/2, or of 0 or pi for proper sequences): the boolean mask that replaces SciPy's
+    warning. A bool for a single rotation."""
+    s, _, a = _intrinsic_angles(self, seq)
+    m = _core._euler_locked(s, a)
+    return bool(m[0]) if self.single else m
+
+
+def _random(cls, num=None, rng=None, random_state=None):
+    """Uniformly distributed rotations (normalised 4-D normal samples, SciPy's method). rng:
+    a numpy Generator or RandomState, a seed, or None; random_state is SciPy's name for it."""
+    gen = rng if rng is not None else random_state
+    if not isinstance(gen, (np.random.Generator, np.random.RandomState)):
+        gen = np.random.default_rng(gen)
+    q = gen.normal(size=(1 if num is None else num, 4))
+    r = Rotation.from_quat(q)
+    return Rotation._from_raw(r._quat, True) if num is None else r
+
+
+def _concatenate(cls, rotations):
+    """One Rotation holding all of `rotations` (a sequence of Rotation) in order."""
+    rotations = list(rotations)
+    if not all(isinstance(r, Rotation) for r in rotations):
+        raise TypeError("rigid.Rotation.concatenate: expected a sequence of Rotation objects")
+    q = np.concatenate([r._quat for r in rotations], axis=0) if rotations else np.empty((0, 4))
+    return Rotation._from_raw(np.ascontiguousarray(q), False)
+
+
+def _default_atol(r):
+    return 1e-6 if r._quat.dtype == np.float32 else 1e-8
+
+
+def _approx_equal(self, other, atol=None, degrees=False):
+    """|angle of other * self^-1| < atol element by element (SciPy's test; default atol 1e-8
+    rad, 1e-6 for float32)."""
+    if atol is None:
+        atol = _default_atol(self)
+    elif degrees:
+        atol = np.deg2rad(atol)
+    return (other * self.inv()).magnitude() < atol
+
+
+def _getitem(self, idx):
+    if self.single:
+        raise TypeError("Single rotation is not subscriptable")
+    q = self._quat[idx]
+    if q.ndim == 1:
+        return Rotation._from_raw(q.reshape(1, 4).copy(), True)
+    return Rotation._from_raw(np.ascontiguousarray(q), False)
+
+
+def _iter(self):
+    if self.single:
+        raise TypeError("Single rotation is not iterable")
+    for i in range(len(self)):
+        yield self[i]
+
+
+def _repr(self):
+    q = self._quat[0] if self.single else self._quat
+    return f"Rotation.from_quat({np.array2string(q, separator=', ')})"
+
+
+def _reduce(self):
+    return (Rotation._from_raw, (self._quat, self.single))
+
+
+Rotation.from_euler = classmethod(_from_euler)
+Rotation.as_euler = _as_euler
+Rotation.gimbal_locked = _gimbal_locked
+Rotation.random = classmethod(_random)
+Rotation.concatenate = classmethod(_concatenate)
+Rotation.approx_equal = _approx_equal
+Rotation.__getitem__ = _getitem
+Rotation.__iter__ = _iter
+Rotation.__bool__ = lambda self: True
+Rotation.__repr__ = _repr
+Rotation.__reduce__ = _reduce
