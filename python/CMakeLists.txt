@@ -10,6 +10,17 @@ set_target_properties(
              LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/rigid"
              CXX_VISIBILITY_PRESET hidden)
 target_link_libraries(rigid_python_core PRIVATE rigid::rigid)
+# The kernels keep quaternion <-> matrix, compose and rotate in AVX registers where the
+# compiler may use AVX: for a module built where it runs (cmake --install from source), the
+# build machine's instruction set. OFF builds a module for any x86-64.
+option(RIGID_PYTHON_NATIVE "Compile the Python extension with -march=native" ON)
+if(RIGID_PYTHON_NATIVE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(rigid_python_core PRIVATE -march=native)
+  # GCC 12's AVX-512 intrinsics and -Wmaybe-uninitialized: see bench/CMakeLists.txt.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(rigid_python_core PRIVATE -Wno-maybe-uninitialized)
+  endif()
+endif()
 # pybind11's own headers are not -Wshadow / -Wconversion clean: the strict set applies to
 # rigid's targets that include only rigid and Eigen.
 target_compile_options(

@@ -164,8 +164,12 @@ def _repr(self):
     return f"Rotation.from_quat({np.array2string(q, separator=', ')})"
 
 
+def _unpickle(quat, single):
+    return Rotation._from_raw(quat, single)
+
+
 def _reduce(self):
-    return (Rotation._from_raw, (self._quat, self.single))
+    return (_unpickle, (self._quat, self.single))
 
 
 Rotation.from_euler = classmethod(_from_euler)

@@ -23,7 +23,14 @@ using Arr = py::array_t<T, py::array::c_style | py::array::forcecast>;
 
 /// True when obj is a NumPy array of float32 (the float kernels); everything else is computed
 /// in double.
-inline bool is_f32(py::handle obj) { return py::isinstance<py::array_t<float>>(obj); }
+/// (Read from the array's descriptor: py::isinstance<py::array_t<float>> builds a dtype per
+/// call, a tenth of the cost of a call on one rotation.)
+inline bool is_f32(py::handle obj) {
+  namespace d = py::detail;
+  if (!d::npy_api::get().PyArray_Check_(obj.ptr())) return false;
+  return d::array_descriptor_proxy(d::array_proxy(obj.ptr())->descr)->type_num ==
+         d::npy_api::NPY_FLOAT_;
+}
 
 /// "(5, 2)": an array shape as Python prints it.
 inline std::string shape_str(const py::array& a) {

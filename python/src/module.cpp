@@ -27,8 +27,10 @@ using RowMat = Eigen::Matrix<T, 3, 3, Eigen::RowMajor>;
 /// A batch of rotations: q is (N, 4) C-contiguous float64 or float32, unit quaternions in
 /// rigid's layout (x, y, z, w); `single` marks the one rotation that SciPy indexes as a scalar.
 struct Rotation {
+  Rotation(py::array quat, bool one) : q(std::move(quat)), single(one), f32(is_f32(q)) {}
   py::array q;
   bool single = false;
+  bool f32 = false;
   Index n() const { return static_cast<Index>(q.shape(0)); }
   template <class T>
   const T* data() const {
@@ -71,7 +73,11 @@ Rotation from_rotvec(py::handle rv, bool degrees) {
   const auto b = batch_of<T>(rv, {3}, "rigid.Rotation.from_rotvec", "rotvec", 1);
   check_finite(b, 3, "rigid.Rotation.from_rotvec", "rotvec");
   Arr<T> out({b.n, Index(4)});
-  if (degrees) {
+  if (b.n == 1) {  // one rotation: the scalar SO3::exp, without the block kernel's staging
+    const T f = degrees ? T(rigid::pi<double>() / 180.0) : T(1);
+    const rigid::Vector3<T> w(f * b.data()[0], f * b.data()[1], f * b.data()[2]);
+    Eigen::Map<Eigen::Matrix<T, 4, 1>>{out.mutable_data()} = SO3<T>::exp(w).coeffs();
+  } else if (degrees) {
     Arr<T> r({b.n, Index(3)});
     cols<3>(r.mutable_data(), b.n) = cols<3>(b.data(), b.n) * T(rigid::pi<double>() / 180.0);
     rigid::batch::exp<SO3<T>>(cols<3>(r.data(), b.n), cols<4>(out.mutable_data(), b.n));
@@ -86,7 +92,10 @@ py::object as_rotvec(const Rotation& r, bool degrees) {
   const Index n = r.n();
   Arr<T> out(shape_of<T>(r.single, n, {3}));
   auto o = cols<3>(out.mutable_data(), n);
-  rigid::batch::log<SO3<T>>(cols<4>(r.data<T>(), n), o);
+  if (n == 1)
+    o.col(0) = one(r.data<T>()).log();
+  else
+    rigid::batch::log<SO3<T>>(cols<4>(r.data<T>(), n), o);
   if (degrees) o *= T(180.0 / rigid::pi<double>());
   return std::move(out);
 }
@@ -166,6 +175,10 @@ template <class T>
 py::object as_matrix(const Rotation& r) {
   const Index n = r.n();
   Arr<T> out(shape_of<T>(r.single, n, {3, 3}));
+  if (n == 1) {
+    Eigen::Map<RowMat<T>>{out.mutable_data()} = one(r.data<T>()).matrix();
+    return std::move(out);
+  }
   Arr<T> conj({n, Index(4)});
   auto c = cols<4>(conj.mutable_data(), n);
   rigid::batch::inverse<SO3<T>>(cols<4>(r.data<T>(), n), c);
@@ -192,7 +205,12 @@ Arr<T> compose_rows(const T* a, Index na, const T* b, Index nb, const char* who)
                           std::to_string(nb));
   Arr<T> out({n, Index(K)});
   auto o = cols<K>(out.mutable_data(), n);
-  if (na == nb) {
+  if (n == 1) {
+    G ga, gb;
+    ga.coeffs() = Eigen::Map<const Eigen::Matrix<T, K, 1>>(a);
+    gb.coeffs() = Eigen::Map<const Eigen::Matrix<T, K, 1>>(b);
+    o.col(0) = (ga * gb).coeffs();
+  } else if (na == nb) {
     rigid::batch::compose<G>(cols<K>(a, n), cols<K>(b, n), o);
   } else if (na == 1) {
     G g;
@@ -232,7 +250,9 @@ py::object rotate_rows(const T* q, Index nq, bool single_q, py::handle vectors, 
   const Index n = std::max(nq, nv);
   Arr<T> out(shape_of<T>(single_q && b.single(), n, {3}));
   auto o = cols<3>(out.mutable_data(), n);
-  if (nq == 1) {
+  if (n == 1) {
+    o.col(0) = one(q) * rigid::Vector3<T>(b.data()[0], b.data()[1], b.data()[2]);
+  } else if (nq == 1) {
     rigid::batch::rotate(one(q), cols<3>(b.data(), nv), o);
   } else if (nv == nq) {
     rigid::batch::rotate<SO3<T>>(cols<4>(q, n), cols<3>(b.data(), n), o);
@@ -476,7 +496,8 @@ void bind_se3(py::module_& m) {
 /// Dispatches on the dtype of a rotation's storage.
 template <class F>
 auto on(const Rotation& r, F&& f) {
-  return by_dtype(r.q, std::forward<F>(f));
+  if (r.f32) return f(float{});
+  return f(double{});
 }
 
 }  // namespace
@@ -537,7 +558,7 @@ PYBIND11_MODULE(_core, m) {
       .def("inv", [](const Rotation& r) { return on(r, [&](auto t) { return inv<decltype(t)>(r); }); })
       .def("__mul__",
            [](const Rotation& a, const Rotation& b) {
-             return is_f32(a.q) && is_f32(b.q) ? mul<float>(a, b) : mul<double>(a, b);
+             return a.f32 && b.f32 ? mul<float>(a, b) : mul<double>(a, b);
            })
       .def(
           "apply",
