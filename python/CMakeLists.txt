@@ -29,7 +29,8 @@ target_compile_options(
           $<$<AND:$<BOOL:${RIGID_WARNINGS_AS_ERRORS}>,$<CXX_COMPILER_ID:GNU,Clang>>:-Werror>)
 
 set(RIGID_PYTHON_SOURCES rigid/__init__.py rigid/_rotation.py rigid/_transform.py rigid/so3.py
-                         rigid/se3.py rigid/euler.py rigid/__init__.pyi rigid/py.typed)
+                         rigid/se3.py rigid/euler.py rigid/__init__.pyi rigid/so3.pyi
+                         rigid/se3.pyi rigid/euler.pyi rigid/py.typed)
 set(_rigid_py_copies)
 foreach(f IN LISTS RIGID_PYTHON_SOURCES)
   add_custom_command(

@@ -25,8 +25,10 @@ void with_sequence(const std::string& seq, F&& f) {
   if (seq == "YZY") return f(rigid::EulerYZY<T>{});
   if (seq == "ZXZ") return f(rigid::EulerZXZ<T>{});
   if (seq == "ZYZ") return f(rigid::EulerZYZ<T>{});
-  throw py::value_error("rigid: expected an Euler sequence of three axes from x, y, z with no "
-                        "axis twice in a row, got '" + seq + "'");
+  throw py::value_error(
+      "rigid: expected an Euler sequence of three axes from x, y, z with no "
+      "axis twice in a row, got '" +
+      seq + "'");
 }
 
 /// (..., 3) angles in sequence order -> (..., 4) unit quaternions (x, y, z, w); ValueError for
@@ -65,7 +67,8 @@ py::object locked(const std::string& seq, py::handle angles) {
   with_sequence<T>(seq, [&](auto e) {
     using E = decltype(e);
     const T* p = b.data();
-    for (Index i = 0; i < b.n; ++i) o[i] = E(p[3 * i], p[3 * i + 1], p[3 * i + 2]).is_gimbal_locked();
+    for (Index i = 0; i < b.n; ++i)
+      o[i] = E(p[3 * i], p[3 * i + 1], p[3 * i + 2]).is_gimbal_locked();
   });
   return std::move(out);
 }

@@ -111,8 +111,7 @@ Rotation from_quat(py::handle quat, bool scalar_first) {
     const auto q = scalar_first ? rigid::Quaternion<T>::from_xyzw(p[1], p[2], p[3], p[0])
                                 : rigid::Quaternion<T>::from_xyzw(p[0], p[1], p[2], p[3]);
     const auto s = SO3<T>::try_from_quaternion(q);
-    if (!s)
-      translated(who, [&] { return SO3<T>::from_quaternion(q); });  // throws rigid's message
+    if (!s) translated(who, [&] { return SO3<T>::from_quaternion(q); });  // throws rigid's message
     Eigen::Map<Eigen::Matrix<T, 4, 1>>{o} = s->coeffs();
   }
   return {std::move(out), b.single()};
@@ -163,8 +162,8 @@ Rotation project(py::handle m) {
   const auto b = batch_of<T>(m, {3, 3}, who, "matrix", 1);
   Arr<T> out({b.n, Index(4)});
   for (Index i = 0; i < b.n; ++i) {
-    const auto s =
-        translated(who, [&] { return SO3<T>::project(Eigen::Map<const RowMat<T>>(b.data() + 9 * i)); });
+    const auto s = translated(
+        who, [&] { return SO3<T>::project(Eigen::Map<const RowMat<T>>(b.data() + 9 * i)); });
     Eigen::Map<Eigen::Matrix<T, 4, 1>>(out.mutable_data() + 4 * i) = s.coeffs();
   }
   return {std::move(out), b.single()};
@@ -200,9 +199,10 @@ template <class G, int K, class T = rigid::batch::scalar_t<G>>
 Arr<T> compose_rows(const T* a, Index na, const T* b, Index nb, const char* who) {
   const Index n = std::max(na, nb);
   if (na != nb && na != 1 && nb != 1)
-    throw py::value_error(std::string(who) + ": expected the same number of elements or one of "
-                          "them a single element, got " + std::to_string(na) + " and " +
-                          std::to_string(nb));
+    throw py::value_error(std::string(who) +
+                          ": expected the same number of elements or one of "
+                          "them a single element, got " +
+                          std::to_string(na) + " and " + std::to_string(nb));
   Arr<T> out({n, Index(K)});
   auto o = cols<K>(out.mutable_data(), n);
   if (n == 1) {
@@ -238,9 +238,10 @@ py::object rotate_rows(const T* q, Index nq, bool single_q, py::handle vectors, 
   const auto b = batch_of<T>(vectors, {3}, who, "vectors", 1);
   const Index nv = b.n;
   if (nq != nv && nq != 1 && nv != 1)
-    throw py::value_error(std::string(who) + ": expected as many vectors as rotations, or one of "
-                          "them single, got " + std::to_string(nq) + " rotations and " +
-                          std::to_string(nv) + " vectors");
+    throw py::value_error(std::string(who) +
+                          ": expected as many vectors as rotations, or one of "
+                          "them single, got " +
+                          std::to_string(nq) + " rotations and " + std::to_string(nv) + " vectors");
   Arr<T> qinv;
   if (inverse) {
     qinv = Arr<T>({nq, Index(4)});
@@ -279,8 +280,8 @@ py::object magnitude(const Rotation& r) {
 /// elements of shape `oshape` (any leading shape).
 template <class T, class F>
 py::object per_element(py::handle x, std::initializer_list<py::ssize_t> ishape,
-                       std::initializer_list<py::ssize_t> oshape, const char* who,
-                       const char* what, F&& f) {
+                       std::initializer_list<py::ssize_t> oshape, const char* who, const char* what,
+                       F&& f) {
   const auto b = batch_of<T>(x, ishape, who, what, -1);
   Index ki = 1, ko = 1;
   for (auto e : ishape) ki *= e;
@@ -321,9 +322,8 @@ void bind_so3(py::module_& m) {
       [](py::handle w) {
         return by_dtype(w, [&](auto t) {
           using T = decltype(t);
-          return kernel<3, 4, T>(w, "rigid.so3.exp", "rotation vectors", [](auto i, auto o) {
-            rigid::batch::exp<SO3<T>>(i, o);
-          });
+          return kernel<3, 4, T>(w, "rigid.so3.exp", "rotation vectors",
+                                 [](auto i, auto o) { rigid::batch::exp<SO3<T>>(i, o); });
         });
       },
       py::arg("w"),
@@ -334,9 +334,8 @@ void bind_so3(py::module_& m) {
       [](py::handle q) {
         return by_dtype(q, [&](auto t) {
           using T = decltype(t);
-          return kernel<4, 3, T>(q, "rigid.so3.log", "unit quaternions", [](auto i, auto o) {
-            rigid::batch::log<SO3<T>>(i, o);
-          });
+          return kernel<4, 3, T>(q, "rigid.so3.log", "unit quaternions",
+                                 [](auto i, auto o) { rigid::batch::log<SO3<T>>(i, o); });
         });
       },
       py::arg("q"),
@@ -347,11 +346,11 @@ void bind_so3(py::module_& m) {
       [](py::handle w) {
         return by_dtype(w, [&](auto t) {
           using T = decltype(t);
-          return per_element<T>(w, {3}, {3, 3}, "rigid.so3.right_jacobian", "rotation vectors",
-                                [](const T* i, T* o) {
-                                  Eigen::Map<RowMat<T>>{o} = SO3<T>::right_jacobian(
-                                      Eigen::Map<const rigid::Vector3<T>>(i));
-                                });
+          return per_element<T>(
+              w, {3}, {3, 3}, "rigid.so3.right_jacobian", "rotation vectors", [](const T* i, T* o) {
+                Eigen::Map<RowMat<T>>{o} =
+                    SO3<T>::right_jacobian(Eigen::Map<const rigid::Vector3<T>>(i));
+              });
         });
       },
       py::arg("w"),
@@ -378,9 +377,8 @@ void bind_se3(py::module_& m) {
       [](py::handle xi) {
         return by_dtype(xi, [&](auto t) {
           using T = decltype(t);
-          return kernel<6, 7, T>(xi, "rigid.se3.exp", "twists", [](auto i, auto o) {
-            rigid::batch::exp<SE3<T>>(i, o);
-          });
+          return kernel<6, 7, T>(xi, "rigid.se3.exp", "twists",
+                                 [](auto i, auto o) { rigid::batch::exp<SE3<T>>(i, o); });
         });
       },
       py::arg("xi"),
@@ -391,9 +389,8 @@ void bind_se3(py::module_& m) {
       [](py::handle p) {
         return by_dtype(p, [&](auto t) {
           using T = decltype(t);
-          return kernel<7, 6, T>(p, "rigid.se3.log", "poses", [](auto i, auto o) {
-            rigid::batch::log<SE3<T>>(i, o);
-          });
+          return kernel<7, 6, T>(p, "rigid.se3.log", "poses",
+                                 [](auto i, auto o) { rigid::batch::log<SE3<T>>(i, o); });
         });
       },
       py::arg("pose"),
@@ -404,10 +401,9 @@ void bind_se3(py::module_& m) {
       [](py::handle p) {
         return by_dtype(p, [&](auto t) {
           using T = decltype(t);
-          return per_element<T>(p, {7}, {6, 6}, "rigid.se3.adjoint", "poses",
-                                [](const T* i, T* o) {
-                                  Eigen::Map<Mat6R<T>>{o} = pose(i).adjoint();
-                                });
+          return per_element<T>(p, {7}, {6, 6}, "rigid.se3.adjoint", "poses", [](const T* i, T* o) {
+            Eigen::Map<Mat6R<T>>{o} = pose(i).adjoint();
+          });
         });
       },
       py::arg("pose"),
@@ -432,10 +428,9 @@ void bind_se3(py::module_& m) {
       [](py::handle p) {
         return by_dtype(p, [&](auto t) {
           using T = decltype(t);
-          return per_element<T>(p, {7}, {7}, "rigid.RigidTransform.inv", "poses",
-                                [](const T* i, T* o) {
-                                  Eigen::Map<Vec7<T>>{o} = pose(i).inverse().coeffs();
-                                });
+          return per_element<T>(
+              p, {7}, {7}, "rigid.RigidTransform.inv", "poses",
+              [](const T* i, T* o) { Eigen::Map<Vec7<T>>{o} = pose(i).inverse().coeffs(); });
         });
       },
       "(pose): (..., 7) -> (..., 7) inverse poses (R^T, -R^T t)");
@@ -449,9 +444,10 @@ void bind_se3(py::module_& m) {
           const auto bv = batch_of<T>(v, {3}, who, "vectors", 1);
           const Index np = bp.n, nv = bv.n, n = std::max(np, nv);
           if (np != nv && np != 1 && nv != 1)
-            throw py::value_error(std::string(who) + ": expected as many vectors as transforms, "
-                                  "or one of them single, got " + std::to_string(np) + " and " +
-                                  std::to_string(nv));
+            throw py::value_error(std::string(who) +
+                                  ": expected as many vectors as transforms, "
+                                  "or one of them single, got " +
+                                  std::to_string(np) + " and " + std::to_string(nv));
           Arr<T> out({n, Index(3)});
           auto o = cols<3>(out.mutable_data(), n);
           if (np == 1) {
@@ -484,10 +480,9 @@ void bind_se3(py::module_& m) {
       [](py::handle p) {
         return by_dtype(p, [&](auto t) {
           using T = decltype(t);
-          return per_element<T>(p, {7}, {4, 4}, "rigid.RigidTransform.as_matrix", "poses",
-                                [](const T* i, T* o) {
-                                  Eigen::Map<Mat4R<T>>{o} = pose(i).matrix();
-                                });
+          return per_element<T>(
+              p, {7}, {4, 4}, "rigid.RigidTransform.as_matrix", "poses",
+              [](const T* i, T* o) { Eigen::Map<Mat4R<T>>{o} = pose(i).matrix(); });
         });
       },
       "(pose): (..., 7) -> (..., 4, 4) [[R, t], [0, 1]]");
@@ -513,8 +508,9 @@ PYBIND11_MODULE(_core, m) {
           [](py::array q, bool single) {
             if (q.ndim() != 2 || q.shape(1) != 4 || !(q.flags() & py::array::c_style) ||
                 !(py::isinstance<py::array_t<float>>(q) || py::isinstance<py::array_t<double>>(q)))
-              throw py::value_error("rigid.Rotation._from_raw: expected a C-contiguous (N, 4) "
-                                    "float32 or float64 array of unit quaternions");
+              throw py::value_error(
+                  "rigid.Rotation._from_raw: expected a C-contiguous (N, 4) "
+                  "float32 or float64 array of unit quaternions");
             if (single && q.shape(0) != 1)
               throw py::value_error("rigid.Rotation._from_raw: a single rotation has one row");
             return Rotation{std::move(q), single};
@@ -547,15 +543,20 @@ PYBIND11_MODULE(_core, m) {
           py::arg("canonical") = false, py::arg("scalar_first") = false)
       .def_static(
           "from_matrix",
-          [](py::handle m) { return by_dtype(m, [&](auto t) { return from_matrix<decltype(t)>(m); }); },
+          [](py::handle m) {
+            return by_dtype(m, [&](auto t) { return from_matrix<decltype(t)>(m); });
+          },
           py::arg("matrix"))
       .def_static(
           "project",
           [](py::handle m) { return by_dtype(m, [&](auto t) { return project<decltype(t)>(m); }); },
           py::arg("matrix"))
       .def("as_matrix",
-           [](const Rotation& r) { return on(r, [&](auto t) { return as_matrix<decltype(t)>(r); }); })
-      .def("inv", [](const Rotation& r) { return on(r, [&](auto t) { return inv<decltype(t)>(r); }); })
+           [](const Rotation& r) {
+             return on(r, [&](auto t) { return as_matrix<decltype(t)>(r); });
+           })
+      .def("inv",
+           [](const Rotation& r) { return on(r, [&](auto t) { return inv<decltype(t)>(r); }); })
       .def("__mul__",
            [](const Rotation& a, const Rotation& b) {
              return a.f32 && b.f32 ? mul<float>(a, b) : mul<double>(a, b);
@@ -570,7 +571,9 @@ PYBIND11_MODULE(_core, m) {
           },
           py::arg("vectors"), py::arg("inverse") = false)
       .def("magnitude",
-           [](const Rotation& r) { return on(r, [&](auto t) { return magnitude<decltype(t)>(r); }); })
+           [](const Rotation& r) {
+             return on(r, [&](auto t) { return magnitude<decltype(t)>(r); });
+           })
       .def_static(
           "identity",
           [](std::optional<Index> num) {
