@@ -70,6 +70,19 @@ if(NOT DEFINED RIGID_PYTHON_INSTALL_DIR)
   set(RIGID_PYTHON_INSTALL_DIR "${_rigid_site}"
       CACHE STRING "Where cmake --install puts the rigid Python package (relative: to the prefix)")
 endif()
+if(RIGID_BUILD_TESTS AND NOT IS_ABSOLUTE "${RIGID_PYTHON_INSTALL_DIR}")
+  # The install rules: the package installed into a scratch prefix imports and works.
+  set(_prefix "${CMAKE_CURRENT_BINARY_DIR}/install-test")
+  add_test(
+    NAME python_install
+    COMMAND
+      sh -c "rm -rf '${_prefix}' && '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' \
+             --component python --prefix '${_prefix}' >/dev/null && cd '${_prefix}' && \
+             PYTHONPATH='${_prefix}/${RIGID_PYTHON_INSTALL_DIR}' '${Python3_EXECUTABLE}' -c \
+             'import rigid; assert rigid.__file__.startswith(\"${_prefix}\"); \
+              print(rigid.Rotation.from_euler(\"ZXY\", [0.1, 0.2, 0.3]).as_euler(\"ZXY\"))'")
+  set_tests_properties(python_install PROPERTIES LABELS python)
+endif()
 install(TARGETS rigid_python_core LIBRARY DESTINATION "${RIGID_PYTHON_INSTALL_DIR}/rigid"
                                   COMPONENT python)
 foreach(f IN LISTS RIGID_PYTHON_SOURCES)

@@ -5,6 +5,8 @@ quaternions, rotation vectors and matrices, composition, inverse, apply, magnitu
 a call on one rotation costs no more than SciPy's; the methods here are attached to it.
 """
 
+import functools
+
 import numpy as np
 
 from . import _core
@@ -16,7 +18,14 @@ _PI = np.pi
 
 def _parse_seq(seq, exact):
     """(upper-case intrinsic sequence, extrinsic?) for a SciPy sequence string."""
-    if not isinstance(seq, str) or not 1 <= len(seq) <= 3 or (exact and len(seq) != 3):
+    if not isinstance(seq, str):
+        raise ValueError(f"rigid.Rotation: expected the axis sequence as a string, got {seq!r}")
+    return _parse_str(seq, exact)
+
+
+@functools.lru_cache(maxsize=128)  # a few us of a call on one rotation otherwise
+def _parse_str(seq, exact):
+    if not 1 <= len(seq) <= 3 or (exact and len(seq) != 3):
         want = "3 characters" if exact else "1 to 3 characters"
         raise ValueError(f"rigid.Rotation: expected the axis sequence as a string of {want}, "
                          f"got {seq!r}")
