@@ -275,3 +275,35 @@ def test_any_layout_is_converted_once(rng):
 def test_bad_input_raises_value_error(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_one_rotation_agrees_with_the_batch(rng):
+    # One element takes the scalar API, more take the block kernels: the same rotations.
+    rv = np.vstack([hard_rotvecs(), rng.normal(size=(20, 3))])
+    r = R.from_rotvec(rv)
+    v = rng.normal(size=3)
+    for i in range(0, len(rv), 7):
+        one = R.from_rotvec(rv[i])
+        assert_same_rotations(one.as_quat(), r.as_quat()[i], 4 * EPS)
+        assert np.abs(one.as_matrix() - r.as_matrix()[i]).max() <= 4 * EPS
+        assert np.abs(r[i].apply(v) - r.apply(v)[i]).max() <= 16 * EPS
+        assert np.abs((r[i] * r[i]).as_matrix() - (r * r).as_matrix()[i]).max() <= 8 * EPS
+        if np.linalg.norm(rv[i]) < PI - 1e-6:
+            assert np.abs(r[i].as_rotvec() - r.as_rotvec()[i]).max() <= 8 * EPS * max(
+                1, np.linalg.norm(rv[i]))
+
+
+def test_quaternions_of_extreme_norm_are_normalised():
+    for s in (1e-300, 1e-160, 1e160, 1e300):
+        q = s * np.array([1.0, -2.0, 3.0, 0.5])
+        assert np.abs(R.from_quat(q).as_quat() - q / np.linalg.norm(q / s) / s).max() <= 4 * EPS
+
+
+def test_float32_euler_at_the_lock():
+    ang = np.array([[0.4, np.pi / 2, 0.3], [0.4, -np.pi / 2, -0.3]], np.float32)
+    r = R.from_euler("ZXY", ang)
+    assert r.gimbal_locked("ZXY").all()
+    e = r.as_euler("ZXY")
+    assert e.dtype == np.float32 and np.all(e[:, 2] == 0)
+    eps32 = float(np.finfo(np.float32).eps)
+    assert np.abs(R.from_euler("ZXY", e).as_matrix() - r.as_matrix()).max() <= 8 * eps32
