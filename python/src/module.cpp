@@ -502,7 +502,11 @@ PYBIND11_MODULE(_core, m) {
   using namespace rigid_python;
   m.doc() = "rigid's batch kernels for Python (the compiled part of the rigid package)";
 
-  py::class_<Rotation>(m, "Rotation", py::module_local())
+  py::class_<Rotation>(
+      m, "Rotation",
+      "A batch of rotations as (N, 4) unit quaternions (x, y, z, w), with SciPy's\n"
+      "Rotation API (see docs/python.md); `single` for one element.",
+      py::module_local())
       .def_static(
           "_from_raw",
           [](py::array q, bool single) {
@@ -522,45 +526,62 @@ PYBIND11_MODULE(_core, m) {
           [](py::handle rv, bool degrees) {
             return by_dtype(rv, [&](auto t) { return from_rotvec<decltype(t)>(rv, degrees); });
           },
-          py::arg("rotvec"), py::arg("degrees") = false)
+          py::arg("rotvec"), py::arg("degrees") = false,
+          "exp of (3,) or (N, 3) rotation vectors (axis times angle; radians unless degrees).\n"
+          "ValueError for a non-finite entry.")
       .def(
           "as_rotvec",
           [](const Rotation& r, bool degrees) {
             return on(r, [&](auto t) { return as_rotvec<decltype(t)>(r, degrees); });
           },
-          py::arg("degrees") = false)
+          py::arg("degrees") = false, "log: the rotation vectors, |w| in [0, pi].")
       .def_static(
           "from_quat",
           [](py::handle q, bool scalar_first) {
             return by_dtype(q, [&](auto t) { return from_quat<decltype(t)>(q, scalar_first); });
           },
-          py::arg("quat"), py::arg("scalar_first") = false)
+          py::arg("quat"), py::arg("scalar_first") = false,
+          "From (4,) or (N, 4) quaternions (x, y, z, w), or (w, x, y, z) with scalar_first,\n"
+          "of any non-zero finite norm: normalised, the sign kept. ValueError otherwise.")
       .def(
           "as_quat",
           [](const Rotation& r, bool canonical, bool scalar_first) {
             return on(r, [&](auto t) { return as_quat<decltype(t)>(r, canonical, scalar_first); });
           },
-          py::arg("canonical") = false, py::arg("scalar_first") = false)
+          py::arg("canonical") = false, py::arg("scalar_first") = false,
+          "The unit quaternions (x, y, z, w); canonical: w > 0 (w = 0: first non-zero of\n"
+          "x, y, z positive), as SciPy.")
       .def_static(
           "from_matrix",
           [](py::handle m) {
             return by_dtype(m, [&](auto t) { return from_matrix<decltype(t)>(m); });
           },
-          py::arg("matrix"))
+          py::arg("matrix"),
+          "From (3, 3) or (N, 3, 3) rotation matrices, validated: ValueError for a non-finite\n"
+          "entry, |R^T R - I| > sqrt(eps) or det -1 (SciPy orthogonalises silently; project()\n"
+          "gives the nearest rotation).")
       .def_static(
           "project",
           [](py::handle m) { return by_dtype(m, [&](auto t) { return project<decltype(t)>(m); }); },
-          py::arg("matrix"))
-      .def("as_matrix",
-           [](const Rotation& r) {
-             return on(r, [&](auto t) { return as_matrix<decltype(t)>(r); });
-           })
-      .def("inv",
-           [](const Rotation& r) { return on(r, [&](auto t) { return inv<decltype(t)>(r); }); })
-      .def("__mul__",
-           [](const Rotation& a, const Rotation& b) {
-             return a.f32 && b.f32 ? mul<float>(a, b) : mul<double>(a, b);
-           })
+          py::arg("matrix"),
+          "The rotations nearest to (3, 3) or (N, 3, 3) matrices in the Frobenius norm (SVD).\n"
+          "ValueError for a non-finite or rank-deficient matrix.")
+      .def(
+          "as_matrix",
+          [](const Rotation& r) {
+            return on(r, [&](auto t) { return as_matrix<decltype(t)>(r); });
+          },
+          "(3, 3) or (N, 3, 3) rotation matrices (active: v' = R v).")
+      .def(
+          "inv",
+          [](const Rotation& r) { return on(r, [&](auto t) { return inv<decltype(t)>(r); }); },
+          "The inverse rotations (conjugate quaternions).")
+      .def(
+          "__mul__",
+          [](const Rotation& a, const Rotation& b) {
+            return a.f32 && b.f32 ? mul<float>(a, b) : mul<double>(a, b);
+          },
+          "Composition: a * b applies b first (one side may hold one rotation).")
       .def(
           "apply",
           [](const Rotation& r, py::handle v, bool inverse) {
@@ -569,11 +590,14 @@ PYBIND11_MODULE(_core, m) {
               return rotate_rows<T>(r.data<T>(), r.n(), r.single, v, inverse);
             });
           },
-          py::arg("vectors"), py::arg("inverse") = false)
-      .def("magnitude",
-           [](const Rotation& r) {
-             return on(r, [&](auto t) { return magnitude<decltype(t)>(r); });
-           })
+          py::arg("vectors"), py::arg("inverse") = false,
+          "R v for (3,) or (N, 3) vectors (one side may be single); R^T v with inverse.")
+      .def(
+          "magnitude",
+          [](const Rotation& r) {
+            return on(r, [&](auto t) { return magnitude<decltype(t)>(r); });
+          },
+          "The rotation angles in [0, pi] (a float for a single rotation).")
       .def_static(
           "identity",
           [](std::optional<Index> num) {
@@ -581,7 +605,7 @@ PYBIND11_MODULE(_core, m) {
             cols<4>(q.mutable_data(), num.value_or(1)).colwise() = Eigen::Vector4d(0, 0, 0, 1);
             return Rotation{std::move(q), !num};
           },
-          py::arg("num") = py::none())
+          py::arg("num") = py::none(), "num identity rotations, or a single one for num=None.")
       .def("__len__",
            [](const Rotation& r) {
              if (r.single) throw py::type_error("Single rotation has no len");

@@ -307,3 +307,16 @@ def test_float32_euler_at_the_lock():
     assert e.dtype == np.float32 and np.all(e[:, 2] == 0)
     eps32 = float(np.finfo(np.float32).eps)
     assert np.abs(R.from_euler("ZXY", e).as_matrix() - r.as_matrix()).max() <= 8 * eps32
+
+
+def test_approx_equal_and_concatenate_match_scipy(rng):
+    rv = rng.normal(size=(40, 3))
+    near = rv + rng.choice([0.0, 1e-10, 1e-6], size=(40, 1)) * rng.normal(size=(40, 3))
+    a, b, sa, sb = R.from_rotvec(rv), R.from_rotvec(near), SR.from_rotvec(rv), SR.from_rotvec(near)
+    # SciPy 1.10 has no approx_equal; its later definition: |angle(other * self^-1)| < atol.
+    assert np.array_equal(a.approx_equal(b), (sb * sa.inv()).magnitude() < 1e-8)
+    assert np.array_equal(a.approx_equal(b, atol=1e-4, degrees=True),
+                          (sb * sa.inv()).magnitude() < np.deg2rad(1e-4))
+    assert 0 < a.approx_equal(b).sum() < len(a)
+    assert np.abs(R.concatenate([a, b[3]]).as_matrix()
+                  - SR.concatenate([sa, sb[3]]).as_matrix()).max() <= 4 * EPS
