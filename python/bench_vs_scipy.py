@@ -24,6 +24,7 @@ import rigid  # noqa: E402
 from rigid import Rotation as RR  # noqa: E402
 
 SIZES = (1, 100, 100_000)
+REPS = 15
 
 
 def cases(n, rng):
@@ -51,35 +52,48 @@ def cases(n, rng):
     ]
 
 
-def median_us(f, target_s):
+def calls_per_rep(f, target_s):
+    """How many calls of f take about target_s."""
     f()
     number = 1
-    while True:  # calls per repetition: about target_s of work
+    while True:
         t = timeit.timeit(f, number=number)
-        if t >= target_s / 5 or number >= 1 << 20:
-            break
+        if t >= target_s / 4 or number >= 1 << 20:
+            return max(1, int(number * target_s / max(t, 1e-9)))
         number *= 4
-    number = max(1, int(number * target_s / max(t, 1e-9) / 1))
-    reps = timeit.repeat(f, number=number, repeat=7)
-    return statistics.median(reps) / number * 1e6
+
+
+def compare(fr, fs, target_s, reps=None):
+    """Medians (us a call) of rigid's and SciPy's repetitions, taken in alternation so that
+    both see the same machine load, and the median of the per-repetition ratios."""
+    reps = reps or REPS
+    nr, ns = calls_per_rep(fr, target_s), calls_per_rep(fs, target_s)
+    tr, ts = [], []
+    for _ in range(reps):
+        tr.append(timeit.timeit(fr, number=nr) / nr * 1e6)
+        ts.append(timeit.timeit(fs, number=ns) / ns * 1e6)
+    ratio = statistics.median(s / r for r, s in zip(tr, ts))
+    return statistics.median(tr), statistics.median(ts), ratio
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="shorter repetitions (noisier)")
     args = ap.parse_args()
-    target = 0.005 if args.quick else 0.02
+    target = 0.003 if args.quick else 0.01
     rng = np.random.default_rng(12345)
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     print(f"rigid vs SciPy {scipy.__version__} (NumPy {np.__version__}, Python "
-          f"{sys.version.split()[0]}): median us per call over 7 repetitions; speed-up = "
-          f"SciPy / rigid. N = 1 is a single rotation; 'apply' rotates 10^5 vectors by one "
-          f"rotation at N = 100 and by 10^5 rotations at N = 10^5.\n")
+          f"{sys.version.split()[0]}, load average {load:.1f} on {os.cpu_count()} CPUs): "
+          f"median us a call over {REPS} repetitions; speed-up: the median of SciPy / rigid "
+          "over repetitions taken in alternation. N = 1 is a single rotation; 'apply' rotates "
+          "10^5 vectors by one rotation at N = 100 and by 10^5 rotations at N = 10^5.\n")
     print("| call | N | rigid (us) | SciPy (us) | speed-up |")
     print("|---|---:|---:|---:|---:|")
     for n in SIZES:
         for name, fr, fs in cases(n, rng):
-            tr, ts = median_us(fr, target), median_us(fs, target)
-            print(f"| {name} | {n} | {tr:.2f} | {ts:.2f} | {ts / tr:.1f}x |", flush=True)
+            tr, ts, ratio = compare(fr, fs, target)
+            print(f"| {name} | {n} | {tr:.2f} | {ts:.2f} | {ratio:.1f}x |", flush=True)
 
 
 if __name__ == "__main__":
