@@ -2,7 +2,7 @@
 # kernels' 24 instantiations build in parallel with the rest) and the pure-Python modules,
 # assembled in ${CMAKE_CURRENT_BINARY_DIR} so that PYTHONPATH=<build>/python imports it.
 
-# NO_EXTRAS: no LTO (a serial link step of a minute on a busy machine, for no measured gain).
+# NO_EXTRAS: no LTO, whose serial link step costs more build time than it gains here.
 pybind11_add_module(rigid_python_core MODULE NO_EXTRAS src/module.cpp src/euler.cpp)
 set_target_properties(
   rigid_python_core

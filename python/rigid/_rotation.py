@@ -23,7 +23,7 @@ def _parse_seq(seq, exact):
     return _parse_str(seq, exact)
 
 
-@functools.lru_cache(maxsize=128)  # a few us of a call on one rotation otherwise
+@functools.lru_cache(maxsize=128)  # parsing is a visible part of a call on one rotation
 def _parse_str(seq, exact):
     if not 1 <= len(seq) <= 3 or (exact and len(seq) != 3):
         want = "3 characters" if exact else "1 to 3 characters"

@@ -23,8 +23,8 @@ using Arr = py::array_t<T, py::array::c_style | py::array::forcecast>;
 
 /// True when obj is a NumPy array of float32 (the float kernels); everything else is computed
 /// in double.
-/// (Read from the array's descriptor: py::isinstance<py::array_t<float>> builds a dtype per
-/// call, a tenth of the cost of a call on one rotation.)
+/// (Read from the array's descriptor: py::isinstance<py::array_t<float>> builds a dtype object
+/// per call, a visible part of a call on one rotation.)
 inline bool is_f32(py::handle obj) {
   namespace d = py::detail;
   if (!d::npy_api::get().PyArray_Check_(obj.ptr())) return false;

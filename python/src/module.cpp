@@ -231,7 +231,7 @@ Rotation mul(const Rotation& a, const Rotation& b) {
 }
 
 /// Rotates vectors by rotations (4-scalar elements q) with SciPy's broadcasting; `inverse`
-/// applies R^T. `single_out` drops the leading dimension.
+/// applies R^T. The result drops the leading dimension when both sides are single.
 template <class T>
 py::object rotate_rows(const T* q, Index nq, bool single_q, py::handle vectors, bool inverse) {
   const char* who = "rigid.Rotation.apply";
