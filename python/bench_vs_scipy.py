@@ -73,7 +73,7 @@ def compare(fr, fs, target_s, reps=None):
         tr.append(timeit.timeit(fr, number=nr) / nr * 1e6)
         ts.append(timeit.timeit(fs, number=ns) / ns * 1e6)
     ratio = statistics.median(s / r for r, s in zip(tr, ts))
-    return statistics.median(tr), statistics.median(ts), ratio
+    return statistics.median(tr), statistics.median(ts), ratio, min(ts) / min(tr)
 
 
 def main():
@@ -86,14 +86,16 @@ def main():
     print(f"rigid vs SciPy {scipy.__version__} (NumPy {np.__version__}, Python "
           f"{sys.version.split()[0]}, load average {load:.1f} on {os.cpu_count()} CPUs): "
           f"median us a call over {REPS} repetitions; speed-up: the median of SciPy / rigid "
-          "over repetitions taken in alternation. N = 1 is a single rotation; 'apply' rotates "
+          "over repetitions taken in alternation (and the ratio of the fastest repetitions, which "
+          "a loaded machine disturbs least). N = 1 is a single rotation; 'apply' rotates "
           "10^5 vectors by one rotation at N = 100 and by 10^5 rotations at N = 10^5.\n")
-    print("| call | N | rigid (us) | SciPy (us) | speed-up |")
-    print("|---|---:|---:|---:|---:|")
+    print("| call | N | rigid (us) | SciPy (us) | speed-up | of the fastest |")
+    print("|---|---:|---:|---:|---:|---:|")
     for n in SIZES:
         for name, fr, fs in cases(n, rng):
-            tr, ts, ratio = compare(fr, fs, target)
-            print(f"| {name} | {n} | {tr:.2f} | {ts:.2f} | {ratio:.1f}x |", flush=True)
+            tr, ts, ratio, best = compare(fr, fs, target)
+            print(f"| {name} | {n} | {tr:.2f} | {ts:.2f} | {ratio:.1f}x | {best:.1f}x |",
+                  flush=True)
 
 
 if __name__ == "__main__":
