@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # All unit-test sources, compiled into one executable. To add a test file, append it here.
 set(RIGID_TEST_SOURCES
+    test_lie_groups.cpp
     test_quaternion.cpp
     test_so3.cpp
     test_euler.cpp

@@ -1,0 +1,739 @@
+// The generic Lie-group property suite: one GoogleTest typed suite that every group runs.
+//
+// A group G joins by one entry in the type list of test_lie_groups.cpp. The suite reads G
+// through LieGroupAdapter<G>: the tangent as a DoF-vector (a group whose Tangent is a plain
+// scalar, as SO2's angle, converts in to_vec / from_vec), the point type it acts on, how to
+// draw random elements and tangents, and the hard elements of the group. The default adapter
+// serves every group with rigid's member vocabulary (Scalar, DoF, num_parameters, Tangent, exp,
+// log, inverse, compose, between, plus, minus, lplus, lminus, act, adjoint, apply_adjoint,
+// left/right Jacobians and their inverses, matrix(), interpolate, Eigen::Map over the raw
+// parameters); a group specialises only what differs.
+//
+// What it asserts, for every group and scalar:
+// - group axioms: identity, associativity, inverse on both sides, matrix() a homomorphism;
+// - exp/log: log(exp(tau)) = tau over random tangents, tiny ones (1e-300 .. 1e-8) and rotation
+//   angles near pi; exp(log(X)) = X for random and hard elements, exactly at pi included;
+// - hat/vee: vee(hat(tau)) = tau exactly, hat linear, exp(tau).matrix() = expm(hat(tau)) with
+//   a long double scaling-and-squaring Taylor series as the independent matrix exponential;
+// - adjoint: X exp(tau) X^-1 = exp(Ad_X tau), Ad_X hat form, Ad_{XY} = Ad_X Ad_Y,
+//   Ad_{X^-1} = Ad_X^-1, apply_adjoint(tau) = Ad_X tau;
+// - every Jacobian the groups offer against long double central differences of its definition
+//   (Sola, Deray & Atchuthan 2018: J = d(f(X (+) d) (-) f(X))/d d at d = 0, X (+) d = X exp(d),
+//   Y (-) X = log(X^-1 Y)), with vectors differenced plainly;
+// - Map agreement: Eigen::Map<G> and Eigen::Map<const G> over the raw parameters give results
+//   bit-identical to the owned G, Jacobians included, and writes through a Map land in memory.
+//
+// Hard cases follow Sophus's and manif's group tests: quaternions with w = +-1e-12 (a hair from
+// a half turn), a negative-w near-identity quaternion, half turns about generic axes (a half
+// turn conjugated by a rotation), tangents longer than pi (exp wraps), and rotation angles of
+// 1e-10, 1e-6 and pi - 1e-6.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "rigid/se3.hpp"
+#include "rigid/so3.hpp"
+#include "test_util.hpp"
+
+namespace rigid_test {
+
+/// G with its scalar replaced by U: rebind_t<SO3<float>, long double> = SO3<long double>.
+template <class G, class U>
+struct rebind;
+template <template <class> class Group, class T, class U>
+struct rebind<Group<T>, U> {
+  using type = Group<U>;
+};
+template <class G, class U>
+using rebind_t = typename rebind<G, U>::type;
+
+/// What the suite needs to know of each group that its member vocabulary does not say: the
+/// name, the dimension of the points it acts on, random elements, a tangent with a given
+/// rotation angle, the hard elements. The one specialisation a new group writes.
+template <class G>
+struct GroupSampler;
+
+/// The view the suite has of a group. Specialise (or derive from this default and override a
+/// member) for a group that differs; the default fits groups with rigid's vocabulary whose
+/// Tangent is an Eigen vector.
+template <class G>
+struct LieGroupAdapter {
+  using Scalar = typename G::Scalar;
+  static constexpr int DoF = G::DoF;
+  static constexpr int num_parameters = G::num_parameters;
+  /// The tangent as a column vector (what the Jacobians' columns index).
+  using Vec = Eigen::Matrix<Scalar, DoF, 1>;
+  /// The matrix form: matrix() and hat(tau) are N x N.
+  static constexpr int N = decltype(std::declval<G>().matrix())::RowsAtCompileTime;
+  /// Points acted on, in Cartesian coordinates (the group's sampler says how many).
+  static constexpr int PointDim = GroupSampler<G>::point_dim;
+  using Point = Eigen::Matrix<Scalar, PointDim, 1>;
+  using Mat = Eigen::Matrix<Scalar, N, N>;
+
+  static Vec to_vec(const typename G::Tangent& t) { return Vec(t); }
+  static typename G::Tangent from_vec(const Vec& v) { return typename G::Tangent(v); }
+  static G exp(const Vec& v) { return G::exp(from_vec(v)); }
+  static Vec log(const G& x) { return to_vec(x.log()); }
+  static Mat hat(const Vec& v) { return rigid::hat(from_vec(v)); }
+  static Vec vee(const Mat& m) { return to_vec(rigid::vee(m)); }
+};
+
+/// SO3: its tangent is the rotation vector w; random elements Haar-uniform.
+template <class T>
+struct GroupSampler<rigid::SO3<T>> {
+  using G = rigid::SO3<T>;
+  using V = Eigen::Matrix<T, 3, 1>;
+  static constexpr const char* name() { return "SO3"; }
+  static constexpr int point_dim = 3;
+  template <class R>
+  static G random(R& g) {
+    return G::random(g);
+  }
+  /// A tangent whose rotation angle is `angle`, about a random axis.
+  template <class R>
+  static V tangent_with_angle(R& g, T angle) {
+    return random_unit<T>(g) * angle;
+  }
+  /// Sophus's and manif's hard elements, and those of the cube's rotation group.
+  static std::vector<G> hard_elements() {
+    std::vector<G> out;
+    const auto q = [](double w, double x, double y, double z) {
+      const double n = std::sqrt(w * w + x * x + y * y + z * z);
+      return G::from_quaternion_unchecked(
+          rigid::Quaternion<T>::from_wxyz(T(w / n), T(x / n), T(y / n), T(z / n)));
+    };
+    out.push_back(G::identity());
+    out.push_back(q(1e-12, 0, 1, 0));   // a hair short of a half turn about y
+    out.push_back(q(-1e-12, 0, 1, 0));  // the same, past it (w < 0)
+    out.push_back(q(-1, 1e-5, 0, 0));   // near the identity, stored with w < 0
+    out.push_back(q(0, 1, 0, 0));       // a half turn about x, exactly
+    out.push_back(q(0, -2, 1, 2));      // a half turn about a generic axis
+    out.push_back(G::exp(V(T(0), T(0), T(1e-5))));
+    const G a = G::exp(V(T(0.3), T(0.5), T(0.1)));
+    out.push_back(a * q(0, 1, 0, 0) * a.inverse());  // a half turn, conjugated
+    for (const auto& m : cube_rotations<T>()) out.push_back(G::from_matrix_unchecked(m));
+    return out;
+  }
+  /// The rotation angle of a tangent.
+  static T angle(const V& v) { return v.norm(); }
+};
+
+/// SE3: tangent (v, w), linear first; random poses with translations in [-1, 1]^3.
+template <class T>
+struct GroupSampler<rigid::SE3<T>> {
+  using G = rigid::SE3<T>;
+  using V = Eigen::Matrix<T, 6, 1>;
+  static constexpr const char* name() { return "SE3"; }
+  static constexpr int point_dim = 3;
+  template <class R>
+  static G random(R& g) {
+    return G::random(g);
+  }
+  template <class R>
+  static V tangent_with_angle(R& g, T angle) {
+    V v;
+    v.template head<3>() = random_vec<T, 3>(g);
+    v.template tail<3>() = random_unit<T>(g) * angle;
+    return v;
+  }
+  static std::vector<G> hard_elements() {
+    std::vector<G> out;
+    std::mt19937_64 g(77);
+    for (const auto& r : GroupSampler<rigid::SO3<T>>::hard_elements()) {
+      out.push_back(G::from_rotation(r));
+      out.push_back(G(r, random_vec<T, 3>(g)));
+    }
+    out.push_back(G::from_translation(rigid::Vector3<T>(T(1), T(-3), T(0.5))));
+    return out;
+  }
+  static T angle(const V& v) { return v.template tail<3>().norm(); }
+};
+
+/// Tolerances and the step of the reference differences, per scalar type.
+template <class T>
+struct Precision {
+  /// k units in the last place of T, as a long double.
+  static Ref ulp(int k) { return Ref(k) * Ref(eps<T>()); }
+  /// Step of the long double central differences. Truncation h^2 |f'''|/6 and rounding
+  /// eps_ld |f|/h are both below 1e-12 at h = 1e-7 for the O(1)-sized functions here, far
+  /// under either scalar's tolerance, and 1e-7 stays ten times inside the 1e-6 that separates
+  /// the nearest test point from log's cut at a half turn.
+  static Ref step() { return Ref(1e-7); }
+  /// A Jacobian in T: a few dozen roundings of eps_T on entries bounded by |J|, coefficients
+  /// that lose at most a factor ~40 to cancellation (see detail/math.hpp), so 512 eps_T
+  /// relative; 2e-11 for the reference difference (its error above, 20x).
+  static Ref jacobian() { return ulp(512) + Ref(2e-11); }
+};
+
+/// Matrix exponential in long double: scaling and squaring with a Taylor series, independent
+/// of every closed form in rigid. |A / 2^s| <= 1/4 and 30 terms leave a truncation below
+/// 4^-30 / 30!, far under eps_ld.
+template <int N>
+Eigen::Matrix<Ref, N, N> expm(const Eigen::Matrix<Ref, N, N>& a) {
+  using M = Eigen::Matrix<Ref, N, N>;
+  int s = 0;
+  Ref norm = a.cwiseAbs().rowwise().sum().maxCoeff();
+  while (norm > Ref(0.25)) {
+    norm /= 2;
+    ++s;
+  }
+  const M b = a / std::ldexp(Ref(1), s);
+  M term = M::Identity(), sum = M::Identity();
+  for (int k = 1; k <= 30; ++k) {
+    term = (term * b / Ref(k)).eval();
+    sum += term;
+  }
+  for (int i = 0; i < s; ++i) sum = (sum * sum).eval();
+  return sum;
+}
+
+/// The types and reference helpers of the suite for G (kept out of the fixture, so that the
+/// tests' local aliases do not shadow its members).
+template <class G>
+struct LieGroupKit {
+  using A = LieGroupAdapter<G>;
+  using S = GroupSampler<G>;
+  using T = typename A::Scalar;
+  using Vec = typename A::Vec;
+  using Point = typename A::Point;
+  using Mat = typename A::Mat;
+  static constexpr int DoF = A::DoF;
+  static constexpr int PointDim = A::PointDim;
+  using Jac = Eigen::Matrix<T, DoF, DoF>;
+  using GL = rebind_t<G, Ref>;
+  using AL = LieGroupAdapter<GL>;
+  using VecL = typename AL::Vec;
+  using JacL = Eigen::Matrix<Ref, DoF, DoF>;
+
+  static GL ref(const G& x) { return x.template cast<Ref>(); }
+  static VecL ref(const Vec& v) { return v.template cast<Ref>(); }
+
+  /// Tangents with rotation angles 0, 1e-10, 1e-6, 1e-3, pi - 1e-6 and random ones in
+  /// [0.1, 3]: the points of every Jacobian test (exactly pi is left out: log's derivative is
+  /// one-sided there).
+  template <class R>
+  static std::vector<Vec> jacobian_tangents(R& g) {
+    std::vector<Vec> out;
+    for (const double a : {0.0, 1e-10, 1e-6, 1e-3, 3.141592653589793 - 1e-6})
+      out.push_back(S::tangent_with_angle(g, T(a)));
+    std::uniform_real_distribution<double> u(0.1, 3.0);
+    for (int n = 0; n < 6; ++n) out.push_back(S::tangent_with_angle(g, T(u(g))));
+    return out;
+  }
+
+  /// Central difference of f at x, for x and f(x) each a group element (perturbed on the
+  /// right, X exp(d); differenced by log(Y0^-1 Y)) or a vector (x + d; f - f0).
+  template <int M, int K, class F, class X>
+  static Eigen::Matrix<Ref, M, K> num_jac(F&& f, const X& x) {
+    const Ref h = Precision<T>::step();
+    const auto f0 = f(x);
+    Eigen::Matrix<Ref, M, K> j;
+    for (int i = 0; i < K; ++i) {
+      Eigen::Matrix<Ref, K, 1> d = Eigen::Matrix<Ref, K, 1>::Zero();
+      d(i) = h;
+      j.col(i) =
+          (diff(f(perturb(x, d)), f0) - diff(f(perturb(x, Eigen::Matrix<Ref, K, 1>(-d))), f0)) /
+          (Ref(2) * h);
+    }
+    return j;
+  }
+
+  static GL perturb(const GL& x, const VecL& d) { return x * AL::exp(d); }
+  template <int K>
+  static Eigen::Matrix<Ref, K, 1> perturb(const Eigen::Matrix<Ref, K, 1>& x,
+                                          const Eigen::Matrix<Ref, K, 1>& d) {
+    return x + d;
+  }
+  static VecL diff(const GL& y, const GL& y0) { return AL::log(GL(y0.inverse() * y)); }
+  template <int K>
+  static Eigen::Matrix<Ref, K, 1> diff(const Eigen::Matrix<Ref, K, 1>& y,
+                                       const Eigen::Matrix<Ref, K, 1>& y0) {
+    return y - y0;
+  }
+
+  /// |a - b| in the matrix form, relative to 1 + |b| (translations scale with the pose).
+  static Ref matrix_err(const G& a, const G& b) {
+    const Eigen::Matrix<Ref, A::N, A::N> mb = b.matrix().template cast<Ref>();
+    return (a.matrix().template cast<Ref>() - mb).norm() / (1 + mb.norm());
+  }
+};
+
+template <class G>
+class LieGroupSuite : public ::testing::Test {};
+
+TYPED_TEST_SUITE_P(LieGroupSuite);
+
+TYPED_TEST_P(LieGroupSuite, GroupAxioms) {
+  using G = TypeParam;
+  using Su = LieGroupKit<G>;
+  using T = typename Su::T;
+  using Mat = typename Su::Mat;
+  auto g = make_rng(1901);
+  const Ref tol = Precision<T>::ulp(16);
+  EXPECT_EQ(G().coeffs(), G::identity().coeffs());
+  EXPECT_EQ(G::identity().matrix(), Mat::Identity());
+  EXPECT_EQ(Su::A::log(G::identity()), Su::Vec::Zero());
+  std::vector<G> xs = Su::S::hard_elements();
+  for (int n = 0; n < 50; ++n) xs.push_back(Su::S::random(g));
+  for (const G& a : xs) {
+    const G b = Su::S::random(g), c = Su::S::random(g);
+    EXPECT_LE(Su::matrix_err((a * b) * c, a * (b * c)), tol);
+    EXPECT_LE(Su::matrix_err(a * G::identity(), a), tol);
+    EXPECT_LE(Su::matrix_err(G::identity() * a, a), tol);
+    EXPECT_LE(Su::matrix_err(a * a.inverse(), G::identity()), tol);
+    EXPECT_LE(Su::matrix_err(a.inverse() * a, G::identity()), tol);
+    EXPECT_LE(Su::matrix_err(a.inverse().inverse(), a), tol);
+    // matrix() is a homomorphism, and the inverse is the matrix inverse.
+    EXPECT_LE(max_abs_diff((a * b).matrix(), a.matrix() * b.matrix()), tol * 4);
+    EXPECT_LE(max_abs_diff(a.inverse().matrix(), a.matrix().inverse()), tol * 4);
+    // compose and between are the products they name; *= is *.
+    EXPECT_EQ(a.compose(b).coeffs(), (a * b).coeffs());
+    EXPECT_LE(Su::matrix_err(a.between(b), a.inverse() * b), tol);
+    G d = a;
+    d *= b;
+    EXPECT_EQ(d.coeffs(), (a * b).coeffs());
+  }
+}
+
+TYPED_TEST_P(LieGroupSuite, ExpLogRoundTrip) {
+  using G = TypeParam;
+  using Su = LieGroupKit<G>;
+  using T = typename Su::T;
+  using Vec = typename Su::Vec;
+  using A = typename Su::A;
+  auto g = make_rng(1902);
+  const double pi = 3.141592653589793;
+  // log(exp(tau)) = tau: each a few ulp, the composition 8 ulp relative.
+  std::vector<Vec> taus;
+  for (int n = 0; n < 100; ++n)
+    taus.push_back(
+        Su::S::tangent_with_angle(g, T(std::uniform_real_distribution<double>(0, 3.1)(g))));
+  // Near pi, the offsets T can hold apart from pi (16 ulp of pi or more).
+  for (const double d : {1e-3, 1e-6, 1e-9, 1e-12})
+    if (d > 16 * pi * double(eps<T>()))
+      for (int n = 0; n < 10; ++n) taus.push_back(Su::S::tangent_with_angle(g, T(pi - d)));
+  for (const Vec& tau : taus) {
+    EXPECT_LE(rel_err(A::log(A::exp(tau)), tau), Precision<T>::ulp(8))
+        << "angle " << double(Su::S::angle(tau));
+  }
+  // Tiny tangents, the whole tangent scaled (1e-300 underflows to 0 in float and is skipped).
+  for (const double s : {1e-300, 1e-200, 1e-100, 1e-30, 1e-20, 1e-15, 1e-10, 1e-8}) {
+    for (int n = 0; n < 10; ++n) {
+      const Vec tau = (random_vec<Ref, Su::DoF>(g) * Ref(s)).template cast<T>();
+      if (tau.norm() == 0) continue;
+      EXPECT_LE(rel_err(A::log(A::exp(tau)), tau), Precision<T>::ulp(8)) << "scale " << s;
+    }
+    // A tiny rotation with an O(1) linear part.
+    const Vec tau = Su::S::tangent_with_angle(g, T(s));
+    EXPECT_LE(rel_err(A::log(A::exp(tau)), tau), Precision<T>::ulp(8)) << "angle " << s;
+  }
+  // exp(log(X)) = X for random and hard elements, half turns exactly included (there log
+  // picks one of the two tangents; either maps back to X).
+  std::vector<G> xs = Su::S::hard_elements();
+  for (int n = 0; n < 100; ++n) xs.push_back(Su::S::random(g));
+  for (const G& x : xs) {
+    const Vec l = A::log(x);
+    EXPECT_LE(Su::matrix_err(A::exp(l), x), Precision<T>::ulp(8));
+    EXPECT_LE(Su::S::angle(l), T(pi) * (1 + eps<T>()));
+  }
+}
+
+TYPED_TEST_P(LieGroupSuite, HatVeeAndMatrixExponential) {
+  using G = TypeParam;
+  using Su = LieGroupKit<G>;
+  using T = typename Su::T;
+  using Vec = typename Su::Vec;
+  using A = typename Su::A;
+  constexpr int N = A::N;
+  auto g = make_rng(1903);
+  std::vector<Vec> taus;
+  for (int n = 0; n < 40; ++n) taus.push_back(random_vec<T, Su::DoF>(g, 2.0));
+  for (const double a : {0.0, 1e-10, 1e-6, 1e-3, 1.0, 3.0, 3.141592653589793, 4.0, 20.0})
+    taus.push_back(Su::S::tangent_with_angle(g, T(a)));
+  for (const Vec& tau : taus) {
+    const Vec sigma = random_vec<T, Su::DoF>(g);
+    EXPECT_EQ(A::vee(A::hat(tau)), tau);
+    // hat is linear (exact up to the rounding of one addition per entry).
+    EXPECT_LE(max_abs_diff(A::hat(Vec(tau + sigma)), A::hat(tau) + A::hat(sigma)),
+              Precision<T>::ulp(2) * (1 + Ref(tau.norm() + sigma.norm())));
+    // exp(tau).matrix() = expm(hat(tau)): relative to the size of the matrix (the translation
+    // of SE3 grows with the tangent). 16 ulp: exp's coefficients are a few ulp each.
+    const Eigen::Matrix<Ref, N, N> ref = expm<N>(A::hat(tau).template cast<Ref>());
+    EXPECT_LE(max_abs_diff(A::exp(tau).matrix(), ref), Precision<T>::ulp(16) * (1 + ref.norm()))
+        << "tau = " << tau.transpose();
+  }
+}
+
+TYPED_TEST_P(LieGroupSuite, AdjointIdentities) {
+  using G = TypeParam;
+  using Su = LieGroupKit<G>;
+  using T = typename Su::T;
+  using Vec = typename Su::Vec;
+  using Jac = typename Su::Jac;
+  using A = typename Su::A;
+  auto g = make_rng(1904);
+  const Ref tol = Precision<T>::ulp(32);
+  std::vector<G> xs = Su::S::hard_elements();
+  for (int n = 0; n < 50; ++n) xs.push_back(Su::S::random(g));
+  for (const G& x : xs) {
+    const G y = Su::S::random(g);
+    const Vec tau = random_vec<T, Su::DoF>(g);
+    const Jac ad = x.adjoint();
+    // X exp(tau) X^-1 = exp(Ad_X tau), and Ad_X tau = vee(X hat(tau) X^-1).
+    EXPECT_LE(Su::matrix_err(x * A::exp(tau) * x.inverse(), A::exp(Vec(ad * tau))), tol);
+    EXPECT_LE(max_abs_diff(A::vee(x.matrix() * A::hat(tau) * x.inverse().matrix()), ad * tau), tol);
+    // Ad_{XY} = Ad_X Ad_Y; Ad_{X^-1} = Ad_X^-1.
+    EXPECT_LE(max_abs_diff((x * y).adjoint(), ad * y.adjoint()), tol);
+    EXPECT_LE(max_abs_diff(x.inverse().adjoint() * ad, Jac::Identity()), tol);
+    EXPECT_LE(max_abs_diff(x.inverse().adjoint(), ad.inverse()), tol);
+    // apply_adjoint is Ad_X tau without the matrix.
+    EXPECT_LE(max_abs_diff(x.apply_adjoint(tau), ad * tau), tol);
+  }
+}
+
+TYPED_TEST_P(LieGroupSuite, JacobiansOfExpLogInverse) {
+  using G = TypeParam;
+  using Su = LieGroupKit<G>;
+  using T = typename Su::T;
+  using Vec = typename Su::Vec;
+  using Jac = typename Su::Jac;
+  using GL = typename Su::GL;
+  using VecL = typename Su::VecL;
+  using AL = typename Su::AL;
+  constexpr int D = Su::DoF;
+  auto g = make_rng(1905);
+  const Ref tol = Precision<T>::jacobian();
+  for (const Vec& tau : Su::jacobian_tangents(g)) {
+    SCOPED_TRACE(::testing::Message() << "angle " << double(Su::S::angle(tau)));
+    const G x = G::exp(tau);
+    const GL xl = Su::ref(x);
+    const VecL taul = Su::ref(tau);
+    Jac j;
+    G::exp(tau, j);
+    EXPECT_LE(
+        rel_err(j, Su::template num_jac<D, D>([](const VecL& v) { return AL::exp(v); }, taul)), tol)
+        << "exp";
+    x.log(j);
+    EXPECT_LE(rel_err(j, Su::template num_jac<D, D>([](const GL& y) { return AL::log(y); }, xl)),
+              tol)
+        << "log";
+    x.inverse(j);
+    EXPECT_LE(
+        rel_err(j, Su::template num_jac<D, D>([](const GL& y) { return GL(y.inverse()); }, xl)),
+        tol)
+        << "inverse";
+    // J_r(tau): exp(tau + d) = exp(tau) exp(J_r d); J_l(tau): exp(tau + d) = exp(J_l d) exp(tau).
+    const GL e = AL::exp(taul);
+    const auto jr = Su::template num_jac<D, D>(
+        [&](const VecL& v) { return AL::log(GL(e.inverse() * AL::exp(v))); }, taul);
+    const auto jl = Su::template num_jac<D, D>(
+        [&](const VecL& v) { return AL::log(GL(AL::exp(v) * e.inverse())); }, taul);
+    EXPECT_LE(rel_err(G::right_jacobian(tau), jr), tol) << "right_jacobian";
+    EXPECT_LE(rel_err(G::left_jacobian(tau), jl), tol) << "left_jacobian";
+    // J_r^-1(tau) = d log(exp(tau) exp(d)) / d d; J_l^-1(tau) = d log(exp(d) exp(tau)) / d d.
+    const VecL zero = VecL::Zero();
+    const auto jri = Su::template num_jac<D, D>(
+        [&](const VecL& d) { return AL::log(GL(e * AL::exp(d))); }, zero);
+    const auto jli = Su::template num_jac<D, D>(
+        [&](const VecL& d) { return AL::log(GL(AL::exp(d) * e)); }, zero);
+    EXPECT_LE(rel_err(G::right_jacobian_inverse(tau), jri), tol) << "right_jacobian_inverse";
+    EXPECT_LE(rel_err(G::left_jacobian_inverse(tau), jli), tol) << "left_jacobian_inverse";
+    // The analytic ones among themselves: J_r J_r^-1 = I, J_l = Ad_exp(tau) J_r, J_l(tau) =
+    // J_r(-tau), and exp's and log's Jacobians are J_r and J_r^-1.
+    EXPECT_LE(
+        max_abs_diff(G::right_jacobian(tau) * G::right_jacobian_inverse(tau), Jac::Identity()),
+        Precision<T>::ulp(64));
+    EXPECT_LE(max_abs_diff(G::left_jacobian(tau) * G::left_jacobian_inverse(tau), Jac::Identity()),
+              Precision<T>::ulp(64));
+    EXPECT_LE(rel_err(G::left_jacobian(tau), x.adjoint() * G::right_jacobian(tau)),
+              Precision<T>::ulp(64));
+    EXPECT_EQ(G::left_jacobian(tau), G::right_jacobian(Vec(-tau)));
+    G::exp(tau, j);
+    EXPECT_LE(rel_err(j, G::right_jacobian(tau)), Precision<T>::ulp(64));
+  }
+}
+
+TYPED_TEST_P(LieGroupSuite, JacobiansOfBinaryOperations) {
+  using G = TypeParam;
+  using Su = LieGroupKit<G>;
+  using T = typename Su::T;
+  using Vec = typename Su::Vec;
+  using Jac = typename Su::Jac;
+  using GL = typename Su::GL;
+  using VecL = typename Su::VecL;
+  using AL = typename Su::AL;
+  constexpr int D = Su::DoF;
+  auto g = make_rng(1906);
+  const Ref tol = Precision<T>::jacobian();
+  for (const Vec& tau : Su::jacobian_tangents(g)) {
+    SCOPED_TRACE(::testing::Message() << "angle " << double(Su::S::angle(tau)));
+    // The operations are taken where their result's tangent is tau: B = A exp(tau),
+    // C = exp(tau) A; compose and between at X = exp(tau) and a second element Y.
+    const G a = Su::S::random(g), x = G::exp(tau), y = Su::S::random(g);
+    const G b = a * x, c = x * a;
+    const GL al = Su::ref(a), bl = Su::ref(b), cl = Su::ref(c), xl = Su::ref(x), yl = Su::ref(y);
+    const VecL taul = Su::ref(tau);
+    Jac j1, j2;
+
+    x.compose(y, j1, j2);
+    EXPECT_LE(rel_err(j1, Su::template num_jac<D, D>([&](const GL& u) { return GL(u * yl); }, xl)),
+              tol)
+        << "compose, this";
+    EXPECT_LE(rel_err(j2, Su::template num_jac<D, D>([&](const GL& u) { return GL(xl * u); }, yl)),
+              tol)
+        << "compose, other";
+    a.between(b, j1, j2);
+    EXPECT_LE(rel_err(j1, Su::template num_jac<D, D>(
+                              [&](const GL& u) { return GL(u.inverse() * bl); }, al)),
+              tol)
+        << "between, this";
+    EXPECT_LE(rel_err(j2, Su::template num_jac<D, D>(
+                              [&](const GL& u) { return GL(al.inverse() * u); }, bl)),
+              tol)
+        << "between, other";
+    a.plus(Su::A::from_vec(tau), j1, j2);
+    EXPECT_LE(rel_err(j1, Su::template num_jac<D, D>(
+                              [&](const GL& u) { return GL(u * AL::exp(taul)); }, al)),
+              tol)
+        << "plus, this";
+    EXPECT_LE(rel_err(j2, Su::template num_jac<D, D>(
+                              [&](const VecL& v) { return GL(al * AL::exp(v)); }, taul)),
+              tol)
+        << "plus, tangent";
+    b.minus(a, j1, j2);
+    EXPECT_LE(rel_err(j1, Su::template num_jac<D, D>(
+                              [&](const GL& u) { return AL::log(GL(al.inverse() * u)); }, bl)),
+              tol)
+        << "minus, this";
+    EXPECT_LE(rel_err(j2, Su::template num_jac<D, D>(
+                              [&](const GL& u) { return AL::log(GL(u.inverse() * bl)); }, al)),
+              tol)
+        << "minus, other";
+    a.lplus(Su::A::from_vec(tau), j1, j2);
+    EXPECT_LE(rel_err(j1, Su::template num_jac<D, D>(
+                              [&](const GL& u) { return GL(AL::exp(taul) * u); }, al)),
+              tol)
+        << "lplus, this";
+    EXPECT_LE(rel_err(j2, Su::template num_jac<D, D>(
+                              [&](const VecL& v) { return GL(AL::exp(v) * al); }, taul)),
+              tol)
+        << "lplus, tangent";
+    c.lminus(a, j1, j2);
+    EXPECT_LE(rel_err(j1, Su::template num_jac<D, D>(
+                              [&](const GL& u) { return AL::log(GL(u * al.inverse())); }, cl)),
+              tol)
+        << "lminus, this";
+    EXPECT_LE(rel_err(j2, Su::template num_jac<D, D>(
+                              [&](const GL& u) { return AL::log(GL(cl * u.inverse())); }, al)),
+              tol)
+        << "lminus, other";
+    // interpolate(a, b, t) = a exp(t log(a^-1 b)). At t = 1 the result is b whatever a is:
+    // J_a is zero, and held absolutely (a relative error of a zero matrix means nothing).
+    for (const T t : {T(0), T(0.3), T(1)}) {
+      const Ref tl = Ref(t);
+      interpolate(a, b, t, j1, j2);
+      const auto ja = Su::template num_jac<D, D>(
+          [&](const GL& u) { return GL(u * AL::exp(VecL(tl * AL::log(GL(u.inverse() * bl))))); },
+          al);
+      EXPECT_LE(t == T(1) ? max_abs_diff(j1, ja) : rel_err(j1, ja), tol)
+          << "interpolate, a, t = " << double(t);
+      EXPECT_LE(rel_err(j2, Su::template num_jac<D, D>(
+                                [&](const GL& u) {
+                                  return GL(al * AL::exp(VecL(tl * AL::log(GL(al.inverse() * u)))));
+                                },
+                                bl)),
+                tol)
+          << "interpolate, b, t = " << double(t);
+    }
+  }
+}
+
+TYPED_TEST_P(LieGroupSuite, JacobiansOfActions) {
+  using G = TypeParam;
+  using Su = LieGroupKit<G>;
+  using T = typename Su::T;
+  using Vec = typename Su::Vec;
+  using Jac = typename Su::Jac;
+  using GL = typename Su::GL;
+  using VecL = typename Su::VecL;
+  constexpr int D = Su::DoF;
+  constexpr int P = Su::PointDim;
+  using PointL = Eigen::Matrix<Ref, P, 1>;
+  auto g = make_rng(1907);
+  const Ref tol = Precision<T>::jacobian();
+  for (const Vec& tau : Su::jacobian_tangents(g)) {
+    SCOPED_TRACE(::testing::Message() << "angle " << double(Su::S::angle(tau)));
+    const G x = G::exp(tau);
+    const GL xl = Su::ref(x);
+    const typename Su::Point p = random_vec<T, P>(g, 2.0);
+    const PointL pl = p.template cast<Ref>();
+    Eigen::Matrix<T, P, D> jx;
+    Eigen::Matrix<T, P, P> jp;
+    x.act(p, jx, jp);
+    EXPECT_LE(
+        rel_err(jx, Su::template num_jac<P, D>([&](const GL& u) { return PointL(u * pl); }, xl)),
+        tol)
+        << "act, this";
+    EXPECT_LE(rel_err(jp, Su::template num_jac<P, P>(
+                              [&](const PointL& q) { return PointL(xl * q); }, pl)),
+              tol)
+        << "act, point";
+    // The adjoint action, differenced through the matrix Ad (an independent path).
+    const Vec sigma = random_vec<T, D>(g);
+    const VecL sigmal = Su::ref(sigma);
+    Jac j1, j2;
+    x.apply_adjoint(sigma, j1, j2);
+    EXPECT_LE(rel_err(j1, Su::template num_jac<D, D>(
+                              [&](const GL& u) { return VecL(u.adjoint() * sigmal); }, xl)),
+              tol)
+        << "apply_adjoint, this";
+    EXPECT_LE(rel_err(j2, Su::template num_jac<D, D>(
+                              [&](const VecL& s) { return VecL(xl.adjoint() * s); }, sigmal)),
+              tol)
+        << "apply_adjoint, tangent";
+  }
+}
+
+TYPED_TEST_P(LieGroupSuite, JacobiansLeaveValuesUnchanged) {
+  using G = TypeParam;
+  using Su = LieGroupKit<G>;
+  using T = typename Su::T;
+  using Vec = typename Su::Vec;
+  using Jac = typename Su::Jac;
+  constexpr int P = Su::PointDim;
+  auto g = make_rng(1908);
+  for (const Vec& tau : Su::jacobian_tangents(g)) {
+    const G a = Su::S::random(g), x = G::exp(tau);
+    const typename Su::Point p = random_vec<T, P>(g);
+    const auto t = Su::A::from_vec(tau);
+    Jac j1, j2;
+    Eigen::Matrix<T, P, Su::DoF> jx;
+    Eigen::Matrix<T, P, P> jp;
+    EXPECT_EQ(G::exp(t, j1).coeffs(), G::exp(t).coeffs());
+    EXPECT_EQ(x.log(j1), x.log());
+    EXPECT_EQ(x.inverse(j1).coeffs(), x.inverse().coeffs());
+    EXPECT_EQ(a.compose(x, j1, j2).coeffs(), a.compose(x).coeffs());
+    EXPECT_EQ(a.between(x, j1, j2).coeffs(), a.between(x).coeffs());
+    EXPECT_EQ(a.plus(t, j1, j2).coeffs(), a.plus(t).coeffs());
+    EXPECT_EQ(x.minus(a, j1, j2), x.minus(a));
+    EXPECT_EQ(a.lplus(t, j1, j2).coeffs(), a.lplus(t).coeffs());
+    EXPECT_EQ(x.lminus(a, j1, j2), x.lminus(a));
+    EXPECT_EQ(x.act(p, jx, jp), x.act(p));
+    EXPECT_EQ(x.apply_adjoint(tau, j1, j2), x.apply_adjoint(tau));
+    EXPECT_EQ(interpolate(a, x, T(0.3), j1, j2).coeffs(), interpolate(a, x, T(0.3)).coeffs());
+  }
+}
+
+TYPED_TEST_P(LieGroupSuite, MapsAgreeBitForBit) {
+  using G = TypeParam;
+  using Su = LieGroupKit<G>;
+  using T = typename Su::T;
+  using Vec = typename Su::Vec;
+  using Jac = typename Su::Jac;
+  constexpr int P = Su::PointDim;
+  constexpr int NP = Su::A::num_parameters;
+  auto g = make_rng(1909);
+  for (int n = 0; n < 20; ++n) {
+    const G x = Su::S::random(g), y = Su::S::random(g);
+    const Vec tau =
+        Su::S::tangent_with_angle(g, T(std::uniform_real_distribution<double>(0, 3)(g)));
+    const auto t = Su::A::from_vec(tau);
+    const typename Su::Point p = random_vec<T, P>(g);
+    std::array<T, NP> raw{}, raw_y{};
+    std::copy(x.data(), x.data() + NP, raw.begin());
+    std::copy(y.data(), y.data() + NP, raw_y.begin());
+    const Eigen::Map<const G> cm(raw.data());
+    Eigen::Map<G> m(raw.data());
+    const Eigen::Map<const G> ym(raw_y.data());
+    EXPECT_EQ(cm.data(), raw.data());
+    EXPECT_EQ(cm.coeffs(), x.coeffs());
+    EXPECT_EQ(cm.matrix(), x.matrix());
+    EXPECT_EQ(m.matrix(), x.matrix());
+    EXPECT_EQ(cm.adjoint(), x.adjoint());
+    Jac j1, j2, k1, k2;
+    EXPECT_EQ(cm.log(j1), x.log(k1));
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ(m.log(), x.log());
+    EXPECT_EQ(cm.inverse(j1).coeffs(), x.inverse(k1).coeffs());
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ((cm * ym).coeffs(), (x * y).coeffs());
+    EXPECT_EQ((m * y).coeffs(), (x * y).coeffs());
+    EXPECT_EQ((x * ym).coeffs(), (x * y).coeffs());
+    EXPECT_EQ(cm.compose(ym, j1, j2).coeffs(), x.compose(y, k1, k2).coeffs());
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ(j2, k2);
+    EXPECT_EQ(cm.between(ym, j1, j2).coeffs(), x.between(y, k1, k2).coeffs());
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ(j2, k2);
+    EXPECT_EQ(cm.plus(t, j1, j2).coeffs(), x.plus(t, k1, k2).coeffs());
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ(j2, k2);
+    EXPECT_EQ(cm.minus(ym, j1, j2), x.minus(y, k1, k2));
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ(j2, k2);
+    EXPECT_EQ(cm.lplus(t, j1, j2).coeffs(), x.lplus(t, k1, k2).coeffs());
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ(j2, k2);
+    EXPECT_EQ(cm.lminus(ym, j1, j2), x.lminus(y, k1, k2));
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ(j2, k2);
+    EXPECT_EQ(cm.apply_adjoint(tau, j1, j2), x.apply_adjoint(tau, k1, k2));
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ(j2, k2);
+    Eigen::Matrix<T, P, Su::DoF> jx, kx;
+    Eigen::Matrix<T, P, P> jp, kp;
+    EXPECT_EQ(cm.act(p, jx, jp), x.act(p, kx, kp));
+    EXPECT_EQ(jx, kx);
+    EXPECT_EQ(jp, kp);
+    EXPECT_EQ(cm * p, x * p);
+    EXPECT_EQ(interpolate(cm, ym, T(0.3), j1, j2).coeffs(),
+              interpolate(x, y, T(0.3), k1, k2).coeffs());
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ(j2, k2);
+    EXPECT_TRUE(cm.is_approx(x, T(0)));
+    // Writes through the mutable Map land in the wrapped memory, and only there.
+    m = y;
+    for (int i = 0; i < NP; ++i) EXPECT_EQ(raw[size_t(i)], y.data()[i]) << "assignment, " << i;
+    m *= x;
+    const G yx = y * x;
+    for (int i = 0; i < NP; ++i) EXPECT_EQ(raw[size_t(i)], yx.data()[i]) << "*=, " << i;
+    EXPECT_EQ(cm.coeffs(), yx.coeffs());  // the const view sees the write
+    T* w = m.data();
+    EXPECT_EQ(w, raw.data());
+    // A Map over a buffer with more room writes exactly num_parameters scalars.
+    std::array<T, NP + 2> padded;
+    padded.fill(T(7));
+    Eigen::Map<G> pm(padded.data() + 1);
+    pm = x;
+    EXPECT_EQ(padded[0], T(7));
+    EXPECT_EQ(padded[NP + 1], T(7));
+    EXPECT_EQ(G(pm).coeffs(), x.coeffs());
+  }
+}
+
+REGISTER_TYPED_TEST_SUITE_P(LieGroupSuite, GroupAxioms, ExpLogRoundTrip, HatVeeAndMatrixExponential,
+                            AdjointIdentities, JacobiansOfExpLogInverse,
+                            JacobiansOfBinaryOperations, JacobiansOfActions,
+                            JacobiansLeaveValuesUnchanged, MapsAgreeBitForBit);
+
+/// Test names per group: "SO3f", "SE3d", ...
+struct LieGroupNames {
+  template <class G>
+  static std::string GetName(int) {
+    using T = typename G::Scalar;
+    return std::string(GroupSampler<G>::name()) + (std::is_same_v<T, float> ? "f" : "d");
+  }
+};
+
+}  // namespace rigid_test
