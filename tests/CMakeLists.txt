@@ -8,7 +8,9 @@ set(RIGID_TEST_SOURCES
     test_so3.cpp
     test_euler.cpp
     test_se3.cpp
+    test_chain.cpp
     test_kinematics.cpp
+    test_rigid_body.cpp
     test_jacobians_so3.cpp
     test_jacobians_se3.cpp
     test_batch.cpp)

@@ -1,4 +1,4 @@
-// Tests of rigid::SE3 (se3.hpp) and rigid::ScrewChain (chain.hpp).
+// Tests of rigid::SE3 (se3.hpp).
 //
 // Expected values come from mathematics (identities, closed forms of the lecture notes'
 // examples) or from independent long-double computations in this file: the matrix
@@ -34,11 +34,7 @@ template class Eigen::Map<const rigid::SE3<float>>;
 template class Eigen::Map<const rigid::SE3<double>>;
 template class rigid::SE3Base<Eigen::Map<rigid::SE3<double>>>;
 template class rigid::SE3Base<Eigen::Map<const rigid::SE3<double>>>;
-template class rigid::ScrewChain<float>;
-template class rigid::ScrewChain<double>;
-template class rigid::ScrewChain<long double>;
 template class rigid::SE3<rigid_test::Dual>;
-template class rigid::ScrewChain<rigid_test::Dual>;
 
 namespace {
 
@@ -52,17 +48,13 @@ using Matrix6L = Eigen::Matrix<LD, 6, 6>;
 const LD kPi = 3.141592653589793238462643383279502884L;
 
 using rigid_test::eps;
+using rigid_test::expect_invalid_argument;
+using rigid_test::pose_matrix_ref;
+using rigid_test::skew;
 
 // ------------------------------------------------------------------------------------------
 // Independent long-double references.
 // ------------------------------------------------------------------------------------------
-
-/// hat of a 3-vector, written out from the conventions (not the library's).
-Matrix3L skew(const Vector3L& a) {
-  Matrix3L m;
-  m << 0, -a(2), a(1), a(2), 0, -a(0), -a(1), a(0), 0;
-  return m;
-}
 
 /// hat(xi) = [[hat(w), v], [0, 0]] for xi = (v, w).
 Matrix4L hat_ref(const Vector6L& xi) {
@@ -103,21 +95,6 @@ Eigen::Matrix<LD, N, N> expm_ref(const Eigen::Matrix<LD, N, N>& a) {
   }
   for (int i = 0; i < s; ++i) sum = (sum * sum).eval();
   return sum;
-}
-
-/// The homogeneous matrix of the motion stored in `g` (any scalar), in long double, from the
-/// quaternion normalised in long double: R = I + 2 w hat(u) + 2 hat(u)^2 for (w, u) unit.
-template <class G>
-Matrix4L matrix_ref(const G& g) {
-  const auto* d = g.data();
-  Eigen::Matrix<LD, 4, 1> q;
-  q << LD(d[0]), LD(d[1]), LD(d[2]), LD(d[3]);
-  q /= std::sqrt(q.squaredNorm());
-  const Matrix3L u = skew(q.head<3>());
-  Matrix4L m = Matrix4L::Identity();
-  m.topLeftCorner<3, 3>() += 2 * q(3) * u + 2 * u * u;
-  m.topRightCorner<3, 1>() = Vector3L(LD(d[4]), LD(d[5]), LD(d[6]));
-  return m;
 }
 
 /// The twist xi with expm(hat(xi)) = target, by Newton's method (chord variant: one
@@ -192,22 +169,6 @@ Eigen::Matrix<LD, R, C> wide(const Eigen::Matrix<T, R, C>& m) {
   return m.template cast<LD>();
 }
 
-/// Runs f and checks that it throws std::invalid_argument whose message contains each of
-/// `parts`.
-template <class F>
-void expect_invalid_argument(F&& f, const std::vector<std::string>& parts) {
-  try {
-    f();
-    ADD_FAILURE() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    for (const auto& p : parts)
-      EXPECT_NE(what.find(p), std::string::npos) << "message '" << what << "' lacks '" << p << "'";
-  } catch (...) {
-    ADD_FAILURE() << "threw something other than std::invalid_argument";
-  }
-}
-
 // ------------------------------------------------------------------------------------------
 // The typed SE3 suite.
 // ------------------------------------------------------------------------------------------
@@ -254,9 +215,10 @@ TYPED_TEST(SE3Test, GroupAxioms) {
     EXPECT_TRUE((a * a.inverse()).is_approx(G(), tol));
     EXPECT_TRUE((a.inverse() * a).is_approx(G(), tol));
     // Composition is the product of homogeneous matrices; the inverse is the matrix inverse.
-    const Matrix4L ma = matrix_ref(a), mb = matrix_ref(b);
-    EXPECT_LE(max_abs(matrix_ref(a * b) - ma * mb), 16 * eps<T>() * 8) << i;
-    EXPECT_LE(max_abs(matrix_ref(a.inverse()) - Matrix4L(ma.inverse())), 16 * eps<T>() * 4) << i;
+    const Matrix4L ma = pose_matrix_ref(a), mb = pose_matrix_ref(b);
+    EXPECT_LE(max_abs(pose_matrix_ref(a * b) - ma * mb), 16 * eps<T>() * 8) << i;
+    EXPECT_LE(max_abs(pose_matrix_ref(a.inverse()) - Matrix4L(ma.inverse())), 16 * eps<T>() * 4)
+        << i;
     EXPECT_LE(max_abs(wide(a.matrix()) - ma), 8 * eps<T>() * 2) << i;
     // The rotation part of a product is SO3's product.
     EXPECT_TRUE(
@@ -278,7 +240,7 @@ TYPED_TEST(SE3Test, ExpMatchesMatrixExponentialOfHat) {
       const Matrix4L ref = expm_ref<4>(hat_ref(wide(xi)));
       // Entries of R are <= 1, those of t <= |v| (1 + |w|): a few roundings of each.
       const LD scale = 1 + xi.template tail<3>().norm();
-      EXPECT_LE(max_abs(matrix_ref(rigid::SE3<T>::exp(xi)) - ref), 8 * eps<T>() * scale)
+      EXPECT_LE(max_abs(pose_matrix_ref(rigid::SE3<T>::exp(xi)) - ref), 8 * eps<T>() * scale)
           << "max_angle " << max_angle << " xi " << xi.transpose();
       // The rotation part is SO3's exp.
       EXPECT_TRUE(rigid::SE3<T>::exp(xi).rotation().is_approx(
@@ -334,7 +296,7 @@ TYPED_TEST(SE3Test, AdjointIdentities) {
     const G a = G::random(gen, T(2)), b = G::random(gen, T(2));
     const rigid::Vector6<T> xi = random_twist<T>(gen, 3.0);
     // Ad_T xi = vee(T hat(xi) T^-1), with the right side in long double.
-    const Matrix4L ma = matrix_ref(a);
+    const Matrix4L ma = pose_matrix_ref(a);
     const Matrix4L conj = ma * hat_ref(wide(xi)) * ma.inverse();
     Vector6L expected;
     expected << conj.topRightCorner<3, 1>(), conj(2, 1), conj(0, 2), conj(1, 0);
@@ -755,7 +717,7 @@ TYPED_TEST(SE3Test, LogExpAccuracyTable) {
       const G g = G::exp(xi);
       const rigid::Vector6<T> back = g.log();
       worst_round_trip = std::max(worst_round_trip, (wide(back) - x).norm() / x.norm());
-      const Matrix4L m = matrix_ref(g);
+      const Matrix4L m = pose_matrix_ref(g);
       worst_exp = std::max(worst_exp, max_abs(m - expm_ref<4>(hat_ref(x))) /
                                           std::max(LD(1), x.template head<3>().norm()));
       const Vector6L ref = log_ref(m, x);
@@ -808,164 +770,6 @@ TEST(SE3AutoDiff, DerivativesThroughEveryBranch) {
     EXPECT_NEAR(f.a, double(f_ref(0)), 1e-13 * (1 + std::abs(double(f_ref(0))))) << mag;
     EXPECT_NEAR(f.b, double(df), 1e-12 * (1 + std::abs(double(df)))) << mag;
   }
-}
-
-// ------------------------------------------------------------------------------------------
-// Product-of-exponentials chains.
-// ------------------------------------------------------------------------------------------
-
-template <class T>
-class ChainTest : public ::testing::Test {};
-TYPED_TEST_SUITE(ChainTest, Scalars, ScalarNames);
-
-TYPED_TEST(ChainTest, LectureNotesRevolutePrismaticExample) {
-  using T = TypeParam;
-  using V3 = rigid::Vector3<T>;
-  const T l1 = T(0.8), l2 = T(0.5), l3 = T(0.35), l4 = T(0.1);
-  // Revolute about z through the origin, then prismatic along z; home translation
-  // (0, l2 + l3, l1 - l4).
-  const rigid::ScrewChain<T> chain(
-      std::vector<rigid::Vector6<T>>{rigid::revolute_screw(V3(T(0), T(0), T(1)), V3::Zero()),
-                                     rigid::prismatic_screw(V3(T(0), T(0), T(1)))},
-      rigid::SE3<T>::from_translation(V3(T(0), l2 + l3, l1 - l4)));
-  EXPECT_EQ(chain.num_joints(), 2);
-  for (const T q1 : {T(0), T(0.3), T(-1.2), T(2.5), T(3.1)}) {
-    for (const T q2 : {T(0), T(0.25), T(-0.4)}) {
-      const rigid::Matrix4<T> m = chain.forward(Eigen::Matrix<T, 2, 1>(q1, q2)).matrix();
-      const T c1 = std::cos(q1), s1 = std::sin(q1);
-      rigid::Matrix4<T> expected;
-      expected << c1, -s1, 0, -s1 * (l2 + l3),  //
-          s1, c1, 0, c1 * (l2 + l3),            //
-          0, 0, 1, l1 - l4 + q2,                //
-          0, 0, 0, 1;
-      const T tol = 8 * eps<T>();
-      EXPECT_LE((m - expected).cwiseAbs().maxCoeff(), tol) << "q1 " << q1 << " q2 " << q2;
-      // The entries fixed by the structure come out exactly.
-      EXPECT_EQ(m(0, 2), T(0));
-      EXPECT_EQ(m(1, 2), T(0));
-      EXPECT_EQ(m(2, 0), T(0));
-      EXPECT_EQ(m(2, 1), T(0));
-      EXPECT_EQ(m(2, 2), T(1));
-      EXPECT_EQ(m(2, 3), l1 - l4 + q2);
-      EXPECT_EQ(m.row(3), (rigid::Vector4<T>(T(0), T(0), T(0), T(1)).transpose()));
-    }
-  }
-}
-
-/// A 6-joint chain of mixed joint types, built in T and (from the same rounded numbers) in
-/// long double.
-template <class T>
-rigid::ScrewChain<T> mixed_chain(std::mt19937& gen) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<rigid::Vector6<T>> screws;
-  for (int i = 0; i < 6; ++i) {
-    const rigid::Vector3<T> axis = random_unit(gen).cast<T>();
-    const rigid::Vector3<T> point(T(u(gen)), T(u(gen)), T(u(gen)));
-    if (i == 2)
-      screws.push_back(rigid::prismatic_screw(axis));
-    else if (i == 4)
-      screws.push_back(rigid::helical_screw(axis, point, T(0.2)));
-    else
-      screws.push_back(rigid::revolute_screw(axis, point));
-  }
-  return rigid::ScrewChain<T>(screws, rigid::SE3<T>::random(gen, T(1)));
-}
-
-TYPED_TEST(ChainTest, JacobiansMatchDifferencesOfForwardKinematics) {
-  using T = TypeParam;
-  std::mt19937 gen(14);
-  for (int trial = 0; trial < 5; ++trial) {
-    const rigid::ScrewChain<T> chain = mixed_chain<T>(gen);
-    const rigid::ScrewChain<LD> wide_chain(
-        Eigen::Matrix<LD, 6, Eigen::Dynamic>(chain.space_screws().template cast<LD>()),
-        chain.home().template cast<LD>());
-    std::uniform_real_distribution<double> u(-2.0, 2.0);
-    Eigen::Matrix<T, Eigen::Dynamic, 1> q(6);
-    for (int i = 0; i < 6; ++i) q(i) = T(u(gen));
-    const Eigen::Matrix<LD, Eigen::Dynamic, 1> ql = q.template cast<LD>();
-    const Matrix4L t = matrix_ref(wide_chain.forward(ql));
-    const Matrix4L t_inv = t.inverse();
-    // 5-point differences of T(q) (kDiffError per entry, |T| <= ~6), then the spatial twist
-    // vee(dT T^-1) and the body twist vee(T^-1 dT).
-    const LD h = std::ldexp(1.0L, -12);
-    Eigen::Matrix<LD, 6, Eigen::Dynamic> js(6, 6), jb(6, 6);
-    for (int i = 0; i < 6; ++i) {
-      const auto f = [&](LD d) {
-        Eigen::Matrix<LD, Eigen::Dynamic, 1> qd = ql;
-        qd(i) += d;
-        return matrix_ref(wide_chain.forward(qd));
-      };
-      const Matrix4L dt = (-f(2 * h) + 8 * f(h) - 8 * f(-h) + f(-2 * h)) / (12 * h);
-      const Matrix4L s = dt * t_inv, b = t_inv * dt;
-      js.col(i) << s.topRightCorner<3, 1>(), s(2, 1), s(0, 2), s(1, 0);
-      jb.col(i) << b.topRightCorner<3, 1>(), b(2, 1), b(0, 2), b(1, 0);
-    }
-    // The difference quotient of T(q) is within kDiffError per entry; multiplying by T^-1
-    // (rows of norm <= ~4 here) scales that by 4. The chain's Jacobian in T carries a few
-    // dozen roundings of entries of size <= |J| (about 2 here).
-    const LD tol = 4 * kDiffError + 64 * eps<T>() * (1 + max_abs(js));
-    EXPECT_LE(max_abs(chain.space_jacobian(q).template cast<LD>().eval() - js), tol);
-    EXPECT_LE(max_abs(chain.body_jacobian(q).template cast<LD>().eval() - jb), tol);
-    // J_s = Ad_T J_b, and the body screws give the same forward kinematics from the right.
-    const rigid::SE3<T> tq = chain.forward(q);
-    EXPECT_LE(
-        (chain.space_jacobian(q) - tq.adjoint() * chain.body_jacobian(q)).cwiseAbs().maxCoeff(),
-        256 * eps<T>() * 10);
-    rigid::SE3<T> right = chain.home();
-    const auto body = chain.body_screws();
-    for (int i = 0; i < 6; ++i) right *= rigid::SE3<T>::exp(rigid::Vector6<T>(body.col(i) * q(i)));
-    EXPECT_TRUE(right.is_approx(tq, 256 * eps<T>()));
-  }
-}
-
-TYPED_TEST(ChainTest, ScrewsAndJointCountsAreValidated) {
-  using T = TypeParam;
-  using V3 = rigid::Vector3<T>;
-  using V6 = rigid::Vector6<T>;
-  // A revolute screw: the points of its axis stay fixed; others turn about it.
-  const V6 s = rigid::revolute_screw(V3(T(0), T(0), T(2)), V3(T(1), T(0), T(0)));
-  EXPECT_EQ(s, (V6() << T(0), T(-1), T(0), T(0), T(0), T(1)).finished());
-  const rigid::SE3<T> turn = rigid::SE3<T>::exp(V6(s * (rigid::pi<T>() / 2)));
-  EXPECT_LE((turn * V3(T(1), T(0), T(5)) - V3(T(1), T(0), T(5))).norm(), 8 * eps<T>());
-  EXPECT_LE((turn * V3(T(2), T(0), T(0)) - V3(T(1), T(1), T(0))).norm(), 8 * eps<T>());
-  EXPECT_EQ(rigid::prismatic_screw(V3(T(0), T(3), T(0))),
-            (V6() << T(0), T(1), T(0), T(0), T(0), T(0)).finished());
-  expect_invalid_argument([] { rigid::revolute_screw(V3::Zero(), V3::Zero()); },
-                          {"rigid::revolute_screw", "axis is zero"});
-  expect_invalid_argument(
-      [] { rigid::prismatic_screw(V3(T(1), std::numeric_limits<T>::quiet_NaN(), T(0))); },
-      {"rigid::prismatic_screw", "not finite"});
-  // Non-finite screws, screw matrices without 6 rows and wrong joint counts.
-  expect_invalid_argument(
-      [] {
-        rigid::ScrewChain<T>(
-            std::vector<V6>{V6::Zero(),
-                            (V6() << 0, 0, std::numeric_limits<T>::infinity(), 0, 0, 1).finished()},
-            rigid::SE3<T>());
-      },
-      {"rigid::ScrewChain", "screw 1", "non-finite"});
-  expect_invalid_argument(
-      [] {
-        rigid::ScrewChain<T>(Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>::Zero(5, 2),
-                             rigid::SE3<T>());
-      },
-      {"rigid::ScrewChain", "5x2", "expected 6 rows"});
-  const rigid::ScrewChain<T> chain(
-      std::vector<V6>{rigid::revolute_screw(V3(T(0), T(0), T(1)), V3::Zero()),
-                      rigid::prismatic_screw(V3(T(1), T(0), T(0)))},
-      rigid::SE3<T>());
-  const Eigen::Matrix<T, 3, 1> three(T(0), T(0), T(0));
-  expect_invalid_argument([&] { chain.forward(three); },
-                          {"rigid::ScrewChain::forward", "got 3x1", "expected a vector of 2"});
-  expect_invalid_argument([&] { chain.space_jacobian(Eigen::Matrix<T, 1, 1>(T(0))); },
-                          {"space_jacobian", "got 1x1"});
-  expect_invalid_argument([&] { chain.body_jacobian(Eigen::Matrix<T, Eigen::Dynamic, 1>()); },
-                          {"body_jacobian", "got 0x1"});
-  EXPECT_NO_THROW(chain.forward(Eigen::Matrix<T, 2, 1>(T(0.1), T(0.2))));
-  // An empty chain is the identity; its Jacobians have no columns.
-  const rigid::ScrewChain<T> none;
-  EXPECT_EQ(none.forward(Eigen::Matrix<T, Eigen::Dynamic, 1>()).coeffs(), rigid::SE3<T>().coeffs());
-  EXPECT_EQ(none.space_jacobian(Eigen::Matrix<T, Eigen::Dynamic, 1>()).cols(), 0);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -122,6 +123,45 @@ std::string expect_throws_with(F&& f, const std::string& needle) {
   }
   ADD_FAILURE() << "did not throw; expected a message containing '" << needle << "'";
   return {};
+}
+
+/// Runs f and checks that it throws std::invalid_argument whose message contains each of
+/// `parts`.
+template <class F>
+void expect_invalid_argument(F&& f, const std::vector<std::string>& parts) {
+  try {
+    f();
+    ADD_FAILURE() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    for (const auto& p : parts)
+      EXPECT_NE(what.find(p), std::string::npos) << "message '" << what << "' lacks '" << p << "'";
+  } catch (...) {
+    ADD_FAILURE() << "threw something other than std::invalid_argument";
+  }
+}
+
+/// hat of a 3-vector in long double, written out from the conventions (not the library's).
+inline Eigen::Matrix<Ref, 3, 3> skew(const Eigen::Matrix<Ref, 3, 1>& a) {
+  Eigen::Matrix<Ref, 3, 3> m;
+  m << 0, -a(2), a(1), a(2), 0, -a(0), -a(1), a(0), 0;
+  return m;
+}
+
+/// The homogeneous matrix of the pose stored in `g` (any scalar: 7 scalars qx, qy, qz, qw,
+/// tx, ty, tz), in long double, from the quaternion normalised in long double:
+/// R = I + 2 w hat(u) + 2 hat(u)^2 for (w, u) unit.
+template <class G>
+Eigen::Matrix<Ref, 4, 4> pose_matrix_ref(const G& g) {
+  const auto* d = g.data();
+  Eigen::Matrix<Ref, 4, 1> q;
+  q << Ref(d[0]), Ref(d[1]), Ref(d[2]), Ref(d[3]);
+  q /= std::sqrt(q.squaredNorm());
+  const Eigen::Matrix<Ref, 3, 3> u = skew(q.head<3>());
+  Eigen::Matrix<Ref, 4, 4> m = Eigen::Matrix<Ref, 4, 4>::Identity();
+  m.topLeftCorner<3, 3>() += 2 * q(3) * u + 2 * u * u;
+  m.topRightCorner<3, 1>() = Eigen::Matrix<Ref, 3, 1>(Ref(d[4]), Ref(d[5]), Ref(d[6]));
+  return m;
 }
 
 }  // namespace rigid_test
