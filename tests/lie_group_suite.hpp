@@ -702,6 +702,27 @@ TYPED_TEST_P(LieGroupSuite, MapsAgreeBitForBit) {
     EXPECT_EQ(j1, k1);
     EXPECT_EQ(j2, k2);
     EXPECT_TRUE(cm.is_approx(x, T(0)));
+    // A Map as the other argument, const or mutable, and the mutable Map as this.
+    EXPECT_EQ(m.log(j1), x.log(k1));
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ(y.minus(cm, j1, j2), y.minus(x, k1, k2));
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ(j2, k2);
+    EXPECT_EQ(y.minus(m, j1, j2), y.minus(x, k1, k2));
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ(j2, k2);
+    EXPECT_EQ(y.lminus(m, j1, j2), y.lminus(x, k1, k2));
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ(j2, k2);
+    EXPECT_EQ(y.compose(cm, j1, j2).coeffs(), y.compose(x, k1, k2).coeffs());
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ(j2, k2);
+    EXPECT_EQ(y.between(m, j1, j2).coeffs(), y.between(x, k1, k2).coeffs());
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ(j2, k2);
+    EXPECT_EQ(m.plus(t, j1, j2).coeffs(), x.plus(t, k1, k2).coeffs());
+    EXPECT_EQ(j1, k1);
+    EXPECT_EQ(j2, k2);
     // Writes through the mutable Map land in the wrapped memory, and only there.
     m = y;
     for (int i = 0; i < NP; ++i) EXPECT_EQ(raw[size_t(i)], y.data()[i]) << "assignment, " << i;
