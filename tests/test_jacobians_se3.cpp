@@ -1,4 +1,4 @@
-// Tests of the SE3 Jacobians (se3.hpp, issue 6): every analytic Jacobian against central
+// Tests of the SE3 Jacobians (se3.hpp): every analytic Jacobian against central
 // differences in the tangent spaces, the Lie-group identities that tie them together, and
 // their behaviour at the hard places (identity, tiny rotations, near and at a half turn, large
 // translations).

@@ -268,7 +268,7 @@ TYPED_TEST(SO3Test, JacobiansAgainstNumericalDifferentiation) {
   EXPECT_EQ(R::left_jacobian_inverse(V3<T>::Zero()), M3<T>::Identity());
 }
 
-// Accuracy against long double, over the |w| the issue lists, random axes.
+// Accuracy against long double, over |w| from 0 through tiny and moderate to pi, random axes.
 TYPED_TEST(SO3Test, AccuracyAgainstLongDouble) {
   using T = TypeParam;
   using R = rigid::SO3<T>;
