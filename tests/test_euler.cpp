@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "test_util.hpp"
+
 #ifndef RIGID_TEST_DATA_DIR
 #define RIGID_TEST_DATA_DIR "tests/data"
 #endif
@@ -1034,6 +1036,106 @@ TYPED_TEST(EulerTest, TryFactoriesAgreeWithTheThrowingOnes) {
 // ----------------------------------------------------------------------------------------
 // Names, printing, cast.
 // ----------------------------------------------------------------------------------------
+
+// ---------------------------------------------------------------------------------------------
+// Jacobians: to_so3's E_b and from_so3's E_b^-1, for all 12 sequences, against long double
+// central differences in the tangent space of SO3 (right perturbations R exp(d), differences
+// log(R0^-1 R)).
+// ---------------------------------------------------------------------------------------------
+
+/// Central-difference step: h = 1e-7 balances truncation h^2 |f'''|/6 < 1e-14 |f'''| and
+/// rounding eps_ld |f|/h ~ 1.1e-12 |f|: with |f'''|, |f| at most ~10 on these functions, below
+/// 2e-11 relative to Jacobians of norm >= 1.
+const LD kJacobianStep = 1e-7L;
+
+/// Tolerance of an analytic Jacobian in T against the reference (relative Frobenius error):
+/// a few products of quantities correct to a few ulp, so <= ~20 eps of T; 64 eps leaves 3x
+/// headroom. Plus 2e-11 for the reference (see kJacobianStep).
+template <class T>
+LD jacobian_tolerance() {
+  return 64 * LD(eps<T>()) + LD(2e-11);
+}
+
+TYPED_TEST(EulerTest, JacobiansAgainstCentralDifferences) {
+  using T = TypeParam;
+  // |E_b^-1| <= 1/lock_distance <= 1/cos(1.3) = 3.7 here: 4x the base tolerance.
+  const LD tol = 4 * jacobian_tolerance<T>();
+  for_each_sequence<T>([&](auto tag) {
+    using E = decltype(tag);
+    using EL = rigid::Euler<LD, E::axis0, E::axis1, E::axis2>;
+    using SO3L = rigid::SO3<LD>;
+    using V3L3 = rigid::Vector3<LD>;
+    SCOPED_TRACE(E::name());
+    auto g = rigid_test::make_rng(605);
+    // Principal angles away from the wrap at +-pi and from the lock.
+    std::uniform_real_distribution<double> outer(-2.8, 2.8);
+    std::uniform_real_distribution<double> mid =
+        E::is_proper ? std::uniform_real_distribution<double>(0.27, 2.87)
+                     : std::uniform_real_distribution<double>(-1.3, 1.3);
+    for (int n = 0; n < 10; ++n) {
+      const E e(T(outer(g)), T(mid(g)), T(outer(g)));
+      rigid::Matrix3<T> Jto, Jfrom;
+      const rigid::SO3<T> R = e.to_so3(Jto);
+      const EL eL(V3L3(e.angles().template cast<LD>()));
+      const SO3L R0 = eL.to_so3();
+      const M3L ref_to = rigid_test::numeric_jacobian<3, 3>(
+          [&](const V3L3& da) {
+            return V3L3((R0.inverse() * EL(V3L3(eL.angles() + da)).to_so3()).log());
+          },
+          V3L3(V3L3::Zero()), kJacobianStep);
+      EXPECT_LE(rigid_test::rel_err(Jto, ref_to), tol);
+
+      const E back = E::from_so3(R, Jfrom);
+      EXPECT_LE(rigid_test::max_abs_diff(back.angles(), e.angles()), 64 * LD(eps<T>()));
+      const SO3L RL = R.template cast<LD>();
+      const M3L ref_from = rigid_test::numeric_jacobian<3, 3>(
+          [&](const V3L3& d) { return V3L3(EL::from_so3(SO3L(RL * SO3L::exp(d))).angles()); },
+          V3L3(V3L3::Zero()), kJacobianStep);
+      EXPECT_LE(rigid_test::rel_err(Jfrom, ref_from), tol);
+      EXPECT_LE(rigid_test::max_abs_diff(Jfrom * Jto, rigid::Matrix3<T>::Identity()),
+                64 * LD(eps<T>()));
+      // The same matrix as the rate inversion.
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_LE(rigid_test::max_abs_diff(
+                      back.body_rate_matrix_inverse().col(c),
+                      back.angle_rates_from_body(rigid::Vector3<T>(rigid::Vector3<T>::Unit(c)))),
+                  8 * LD(eps<T>()));
+      }
+    }
+  });
+}
+
+TYPED_TEST(EulerTest, JacobiansAtAndNearGimbalLock) {
+  using T = TypeParam;
+  for_each_sequence<T>([&](auto tag) {
+    using E = decltype(tag);
+    SCOPED_TRACE(E::name());
+    const T lock = E::is_proper ? T(0) : rigid::pi<T>() / T(2);
+    const rigid::SO3<T> R = E(T(0.4), lock, T(-0.7)).to_so3();
+    ASSERT_TRUE(E::from_so3(R).is_gimbal_locked());
+    rigid::Matrix3<T> J = rigid::Matrix3<T>::Zero();
+    // The Jacobian does not exist at the lock: a domain_error naming the sequence and the
+    // call, and J untouched; without a Jacobian the conversion succeeds.
+    rigid_test::expect_throws_with<std::domain_error>(
+        [&] { E::from_so3(R, J); }, std::string("rigid::Euler") + E::name() + "::from_so3");
+    EXPECT_EQ(J, rigid::Matrix3<T>::Zero());
+    EXPECT_NO_THROW(E::from_so3(R, nullptr));
+    rigid::Matrix3<T> Jto;
+    E::from_so3(R).to_so3(Jto);  // angles -> SO3 exists everywhere (rank 2 here)
+    EXPECT_TRUE(Jto.allFinite());
+
+    // 1e-3 from the lock: finite, about 1/1e-3 in size, and the inverse of E_b; the product's
+    // error grows with |E_b^-1| ~ 1e3.
+    const T off = E::is_proper ? T(1e-3) : T(lock - T(1e-3));
+    const E near(T(0.4), off, T(-0.7));
+    const rigid::SO3<T> Rn = near.to_so3(Jto);
+    const E back = E::from_so3(Rn, J);
+    ASSERT_FALSE(back.is_gimbal_locked());
+    EXPECT_TRUE(J.allFinite());
+    EXPECT_LE(rigid_test::max_abs_diff(J * back.body_rate_matrix(), rigid::Matrix3<T>::Identity()),
+              LD(64e3) * LD(eps<T>()));
+  });
+}
 
 TEST(EulerMisc, NamesPrintingAndCast) {
   EXPECT_STREQ(rigid::EulerXYZd::name(), "XYZ");

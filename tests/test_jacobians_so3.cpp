@@ -1,8 +1,7 @@
-// Tests of the Jacobians of SO3 (issue 6), of Quaternion::rotate and of the Euler-angle
-// conversions: every analytic Jacobian against central differences in the tangent spaces,
-// computed in long double, at random points and at the hard places (identity, |w| in
-// {1e-10, 1e-6, 1e-3}, pi - 1e-6, exactly 0 and exactly pi); the Lie-group identities; the
-// OptionalJacobian binding forms; and the README's Gauss-Newton example.
+// Tests of the Jacobians of SO3 and of Quaternion::rotate: every analytic Jacobian against central
+// differences in the tangent spaces, computed in long double, at random points and at the hard
+// places (identity, |w| in {1e-10, 1e-6, 1e-3}, pi - 1e-6, exactly 0 and exactly pi); the Lie-group
+// identities; the OptionalJacobian binding forms; and the README's Gauss-Newton example.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -15,7 +14,6 @@
 #include <vector>
 
 #include "dual.hpp"
-#include "rigid/euler.hpp"
 #include "rigid/quaternion.hpp"
 #include "rigid/so3.hpp"
 #include "test_util.hpp"
@@ -411,101 +409,6 @@ TYPED_TEST(JacobiansSO3, Maps) {
   EXPECT_EQ(a2, c2);
   EXPECT_EQ(mm.log(a1), X.log(b1));
   EXPECT_EQ(a1, b1);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Euler angles: to_so3's Jacobian E_b and from_so3's E_b^-1, for all 12 sequences.
-// ---------------------------------------------------------------------------------------------
-
-template <class T, class F>
-void for_each_sequence(F&& f) {
-  f(rigid::EulerXYZ<T>());
-  f(rigid::EulerXZY<T>());
-  f(rigid::EulerYXZ<T>());
-  f(rigid::EulerYZX<T>());
-  f(rigid::EulerZXY<T>());
-  f(rigid::EulerZYX<T>());
-  f(rigid::EulerXYX<T>());
-  f(rigid::EulerXZX<T>());
-  f(rigid::EulerYXY<T>());
-  f(rigid::EulerYZY<T>());
-  f(rigid::EulerZXZ<T>());
-  f(rigid::EulerZYZ<T>());
-}
-
-TYPED_TEST(JacobiansSO3, EulerAgainstCentralDifferences) {
-  using T = TypeParam;
-  // |E_b^-1| <= 1/lock_distance <= 1/cos(1.3) = 3.7 here: 4x the base tolerance.
-  const Ref tol = 4 * jac_tol<T>();
-  for_each_sequence<T>([&](auto tag) {
-    using E = decltype(tag);
-    using EL = rigid::Euler<L, E::axis0, E::axis1, E::axis2>;
-    SCOPED_TRACE(E::name());
-    auto g = rigid_test::make_rng(605);
-    // Principal angles away from the wrap at +-pi and from the lock.
-    std::uniform_real_distribution<double> outer(-2.8, 2.8);
-    std::uniform_real_distribution<double> mid =
-        E::is_proper ? std::uniform_real_distribution<double>(0.27, 2.87)
-                     : std::uniform_real_distribution<double>(-1.3, 1.3);
-    for (int n = 0; n < 10; ++n) {
-      const E e(T(outer(g)), T(mid(g)), T(outer(g)));
-      M3<T> Jto, Jfrom;
-      const rigid::SO3<T> R = e.to_so3(Jto);
-      const EL eL(V3<L>(e.angles().template cast<L>()));
-      const SO3L R0 = eL.to_so3();
-      const M3<L> ref_to = rigid_test::numeric_jacobian<3, 3>(
-          [&](const V3<L>& da) {
-            return V3<L>((R0.inverse() * EL(V3<L>(eL.angles() + da)).to_so3()).log());
-          },
-          V3<L>(V3<L>::Zero()), kStep);
-      EXPECT_LE(rel_err(Jto, ref_to), tol);
-
-      const E back = E::from_so3(R, Jfrom);
-      EXPECT_LE(max_abs_diff(back.angles(), e.angles()), 64 * Ref(eps<T>()));
-      const M3<L> ref_from =
-          jac_g2v<3>([](const SO3L& x) { return V3<L>(EL::from_so3(x).angles()); }, to_ref(R));
-      EXPECT_LE(rel_err(Jfrom, ref_from), tol);
-      EXPECT_LE(max_abs_diff(Jfrom * Jto, M3<T>::Identity()), 64 * Ref(eps<T>()));
-      // The same matrix as the rate inversion.
-      for (int c = 0; c < 3; ++c) {
-        EXPECT_LE(max_abs_diff(back.body_rate_matrix_inverse().col(c),
-                               back.angle_rates_from_body(V3<T>(V3<T>::Unit(c)))),
-                  8 * Ref(eps<T>()));
-      }
-    }
-  });
-}
-
-TYPED_TEST(JacobiansSO3, EulerAtAndNearGimbalLock) {
-  using T = TypeParam;
-  for_each_sequence<T>([&](auto tag) {
-    using E = decltype(tag);
-    SCOPED_TRACE(E::name());
-    const T lock = E::is_proper ? T(0) : rigid::pi<T>() / T(2);
-    const rigid::SO3<T> R = E(T(0.4), lock, T(-0.7)).to_so3();
-    ASSERT_TRUE(E::from_so3(R).is_gimbal_locked());
-    M3<T> J = M3<T>::Zero();
-    // The Jacobian does not exist at the lock: a domain_error naming the sequence and the
-    // call, and J untouched; without a Jacobian the conversion is as before.
-    rigid_test::expect_throws_with<std::domain_error>(
-        [&] { E::from_so3(R, J); }, std::string("rigid::Euler") + E::name() + "::from_so3");
-    EXPECT_EQ(J, M3<T>::Zero());
-    EXPECT_NO_THROW(E::from_so3(R, nullptr));
-    M3<T> Jto;
-    E::from_so3(R).to_so3(Jto);  // angles -> SO3 exists everywhere (rank 2 here)
-    EXPECT_TRUE(Jto.allFinite());
-
-    // 1e-3 from the lock: finite, about 1/1e-3 in size, and the inverse of E_b; the product's
-    // error grows with |E_b^-1| ~ 1e3.
-    const T off = E::is_proper ? T(1e-3) : T(lock - T(1e-3));
-    const E near(T(0.4), off, T(-0.7));
-    const rigid::SO3<T> Rn = near.to_so3(Jto);
-    const E back = E::from_so3(Rn, J);
-    ASSERT_FALSE(back.is_gimbal_locked());
-    EXPECT_TRUE(J.allFinite());
-    EXPECT_LE(max_abs_diff(J * back.body_rate_matrix(), M3<T>::Identity()),
-              Ref(64e3) * Ref(eps<T>()));
-  });
 }
 
 /// Forward-mode check with the dual-number scalar (which also proves that every Jacobian
