@@ -267,6 +267,387 @@ struct LieGroupKit {
     const Eigen::Matrix<Ref, A::N, A::N> mb = b.matrix().template cast<Ref>();
     return (a.matrix().template cast<Ref>() - mb).norm() / (1 + mb.norm());
   }
+
+  // The tests, one function each (run by the typed tests below).
+
+  static void group_axioms() {
+    auto g = make_rng(1901);
+    const Ref tol = Precision<T>::ulp(16);
+    EXPECT_EQ(G().coeffs(), G::identity().coeffs());
+    EXPECT_EQ(G::identity().matrix(), Mat::Identity());
+    EXPECT_EQ(A::log(G::identity()), Vec::Zero());
+    std::vector<G> xs = S::hard_elements();
+    for (int n = 0; n < 50; ++n) xs.push_back(S::random(g));
+    for (const G& a : xs) {
+      const G b = S::random(g), c = S::random(g);
+      EXPECT_LE(matrix_err((a * b) * c, a * (b * c)), tol);
+      EXPECT_LE(matrix_err(a * G::identity(), a), tol);
+      EXPECT_LE(matrix_err(G::identity() * a, a), tol);
+      EXPECT_LE(matrix_err(a * a.inverse(), G::identity()), tol);
+      EXPECT_LE(matrix_err(a.inverse() * a, G::identity()), tol);
+      EXPECT_LE(matrix_err(a.inverse().inverse(), a), tol);
+      // matrix() is a homomorphism, and the inverse is the matrix inverse.
+      EXPECT_LE(max_abs_diff((a * b).matrix(), a.matrix() * b.matrix()), tol * 4);
+      EXPECT_LE(max_abs_diff(a.inverse().matrix(), a.matrix().inverse()), tol * 4);
+      // compose and between are the products they name; *= is *.
+      EXPECT_EQ(a.compose(b).coeffs(), (a * b).coeffs());
+      EXPECT_LE(matrix_err(a.between(b), a.inverse() * b), tol);
+      G d = a;
+      d *= b;
+      EXPECT_EQ(d.coeffs(), (a * b).coeffs());
+    }
+  }
+
+  static void exp_log_round_trip() {
+    auto g = make_rng(1902);
+    const double pi = 3.141592653589793;
+    // log(exp(tau)) = tau: each a few ulp, the composition 8 ulp relative.
+    std::vector<Vec> taus;
+    for (int n = 0; n < 100; ++n)
+      taus.push_back(
+          S::tangent_with_angle(g, T(std::uniform_real_distribution<double>(0, 3.1)(g))));
+    // Near pi, the offsets T can hold apart from pi (16 ulp of pi or more).
+    for (const double d : {1e-3, 1e-6, 1e-9, 1e-12})
+      if (d > 16 * pi * double(eps<T>()))
+        for (int n = 0; n < 10; ++n) taus.push_back(S::tangent_with_angle(g, T(pi - d)));
+    for (const Vec& tau : taus) {
+      EXPECT_LE(rel_err(A::log(A::exp(tau)), tau), Precision<T>::ulp(8))
+          << "angle " << double(S::angle(tau));
+    }
+    // Tiny tangents, the whole tangent scaled (1e-300 underflows to 0 in float and is skipped).
+    for (const double s : {1e-300, 1e-200, 1e-100, 1e-30, 1e-20, 1e-15, 1e-10, 1e-8}) {
+      for (int n = 0; n < 10; ++n) {
+        const Vec tau = (random_vec<Ref, DoF>(g) * Ref(s)).template cast<T>();
+        if (tau.norm() == 0) continue;
+        EXPECT_LE(rel_err(A::log(A::exp(tau)), tau), Precision<T>::ulp(8)) << "scale " << s;
+      }
+      // A tiny rotation with an O(1) linear part.
+      const Vec tau = S::tangent_with_angle(g, T(s));
+      EXPECT_LE(rel_err(A::log(A::exp(tau)), tau), Precision<T>::ulp(8)) << "angle " << s;
+    }
+    // exp(log(X)) = X for random and hard elements, half turns exactly included (there log
+    // picks one of the two tangents; either maps back to X).
+    std::vector<G> xs = S::hard_elements();
+    for (int n = 0; n < 100; ++n) xs.push_back(S::random(g));
+    for (const G& x : xs) {
+      const Vec l = A::log(x);
+      EXPECT_LE(matrix_err(A::exp(l), x), Precision<T>::ulp(8));
+      EXPECT_LE(S::angle(l), T(pi) * (1 + eps<T>()));
+    }
+  }
+
+  static void hat_vee_and_matrix_exponential() {
+    constexpr int N = A::N;
+    auto g = make_rng(1903);
+    std::vector<Vec> taus;
+    for (int n = 0; n < 40; ++n) taus.push_back(random_vec<T, DoF>(g, 2.0));
+    for (const double a : {0.0, 1e-10, 1e-6, 1e-3, 1.0, 3.0, 3.141592653589793, 4.0, 20.0})
+      taus.push_back(S::tangent_with_angle(g, T(a)));
+    for (const Vec& tau : taus) {
+      const Vec sigma = random_vec<T, DoF>(g);
+      EXPECT_EQ(A::vee(A::hat(tau)), tau);
+      // hat is linear (exact up to the rounding of one addition per entry).
+      EXPECT_LE(max_abs_diff(A::hat(Vec(tau + sigma)), A::hat(tau) + A::hat(sigma)),
+                Precision<T>::ulp(2) * (1 + Ref(tau.norm() + sigma.norm())));
+      // exp(tau).matrix() = expm(hat(tau)): relative to the size of the matrix (the translation
+      // of SE3 grows with the tangent). 16 ulp: exp's coefficients are a few ulp each.
+      const Eigen::Matrix<Ref, N, N> expected = expm<N>(A::hat(tau).template cast<Ref>());
+      EXPECT_LE(max_abs_diff(A::exp(tau).matrix(), expected),
+                Precision<T>::ulp(16) * (1 + expected.norm()))
+          << "tau = " << tau.transpose();
+    }
+  }
+
+  static void adjoint_identities() {
+    auto g = make_rng(1904);
+    const Ref tol = Precision<T>::ulp(32);
+    std::vector<G> xs = S::hard_elements();
+    for (int n = 0; n < 50; ++n) xs.push_back(S::random(g));
+    for (const G& x : xs) {
+      const G y = S::random(g);
+      const Vec tau = random_vec<T, DoF>(g);
+      const Jac ad = x.adjoint();
+      // X exp(tau) X^-1 = exp(Ad_X tau), and Ad_X tau = vee(X hat(tau) X^-1).
+      EXPECT_LE(matrix_err(x * A::exp(tau) * x.inverse(), A::exp(Vec(ad * tau))), tol);
+      EXPECT_LE(max_abs_diff(A::vee(x.matrix() * A::hat(tau) * x.inverse().matrix()), ad * tau),
+                tol);
+      // Ad_{XY} = Ad_X Ad_Y; Ad_{X^-1} = Ad_X^-1.
+      EXPECT_LE(max_abs_diff((x * y).adjoint(), ad * y.adjoint()), tol);
+      EXPECT_LE(max_abs_diff(x.inverse().adjoint() * ad, Jac::Identity()), tol);
+      EXPECT_LE(max_abs_diff(x.inverse().adjoint(), ad.inverse()), tol);
+      // apply_adjoint is Ad_X tau without the matrix.
+      EXPECT_LE(max_abs_diff(x.apply_adjoint(tau), ad * tau), tol);
+    }
+  }
+
+  static void jacobians_of_exp_log_inverse() {
+    constexpr int D = DoF;
+    auto g = make_rng(1905);
+    const Ref tol = Precision<T>::jacobian();
+    for (const Vec& tau : jacobian_tangents(g)) {
+      SCOPED_TRACE(::testing::Message() << "angle " << double(S::angle(tau)));
+      const G x = G::exp(tau);
+      const GL xl = ref(x);
+      const VecL taul = ref(tau);
+      Jac j;
+      G::exp(tau, j);
+      EXPECT_LE(rel_err(j, num_jac<D, D>([](const VecL& v) { return AL::exp(v); }, taul)), tol)
+          << "exp";
+      x.log(j);
+      EXPECT_LE(rel_err(j, num_jac<D, D>([](const GL& y) { return AL::log(y); }, xl)), tol)
+          << "log";
+      x.inverse(j);
+      EXPECT_LE(rel_err(j, num_jac<D, D>([](const GL& y) { return GL(y.inverse()); }, xl)), tol)
+          << "inverse";
+      // J_r(tau): exp(tau + d) = exp(tau) exp(J_r d); J_l(tau): exp(tau + d) = exp(J_l d) exp(tau).
+      const GL e = AL::exp(taul);
+      const auto jr =
+          num_jac<D, D>([&](const VecL& v) { return AL::log(GL(e.inverse() * AL::exp(v))); }, taul);
+      const auto jl =
+          num_jac<D, D>([&](const VecL& v) { return AL::log(GL(AL::exp(v) * e.inverse())); }, taul);
+      EXPECT_LE(rel_err(G::right_jacobian(tau), jr), tol) << "right_jacobian";
+      EXPECT_LE(rel_err(G::left_jacobian(tau), jl), tol) << "left_jacobian";
+      // J_r^-1(tau) = d log(exp(tau) exp(d)) / d d; J_l^-1(tau) = d log(exp(d) exp(tau)) / d d.
+      const VecL zero = VecL::Zero();
+      const auto jri =
+          num_jac<D, D>([&](const VecL& d) { return AL::log(GL(e * AL::exp(d))); }, zero);
+      const auto jli =
+          num_jac<D, D>([&](const VecL& d) { return AL::log(GL(AL::exp(d) * e)); }, zero);
+      EXPECT_LE(rel_err(G::right_jacobian_inverse(tau), jri), tol) << "right_jacobian_inverse";
+      EXPECT_LE(rel_err(G::left_jacobian_inverse(tau), jli), tol) << "left_jacobian_inverse";
+      // The analytic ones among themselves: J_r J_r^-1 = I, J_l = Ad_exp(tau) J_r, J_l(tau) =
+      // J_r(-tau), and exp's and log's Jacobians are J_r and J_r^-1.
+      EXPECT_LE(
+          max_abs_diff(G::right_jacobian(tau) * G::right_jacobian_inverse(tau), Jac::Identity()),
+          Precision<T>::ulp(64));
+      EXPECT_LE(
+          max_abs_diff(G::left_jacobian(tau) * G::left_jacobian_inverse(tau), Jac::Identity()),
+          Precision<T>::ulp(64));
+      EXPECT_LE(rel_err(G::left_jacobian(tau), x.adjoint() * G::right_jacobian(tau)),
+                Precision<T>::ulp(64));
+      EXPECT_EQ(G::left_jacobian(tau), G::right_jacobian(Vec(-tau)));
+      G::exp(tau, j);
+      EXPECT_LE(rel_err(j, G::right_jacobian(tau)), Precision<T>::ulp(64));
+    }
+  }
+
+  static void jacobians_of_binary_operations() {
+    constexpr int D = DoF;
+    auto g = make_rng(1906);
+    const Ref tol = Precision<T>::jacobian();
+    for (const Vec& tau : jacobian_tangents(g)) {
+      SCOPED_TRACE(::testing::Message() << "angle " << double(S::angle(tau)));
+      // The operations are taken where their result's tangent is tau: B = A exp(tau),
+      // C = exp(tau) A; compose and between at X = exp(tau) and a second element Y.
+      const G a = S::random(g), x = G::exp(tau), y = S::random(g);
+      const G b = a * x, c = x * a;
+      const GL al = ref(a), bl = ref(b), cl = ref(c), xl = ref(x), yl = ref(y);
+      const VecL taul = ref(tau);
+      Jac j1, j2;
+
+      x.compose(y, j1, j2);
+      EXPECT_LE(rel_err(j1, num_jac<D, D>([&](const GL& u) { return GL(u * yl); }, xl)), tol)
+          << "compose, this";
+      EXPECT_LE(rel_err(j2, num_jac<D, D>([&](const GL& u) { return GL(xl * u); }, yl)), tol)
+          << "compose, other";
+      a.between(b, j1, j2);
+      EXPECT_LE(rel_err(j1, num_jac<D, D>([&](const GL& u) { return GL(u.inverse() * bl); }, al)),
+                tol)
+          << "between, this";
+      EXPECT_LE(rel_err(j2, num_jac<D, D>([&](const GL& u) { return GL(al.inverse() * u); }, bl)),
+                tol)
+          << "between, other";
+      a.plus(A::from_vec(tau), j1, j2);
+      EXPECT_LE(rel_err(j1, num_jac<D, D>([&](const GL& u) { return GL(u * AL::exp(taul)); }, al)),
+                tol)
+          << "plus, this";
+      EXPECT_LE(
+          rel_err(j2, num_jac<D, D>([&](const VecL& v) { return GL(al * AL::exp(v)); }, taul)), tol)
+          << "plus, tangent";
+      b.minus(a, j1, j2);
+      EXPECT_LE(rel_err(j1, num_jac<D, D>(
+                                [&](const GL& u) { return AL::log(GL(al.inverse() * u)); }, bl)),
+                tol)
+          << "minus, this";
+      EXPECT_LE(rel_err(j2, num_jac<D, D>(
+                                [&](const GL& u) { return AL::log(GL(u.inverse() * bl)); }, al)),
+                tol)
+          << "minus, other";
+      a.lplus(A::from_vec(tau), j1, j2);
+      EXPECT_LE(rel_err(j1, num_jac<D, D>([&](const GL& u) { return GL(AL::exp(taul) * u); }, al)),
+                tol)
+          << "lplus, this";
+      EXPECT_LE(
+          rel_err(j2, num_jac<D, D>([&](const VecL& v) { return GL(AL::exp(v) * al); }, taul)), tol)
+          << "lplus, tangent";
+      c.lminus(a, j1, j2);
+      EXPECT_LE(rel_err(j1, num_jac<D, D>(
+                                [&](const GL& u) { return AL::log(GL(u * al.inverse())); }, cl)),
+                tol)
+          << "lminus, this";
+      EXPECT_LE(rel_err(j2, num_jac<D, D>(
+                                [&](const GL& u) { return AL::log(GL(cl * u.inverse())); }, al)),
+                tol)
+          << "lminus, other";
+      // interpolate(a, b, t) = a exp(t log(a^-1 b)). At t = 1 the result is b whatever a is:
+      // J_a is zero, and held absolutely (a relative error of a zero matrix means nothing).
+      for (const T t : {T(0), T(0.3), T(1)}) {
+        const Ref tl = Ref(t);
+        interpolate(a, b, t, j1, j2);
+        const auto ja = num_jac<D, D>(
+            [&](const GL& u) { return GL(u * AL::exp(VecL(tl * AL::log(GL(u.inverse() * bl))))); },
+            al);
+        EXPECT_LE(t == T(1) ? max_abs_diff(j1, ja) : rel_err(j1, ja), tol)
+            << "interpolate, a, t = " << double(t);
+        EXPECT_LE(
+            rel_err(j2, num_jac<D, D>(
+                            [&](const GL& u) {
+                              return GL(al * AL::exp(VecL(tl * AL::log(GL(al.inverse() * u)))));
+                            },
+                            bl)),
+            tol)
+            << "interpolate, b, t = " << double(t);
+      }
+    }
+  }
+
+  static void jacobians_of_actions() {
+    constexpr int D = DoF;
+    constexpr int P = PointDim;
+    using PointL = Eigen::Matrix<Ref, P, 1>;
+    auto g = make_rng(1907);
+    const Ref tol = Precision<T>::jacobian();
+    for (const Vec& tau : jacobian_tangents(g)) {
+      SCOPED_TRACE(::testing::Message() << "angle " << double(S::angle(tau)));
+      const G x = G::exp(tau);
+      const GL xl = ref(x);
+      const Point p = random_vec<T, P>(g, 2.0);
+      const PointL pl = p.template cast<Ref>();
+      Eigen::Matrix<T, P, D> jx;
+      Eigen::Matrix<T, P, P> jp;
+      x.act(p, jx, jp);
+      EXPECT_LE(rel_err(jx, num_jac<P, D>([&](const GL& u) { return PointL(u * pl); }, xl)), tol)
+          << "act, this";
+      EXPECT_LE(rel_err(jp, num_jac<P, P>([&](const PointL& q) { return PointL(xl * q); }, pl)),
+                tol)
+          << "act, point";
+      // The adjoint action, differenced through the matrix Ad (an independent path).
+      const Vec sigma = random_vec<T, D>(g);
+      const VecL sigmal = ref(sigma);
+      Jac j1, j2;
+      x.apply_adjoint(sigma, j1, j2);
+      EXPECT_LE(
+          rel_err(j1, num_jac<D, D>([&](const GL& u) { return VecL(u.adjoint() * sigmal); }, xl)),
+          tol)
+          << "apply_adjoint, this";
+      EXPECT_LE(
+          rel_err(j2, num_jac<D, D>([&](const VecL& s) { return VecL(xl.adjoint() * s); }, sigmal)),
+          tol)
+          << "apply_adjoint, tangent";
+    }
+  }
+
+  static void jacobians_leave_values_unchanged() {
+    constexpr int P = PointDim;
+    auto g = make_rng(1908);
+    for (const Vec& tau : jacobian_tangents(g)) {
+      const G a = S::random(g), x = G::exp(tau);
+      const Point p = random_vec<T, P>(g);
+      const auto t = A::from_vec(tau);
+      Jac j1, j2;
+      Eigen::Matrix<T, P, DoF> jx;
+      Eigen::Matrix<T, P, P> jp;
+      EXPECT_EQ(G::exp(t, j1).coeffs(), G::exp(t).coeffs());
+      EXPECT_EQ(x.log(j1), x.log());
+      EXPECT_EQ(x.inverse(j1).coeffs(), x.inverse().coeffs());
+      EXPECT_EQ(a.compose(x, j1, j2).coeffs(), a.compose(x).coeffs());
+      EXPECT_EQ(a.between(x, j1, j2).coeffs(), a.between(x).coeffs());
+      EXPECT_EQ(a.plus(t, j1, j2).coeffs(), a.plus(t).coeffs());
+      EXPECT_EQ(x.minus(a, j1, j2), x.minus(a));
+      EXPECT_EQ(a.lplus(t, j1, j2).coeffs(), a.lplus(t).coeffs());
+      EXPECT_EQ(x.lminus(a, j1, j2), x.lminus(a));
+      EXPECT_EQ(x.act(p, jx, jp), x.act(p));
+      EXPECT_EQ(x.apply_adjoint(tau, j1, j2), x.apply_adjoint(tau));
+      EXPECT_EQ(interpolate(a, x, T(0.3), j1, j2).coeffs(), interpolate(a, x, T(0.3)).coeffs());
+    }
+  }
+
+  static void maps_agree_bit_for_bit() {
+    constexpr int P = PointDim;
+    constexpr int NP = A::num_parameters;
+    auto g = make_rng(1909);
+    for (int n = 0; n < 20; ++n) {
+      const G x = S::random(g), y = S::random(g);
+      const Vec tau = S::tangent_with_angle(g, T(std::uniform_real_distribution<double>(0, 3)(g)));
+      const auto t = A::from_vec(tau);
+      const Point p = random_vec<T, P>(g);
+      std::array<T, NP> raw{}, raw_y{};
+      std::copy(x.data(), x.data() + NP, raw.begin());
+      std::copy(y.data(), y.data() + NP, raw_y.begin());
+      const Eigen::Map<const G> cm(raw.data());
+      Eigen::Map<G> m(raw.data());
+      const Eigen::Map<const G> ym(raw_y.data());
+      EXPECT_EQ(cm.data(), raw.data());
+      EXPECT_EQ(cm.coeffs(), x.coeffs());
+      EXPECT_EQ(cm.matrix(), x.matrix());
+      EXPECT_EQ(m.matrix(), x.matrix());
+      EXPECT_EQ(cm.adjoint(), x.adjoint());
+      // Each pair: the result through a Map (Jacobians j1, j2) and through the owned element
+      // (k1, k2), bit-identical, Jacobians included.
+      Jac j1 = Jac::Zero(), j2 = Jac::Zero(), k1 = Jac::Zero(), k2 = Jac::Zero();
+      const auto same = [&](const auto& through_map, const auto& owned) {
+        EXPECT_EQ(through_map, owned);
+        EXPECT_EQ(j1, k1);
+        EXPECT_EQ(j2, k2);
+      };
+      same(cm.log(j1), x.log(k1));
+      same(m.log(j1), x.log(k1));
+      same(cm.inverse(j1).coeffs(), x.inverse(k1).coeffs());
+      same((cm * ym).coeffs(), (x * y).coeffs());
+      same((m * y).coeffs(), (x * y).coeffs());
+      same((x * ym).coeffs(), (x * y).coeffs());
+      same(cm.compose(ym, j1, j2).coeffs(), x.compose(y, k1, k2).coeffs());
+      same(cm.between(ym, j1, j2).coeffs(), x.between(y, k1, k2).coeffs());
+      same(cm.plus(t, j1, j2).coeffs(), x.plus(t, k1, k2).coeffs());
+      same(m.plus(t, j1, j2).coeffs(), x.plus(t, k1, k2).coeffs());
+      same(cm.minus(ym, j1, j2), x.minus(y, k1, k2));
+      same(cm.lplus(t, j1, j2).coeffs(), x.lplus(t, k1, k2).coeffs());
+      same(cm.lminus(ym, j1, j2), x.lminus(y, k1, k2));
+      same(cm.apply_adjoint(tau, j1, j2), x.apply_adjoint(tau, k1, k2));
+      same(interpolate(cm, ym, T(0.3), j1, j2).coeffs(),
+           interpolate(x, y, T(0.3), k1, k2).coeffs());
+      // A Map as the other argument, const or mutable.
+      same(y.minus(cm, j1, j2), y.minus(x, k1, k2));
+      same(y.minus(m, j1, j2), y.minus(x, k1, k2));
+      same(y.lminus(m, j1, j2), y.lminus(x, k1, k2));
+      same(y.compose(cm, j1, j2).coeffs(), y.compose(x, k1, k2).coeffs());
+      same(y.between(m, j1, j2).coeffs(), y.between(x, k1, k2).coeffs());
+      Eigen::Matrix<T, P, DoF> jx, kx;
+      Eigen::Matrix<T, P, P> jp, kp;
+      EXPECT_EQ(cm.act(p, jx, jp), x.act(p, kx, kp));
+      EXPECT_EQ(jx, kx);
+      EXPECT_EQ(jp, kp);
+      EXPECT_EQ(cm * p, x * p);
+      EXPECT_TRUE(cm.is_approx(x, T(0)));
+      // Writes through the mutable Map land in the wrapped memory, and only there.
+      m = y;
+      for (int i = 0; i < NP; ++i) EXPECT_EQ(raw[size_t(i)], y.data()[i]) << "assignment, " << i;
+      m *= x;
+      const G yx = y * x;
+      for (int i = 0; i < NP; ++i) EXPECT_EQ(raw[size_t(i)], yx.data()[i]) << "*=, " << i;
+      EXPECT_EQ(cm.coeffs(), yx.coeffs());  // the const view sees the write
+      T* w = m.data();
+      EXPECT_EQ(w, raw.data());
+      // A Map over a buffer with more room writes exactly num_parameters scalars.
+      std::array<T, NP + 2> padded;
+      padded.fill(T(7));
+      Eigen::Map<G> pm(padded.data() + 1);
+      pm = x;
+      EXPECT_EQ(padded[0], T(7));
+      EXPECT_EQ(padded[NP + 1], T(7));
+      EXPECT_EQ(G(pm).coeffs(), x.coeffs());
+    }
+  }
 };
 
 template <class G>
@@ -274,473 +655,24 @@ class LieGroupSuite : public ::testing::Test {};
 
 TYPED_TEST_SUITE_P(LieGroupSuite);
 
-TYPED_TEST_P(LieGroupSuite, GroupAxioms) {
-  using G = TypeParam;
-  using Su = LieGroupKit<G>;
-  using T = typename Su::T;
-  using Mat = typename Su::Mat;
-  auto g = make_rng(1901);
-  const Ref tol = Precision<T>::ulp(16);
-  EXPECT_EQ(G().coeffs(), G::identity().coeffs());
-  EXPECT_EQ(G::identity().matrix(), Mat::Identity());
-  EXPECT_EQ(Su::A::log(G::identity()), Su::Vec::Zero());
-  std::vector<G> xs = Su::S::hard_elements();
-  for (int n = 0; n < 50; ++n) xs.push_back(Su::S::random(g));
-  for (const G& a : xs) {
-    const G b = Su::S::random(g), c = Su::S::random(g);
-    EXPECT_LE(Su::matrix_err((a * b) * c, a * (b * c)), tol);
-    EXPECT_LE(Su::matrix_err(a * G::identity(), a), tol);
-    EXPECT_LE(Su::matrix_err(G::identity() * a, a), tol);
-    EXPECT_LE(Su::matrix_err(a * a.inverse(), G::identity()), tol);
-    EXPECT_LE(Su::matrix_err(a.inverse() * a, G::identity()), tol);
-    EXPECT_LE(Su::matrix_err(a.inverse().inverse(), a), tol);
-    // matrix() is a homomorphism, and the inverse is the matrix inverse.
-    EXPECT_LE(max_abs_diff((a * b).matrix(), a.matrix() * b.matrix()), tol * 4);
-    EXPECT_LE(max_abs_diff(a.inverse().matrix(), a.matrix().inverse()), tol * 4);
-    // compose and between are the products they name; *= is *.
-    EXPECT_EQ(a.compose(b).coeffs(), (a * b).coeffs());
-    EXPECT_LE(Su::matrix_err(a.between(b), a.inverse() * b), tol);
-    G d = a;
-    d *= b;
-    EXPECT_EQ(d.coeffs(), (a * b).coeffs());
-  }
-}
-
-TYPED_TEST_P(LieGroupSuite, ExpLogRoundTrip) {
-  using G = TypeParam;
-  using Su = LieGroupKit<G>;
-  using T = typename Su::T;
-  using Vec = typename Su::Vec;
-  using A = typename Su::A;
-  auto g = make_rng(1902);
-  const double pi = 3.141592653589793;
-  // log(exp(tau)) = tau: each a few ulp, the composition 8 ulp relative.
-  std::vector<Vec> taus;
-  for (int n = 0; n < 100; ++n)
-    taus.push_back(
-        Su::S::tangent_with_angle(g, T(std::uniform_real_distribution<double>(0, 3.1)(g))));
-  // Near pi, the offsets T can hold apart from pi (16 ulp of pi or more).
-  for (const double d : {1e-3, 1e-6, 1e-9, 1e-12})
-    if (d > 16 * pi * double(eps<T>()))
-      for (int n = 0; n < 10; ++n) taus.push_back(Su::S::tangent_with_angle(g, T(pi - d)));
-  for (const Vec& tau : taus) {
-    EXPECT_LE(rel_err(A::log(A::exp(tau)), tau), Precision<T>::ulp(8))
-        << "angle " << double(Su::S::angle(tau));
-  }
-  // Tiny tangents, the whole tangent scaled (1e-300 underflows to 0 in float and is skipped).
-  for (const double s : {1e-300, 1e-200, 1e-100, 1e-30, 1e-20, 1e-15, 1e-10, 1e-8}) {
-    for (int n = 0; n < 10; ++n) {
-      const Vec tau = (random_vec<Ref, Su::DoF>(g) * Ref(s)).template cast<T>();
-      if (tau.norm() == 0) continue;
-      EXPECT_LE(rel_err(A::log(A::exp(tau)), tau), Precision<T>::ulp(8)) << "scale " << s;
-    }
-    // A tiny rotation with an O(1) linear part.
-    const Vec tau = Su::S::tangent_with_angle(g, T(s));
-    EXPECT_LE(rel_err(A::log(A::exp(tau)), tau), Precision<T>::ulp(8)) << "angle " << s;
-  }
-  // exp(log(X)) = X for random and hard elements, half turns exactly included (there log
-  // picks one of the two tangents; either maps back to X).
-  std::vector<G> xs = Su::S::hard_elements();
-  for (int n = 0; n < 100; ++n) xs.push_back(Su::S::random(g));
-  for (const G& x : xs) {
-    const Vec l = A::log(x);
-    EXPECT_LE(Su::matrix_err(A::exp(l), x), Precision<T>::ulp(8));
-    EXPECT_LE(Su::S::angle(l), T(pi) * (1 + eps<T>()));
-  }
-}
-
+TYPED_TEST_P(LieGroupSuite, GroupAxioms) { LieGroupKit<TypeParam>::group_axioms(); }
+TYPED_TEST_P(LieGroupSuite, ExpLogRoundTrip) { LieGroupKit<TypeParam>::exp_log_round_trip(); }
 TYPED_TEST_P(LieGroupSuite, HatVeeAndMatrixExponential) {
-  using G = TypeParam;
-  using Su = LieGroupKit<G>;
-  using T = typename Su::T;
-  using Vec = typename Su::Vec;
-  using A = typename Su::A;
-  constexpr int N = A::N;
-  auto g = make_rng(1903);
-  std::vector<Vec> taus;
-  for (int n = 0; n < 40; ++n) taus.push_back(random_vec<T, Su::DoF>(g, 2.0));
-  for (const double a : {0.0, 1e-10, 1e-6, 1e-3, 1.0, 3.0, 3.141592653589793, 4.0, 20.0})
-    taus.push_back(Su::S::tangent_with_angle(g, T(a)));
-  for (const Vec& tau : taus) {
-    const Vec sigma = random_vec<T, Su::DoF>(g);
-    EXPECT_EQ(A::vee(A::hat(tau)), tau);
-    // hat is linear (exact up to the rounding of one addition per entry).
-    EXPECT_LE(max_abs_diff(A::hat(Vec(tau + sigma)), A::hat(tau) + A::hat(sigma)),
-              Precision<T>::ulp(2) * (1 + Ref(tau.norm() + sigma.norm())));
-    // exp(tau).matrix() = expm(hat(tau)): relative to the size of the matrix (the translation
-    // of SE3 grows with the tangent). 16 ulp: exp's coefficients are a few ulp each.
-    const Eigen::Matrix<Ref, N, N> ref = expm<N>(A::hat(tau).template cast<Ref>());
-    EXPECT_LE(max_abs_diff(A::exp(tau).matrix(), ref), Precision<T>::ulp(16) * (1 + ref.norm()))
-        << "tau = " << tau.transpose();
-  }
+  LieGroupKit<TypeParam>::hat_vee_and_matrix_exponential();
 }
-
-TYPED_TEST_P(LieGroupSuite, AdjointIdentities) {
-  using G = TypeParam;
-  using Su = LieGroupKit<G>;
-  using T = typename Su::T;
-  using Vec = typename Su::Vec;
-  using Jac = typename Su::Jac;
-  using A = typename Su::A;
-  auto g = make_rng(1904);
-  const Ref tol = Precision<T>::ulp(32);
-  std::vector<G> xs = Su::S::hard_elements();
-  for (int n = 0; n < 50; ++n) xs.push_back(Su::S::random(g));
-  for (const G& x : xs) {
-    const G y = Su::S::random(g);
-    const Vec tau = random_vec<T, Su::DoF>(g);
-    const Jac ad = x.adjoint();
-    // X exp(tau) X^-1 = exp(Ad_X tau), and Ad_X tau = vee(X hat(tau) X^-1).
-    EXPECT_LE(Su::matrix_err(x * A::exp(tau) * x.inverse(), A::exp(Vec(ad * tau))), tol);
-    EXPECT_LE(max_abs_diff(A::vee(x.matrix() * A::hat(tau) * x.inverse().matrix()), ad * tau), tol);
-    // Ad_{XY} = Ad_X Ad_Y; Ad_{X^-1} = Ad_X^-1.
-    EXPECT_LE(max_abs_diff((x * y).adjoint(), ad * y.adjoint()), tol);
-    EXPECT_LE(max_abs_diff(x.inverse().adjoint() * ad, Jac::Identity()), tol);
-    EXPECT_LE(max_abs_diff(x.inverse().adjoint(), ad.inverse()), tol);
-    // apply_adjoint is Ad_X tau without the matrix.
-    EXPECT_LE(max_abs_diff(x.apply_adjoint(tau), ad * tau), tol);
-  }
-}
-
+TYPED_TEST_P(LieGroupSuite, AdjointIdentities) { LieGroupKit<TypeParam>::adjoint_identities(); }
 TYPED_TEST_P(LieGroupSuite, JacobiansOfExpLogInverse) {
-  using G = TypeParam;
-  using Su = LieGroupKit<G>;
-  using T = typename Su::T;
-  using Vec = typename Su::Vec;
-  using Jac = typename Su::Jac;
-  using GL = typename Su::GL;
-  using VecL = typename Su::VecL;
-  using AL = typename Su::AL;
-  constexpr int D = Su::DoF;
-  auto g = make_rng(1905);
-  const Ref tol = Precision<T>::jacobian();
-  for (const Vec& tau : Su::jacobian_tangents(g)) {
-    SCOPED_TRACE(::testing::Message() << "angle " << double(Su::S::angle(tau)));
-    const G x = G::exp(tau);
-    const GL xl = Su::ref(x);
-    const VecL taul = Su::ref(tau);
-    Jac j;
-    G::exp(tau, j);
-    EXPECT_LE(
-        rel_err(j, Su::template num_jac<D, D>([](const VecL& v) { return AL::exp(v); }, taul)), tol)
-        << "exp";
-    x.log(j);
-    EXPECT_LE(rel_err(j, Su::template num_jac<D, D>([](const GL& y) { return AL::log(y); }, xl)),
-              tol)
-        << "log";
-    x.inverse(j);
-    EXPECT_LE(
-        rel_err(j, Su::template num_jac<D, D>([](const GL& y) { return GL(y.inverse()); }, xl)),
-        tol)
-        << "inverse";
-    // J_r(tau): exp(tau + d) = exp(tau) exp(J_r d); J_l(tau): exp(tau + d) = exp(J_l d) exp(tau).
-    const GL e = AL::exp(taul);
-    const auto jr = Su::template num_jac<D, D>(
-        [&](const VecL& v) { return AL::log(GL(e.inverse() * AL::exp(v))); }, taul);
-    const auto jl = Su::template num_jac<D, D>(
-        [&](const VecL& v) { return AL::log(GL(AL::exp(v) * e.inverse())); }, taul);
-    EXPECT_LE(rel_err(G::right_jacobian(tau), jr), tol) << "right_jacobian";
-    EXPECT_LE(rel_err(G::left_jacobian(tau), jl), tol) << "left_jacobian";
-    // J_r^-1(tau) = d log(exp(tau) exp(d)) / d d; J_l^-1(tau) = d log(exp(d) exp(tau)) / d d.
-    const VecL zero = VecL::Zero();
-    const auto jri = Su::template num_jac<D, D>(
-        [&](const VecL& d) { return AL::log(GL(e * AL::exp(d))); }, zero);
-    const auto jli = Su::template num_jac<D, D>(
-        [&](const VecL& d) { return AL::log(GL(AL::exp(d) * e)); }, zero);
-    EXPECT_LE(rel_err(G::right_jacobian_inverse(tau), jri), tol) << "right_jacobian_inverse";
-    EXPECT_LE(rel_err(G::left_jacobian_inverse(tau), jli), tol) << "left_jacobian_inverse";
-    // The analytic ones among themselves: J_r J_r^-1 = I, J_l = Ad_exp(tau) J_r, J_l(tau) =
-    // J_r(-tau), and exp's and log's Jacobians are J_r and J_r^-1.
-    EXPECT_LE(
-        max_abs_diff(G::right_jacobian(tau) * G::right_jacobian_inverse(tau), Jac::Identity()),
-        Precision<T>::ulp(64));
-    EXPECT_LE(max_abs_diff(G::left_jacobian(tau) * G::left_jacobian_inverse(tau), Jac::Identity()),
-              Precision<T>::ulp(64));
-    EXPECT_LE(rel_err(G::left_jacobian(tau), x.adjoint() * G::right_jacobian(tau)),
-              Precision<T>::ulp(64));
-    EXPECT_EQ(G::left_jacobian(tau), G::right_jacobian(Vec(-tau)));
-    G::exp(tau, j);
-    EXPECT_LE(rel_err(j, G::right_jacobian(tau)), Precision<T>::ulp(64));
-  }
+  LieGroupKit<TypeParam>::jacobians_of_exp_log_inverse();
 }
-
 TYPED_TEST_P(LieGroupSuite, JacobiansOfBinaryOperations) {
-  using G = TypeParam;
-  using Su = LieGroupKit<G>;
-  using T = typename Su::T;
-  using Vec = typename Su::Vec;
-  using Jac = typename Su::Jac;
-  using GL = typename Su::GL;
-  using VecL = typename Su::VecL;
-  using AL = typename Su::AL;
-  constexpr int D = Su::DoF;
-  auto g = make_rng(1906);
-  const Ref tol = Precision<T>::jacobian();
-  for (const Vec& tau : Su::jacobian_tangents(g)) {
-    SCOPED_TRACE(::testing::Message() << "angle " << double(Su::S::angle(tau)));
-    // The operations are taken where their result's tangent is tau: B = A exp(tau),
-    // C = exp(tau) A; compose and between at X = exp(tau) and a second element Y.
-    const G a = Su::S::random(g), x = G::exp(tau), y = Su::S::random(g);
-    const G b = a * x, c = x * a;
-    const GL al = Su::ref(a), bl = Su::ref(b), cl = Su::ref(c), xl = Su::ref(x), yl = Su::ref(y);
-    const VecL taul = Su::ref(tau);
-    Jac j1, j2;
-
-    x.compose(y, j1, j2);
-    EXPECT_LE(rel_err(j1, Su::template num_jac<D, D>([&](const GL& u) { return GL(u * yl); }, xl)),
-              tol)
-        << "compose, this";
-    EXPECT_LE(rel_err(j2, Su::template num_jac<D, D>([&](const GL& u) { return GL(xl * u); }, yl)),
-              tol)
-        << "compose, other";
-    a.between(b, j1, j2);
-    EXPECT_LE(rel_err(j1, Su::template num_jac<D, D>(
-                              [&](const GL& u) { return GL(u.inverse() * bl); }, al)),
-              tol)
-        << "between, this";
-    EXPECT_LE(rel_err(j2, Su::template num_jac<D, D>(
-                              [&](const GL& u) { return GL(al.inverse() * u); }, bl)),
-              tol)
-        << "between, other";
-    a.plus(Su::A::from_vec(tau), j1, j2);
-    EXPECT_LE(rel_err(j1, Su::template num_jac<D, D>(
-                              [&](const GL& u) { return GL(u * AL::exp(taul)); }, al)),
-              tol)
-        << "plus, this";
-    EXPECT_LE(rel_err(j2, Su::template num_jac<D, D>(
-                              [&](const VecL& v) { return GL(al * AL::exp(v)); }, taul)),
-              tol)
-        << "plus, tangent";
-    b.minus(a, j1, j2);
-    EXPECT_LE(rel_err(j1, Su::template num_jac<D, D>(
-                              [&](const GL& u) { return AL::log(GL(al.inverse() * u)); }, bl)),
-              tol)
-        << "minus, this";
-    EXPECT_LE(rel_err(j2, Su::template num_jac<D, D>(
-                              [&](const GL& u) { return AL::log(GL(u.inverse() * bl)); }, al)),
-              tol)
-        << "minus, other";
-    a.lplus(Su::A::from_vec(tau), j1, j2);
-    EXPECT_LE(rel_err(j1, Su::template num_jac<D, D>(
-                              [&](const GL& u) { return GL(AL::exp(taul) * u); }, al)),
-              tol)
-        << "lplus, this";
-    EXPECT_LE(rel_err(j2, Su::template num_jac<D, D>(
-                              [&](const VecL& v) { return GL(AL::exp(v) * al); }, taul)),
-              tol)
-        << "lplus, tangent";
-    c.lminus(a, j1, j2);
-    EXPECT_LE(rel_err(j1, Su::template num_jac<D, D>(
-                              [&](const GL& u) { return AL::log(GL(u * al.inverse())); }, cl)),
-              tol)
-        << "lminus, this";
-    EXPECT_LE(rel_err(j2, Su::template num_jac<D, D>(
-                              [&](const GL& u) { return AL::log(GL(cl * u.inverse())); }, al)),
-              tol)
-        << "lminus, other";
-    // interpolate(a, b, t) = a exp(t log(a^-1 b)). At t = 1 the result is b whatever a is:
-    // J_a is zero, and held absolutely (a relative error of a zero matrix means nothing).
-    for (const T t : {T(0), T(0.3), T(1)}) {
-      const Ref tl = Ref(t);
-      interpolate(a, b, t, j1, j2);
-      const auto ja = Su::template num_jac<D, D>(
-          [&](const GL& u) { return GL(u * AL::exp(VecL(tl * AL::log(GL(u.inverse() * bl))))); },
-          al);
-      EXPECT_LE(t == T(1) ? max_abs_diff(j1, ja) : rel_err(j1, ja), tol)
-          << "interpolate, a, t = " << double(t);
-      EXPECT_LE(rel_err(j2, Su::template num_jac<D, D>(
-                                [&](const GL& u) {
-                                  return GL(al * AL::exp(VecL(tl * AL::log(GL(al.inverse() * u)))));
-                                },
-                                bl)),
-                tol)
-          << "interpolate, b, t = " << double(t);
-    }
-  }
+  LieGroupKit<TypeParam>::jacobians_of_binary_operations();
 }
-
-TYPED_TEST_P(LieGroupSuite, JacobiansOfActions) {
-  using G = TypeParam;
-  using Su = LieGroupKit<G>;
-  using T = typename Su::T;
-  using Vec = typename Su::Vec;
-  using Jac = typename Su::Jac;
-  using GL = typename Su::GL;
-  using VecL = typename Su::VecL;
-  constexpr int D = Su::DoF;
-  constexpr int P = Su::PointDim;
-  using PointL = Eigen::Matrix<Ref, P, 1>;
-  auto g = make_rng(1907);
-  const Ref tol = Precision<T>::jacobian();
-  for (const Vec& tau : Su::jacobian_tangents(g)) {
-    SCOPED_TRACE(::testing::Message() << "angle " << double(Su::S::angle(tau)));
-    const G x = G::exp(tau);
-    const GL xl = Su::ref(x);
-    const typename Su::Point p = random_vec<T, P>(g, 2.0);
-    const PointL pl = p.template cast<Ref>();
-    Eigen::Matrix<T, P, D> jx;
-    Eigen::Matrix<T, P, P> jp;
-    x.act(p, jx, jp);
-    EXPECT_LE(
-        rel_err(jx, Su::template num_jac<P, D>([&](const GL& u) { return PointL(u * pl); }, xl)),
-        tol)
-        << "act, this";
-    EXPECT_LE(rel_err(jp, Su::template num_jac<P, P>(
-                              [&](const PointL& q) { return PointL(xl * q); }, pl)),
-              tol)
-        << "act, point";
-    // The adjoint action, differenced through the matrix Ad (an independent path).
-    const Vec sigma = random_vec<T, D>(g);
-    const VecL sigmal = Su::ref(sigma);
-    Jac j1, j2;
-    x.apply_adjoint(sigma, j1, j2);
-    EXPECT_LE(rel_err(j1, Su::template num_jac<D, D>(
-                              [&](const GL& u) { return VecL(u.adjoint() * sigmal); }, xl)),
-              tol)
-        << "apply_adjoint, this";
-    EXPECT_LE(rel_err(j2, Su::template num_jac<D, D>(
-                              [&](const VecL& s) { return VecL(xl.adjoint() * s); }, sigmal)),
-              tol)
-        << "apply_adjoint, tangent";
-  }
-}
-
+TYPED_TEST_P(LieGroupSuite, JacobiansOfActions) { LieGroupKit<TypeParam>::jacobians_of_actions(); }
 TYPED_TEST_P(LieGroupSuite, JacobiansLeaveValuesUnchanged) {
-  using G = TypeParam;
-  using Su = LieGroupKit<G>;
-  using T = typename Su::T;
-  using Vec = typename Su::Vec;
-  using Jac = typename Su::Jac;
-  constexpr int P = Su::PointDim;
-  auto g = make_rng(1908);
-  for (const Vec& tau : Su::jacobian_tangents(g)) {
-    const G a = Su::S::random(g), x = G::exp(tau);
-    const typename Su::Point p = random_vec<T, P>(g);
-    const auto t = Su::A::from_vec(tau);
-    Jac j1, j2;
-    Eigen::Matrix<T, P, Su::DoF> jx;
-    Eigen::Matrix<T, P, P> jp;
-    EXPECT_EQ(G::exp(t, j1).coeffs(), G::exp(t).coeffs());
-    EXPECT_EQ(x.log(j1), x.log());
-    EXPECT_EQ(x.inverse(j1).coeffs(), x.inverse().coeffs());
-    EXPECT_EQ(a.compose(x, j1, j2).coeffs(), a.compose(x).coeffs());
-    EXPECT_EQ(a.between(x, j1, j2).coeffs(), a.between(x).coeffs());
-    EXPECT_EQ(a.plus(t, j1, j2).coeffs(), a.plus(t).coeffs());
-    EXPECT_EQ(x.minus(a, j1, j2), x.minus(a));
-    EXPECT_EQ(a.lplus(t, j1, j2).coeffs(), a.lplus(t).coeffs());
-    EXPECT_EQ(x.lminus(a, j1, j2), x.lminus(a));
-    EXPECT_EQ(x.act(p, jx, jp), x.act(p));
-    EXPECT_EQ(x.apply_adjoint(tau, j1, j2), x.apply_adjoint(tau));
-    EXPECT_EQ(interpolate(a, x, T(0.3), j1, j2).coeffs(), interpolate(a, x, T(0.3)).coeffs());
-  }
+  LieGroupKit<TypeParam>::jacobians_leave_values_unchanged();
 }
-
 TYPED_TEST_P(LieGroupSuite, MapsAgreeBitForBit) {
-  using G = TypeParam;
-  using Su = LieGroupKit<G>;
-  using T = typename Su::T;
-  using Vec = typename Su::Vec;
-  using Jac = typename Su::Jac;
-  constexpr int P = Su::PointDim;
-  constexpr int NP = Su::A::num_parameters;
-  auto g = make_rng(1909);
-  for (int n = 0; n < 20; ++n) {
-    const G x = Su::S::random(g), y = Su::S::random(g);
-    const Vec tau =
-        Su::S::tangent_with_angle(g, T(std::uniform_real_distribution<double>(0, 3)(g)));
-    const auto t = Su::A::from_vec(tau);
-    const typename Su::Point p = random_vec<T, P>(g);
-    std::array<T, NP> raw{}, raw_y{};
-    std::copy(x.data(), x.data() + NP, raw.begin());
-    std::copy(y.data(), y.data() + NP, raw_y.begin());
-    const Eigen::Map<const G> cm(raw.data());
-    Eigen::Map<G> m(raw.data());
-    const Eigen::Map<const G> ym(raw_y.data());
-    EXPECT_EQ(cm.data(), raw.data());
-    EXPECT_EQ(cm.coeffs(), x.coeffs());
-    EXPECT_EQ(cm.matrix(), x.matrix());
-    EXPECT_EQ(m.matrix(), x.matrix());
-    EXPECT_EQ(cm.adjoint(), x.adjoint());
-    Jac j1, j2, k1, k2;
-    EXPECT_EQ(cm.log(j1), x.log(k1));
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ(m.log(), x.log());
-    EXPECT_EQ(cm.inverse(j1).coeffs(), x.inverse(k1).coeffs());
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ((cm * ym).coeffs(), (x * y).coeffs());
-    EXPECT_EQ((m * y).coeffs(), (x * y).coeffs());
-    EXPECT_EQ((x * ym).coeffs(), (x * y).coeffs());
-    EXPECT_EQ(cm.compose(ym, j1, j2).coeffs(), x.compose(y, k1, k2).coeffs());
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ(j2, k2);
-    EXPECT_EQ(cm.between(ym, j1, j2).coeffs(), x.between(y, k1, k2).coeffs());
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ(j2, k2);
-    EXPECT_EQ(cm.plus(t, j1, j2).coeffs(), x.plus(t, k1, k2).coeffs());
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ(j2, k2);
-    EXPECT_EQ(cm.minus(ym, j1, j2), x.minus(y, k1, k2));
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ(j2, k2);
-    EXPECT_EQ(cm.lplus(t, j1, j2).coeffs(), x.lplus(t, k1, k2).coeffs());
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ(j2, k2);
-    EXPECT_EQ(cm.lminus(ym, j1, j2), x.lminus(y, k1, k2));
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ(j2, k2);
-    EXPECT_EQ(cm.apply_adjoint(tau, j1, j2), x.apply_adjoint(tau, k1, k2));
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ(j2, k2);
-    Eigen::Matrix<T, P, Su::DoF> jx, kx;
-    Eigen::Matrix<T, P, P> jp, kp;
-    EXPECT_EQ(cm.act(p, jx, jp), x.act(p, kx, kp));
-    EXPECT_EQ(jx, kx);
-    EXPECT_EQ(jp, kp);
-    EXPECT_EQ(cm * p, x * p);
-    EXPECT_EQ(interpolate(cm, ym, T(0.3), j1, j2).coeffs(),
-              interpolate(x, y, T(0.3), k1, k2).coeffs());
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ(j2, k2);
-    EXPECT_TRUE(cm.is_approx(x, T(0)));
-    // A Map as the other argument, const or mutable, and the mutable Map as this.
-    EXPECT_EQ(m.log(j1), x.log(k1));
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ(y.minus(cm, j1, j2), y.minus(x, k1, k2));
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ(j2, k2);
-    EXPECT_EQ(y.minus(m, j1, j2), y.minus(x, k1, k2));
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ(j2, k2);
-    EXPECT_EQ(y.lminus(m, j1, j2), y.lminus(x, k1, k2));
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ(j2, k2);
-    EXPECT_EQ(y.compose(cm, j1, j2).coeffs(), y.compose(x, k1, k2).coeffs());
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ(j2, k2);
-    EXPECT_EQ(y.between(m, j1, j2).coeffs(), y.between(x, k1, k2).coeffs());
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ(j2, k2);
-    EXPECT_EQ(m.plus(t, j1, j2).coeffs(), x.plus(t, k1, k2).coeffs());
-    EXPECT_EQ(j1, k1);
-    EXPECT_EQ(j2, k2);
-    // Writes through the mutable Map land in the wrapped memory, and only there.
-    m = y;
-    for (int i = 0; i < NP; ++i) EXPECT_EQ(raw[size_t(i)], y.data()[i]) << "assignment, " << i;
-    m *= x;
-    const G yx = y * x;
-    for (int i = 0; i < NP; ++i) EXPECT_EQ(raw[size_t(i)], yx.data()[i]) << "*=, " << i;
-    EXPECT_EQ(cm.coeffs(), yx.coeffs());  // the const view sees the write
-    T* w = m.data();
-    EXPECT_EQ(w, raw.data());
-    // A Map over a buffer with more room writes exactly num_parameters scalars.
-    std::array<T, NP + 2> padded;
-    padded.fill(T(7));
-    Eigen::Map<G> pm(padded.data() + 1);
-    pm = x;
-    EXPECT_EQ(padded[0], T(7));
-    EXPECT_EQ(padded[NP + 1], T(7));
-    EXPECT_EQ(G(pm).coeffs(), x.coeffs());
-  }
+  LieGroupKit<TypeParam>::maps_agree_bit_for_bit();
 }
 
 REGISTER_TYPED_TEST_SUITE_P(LieGroupSuite, GroupAxioms, ExpLogRoundTrip, HatVeeAndMatrixExponential,
