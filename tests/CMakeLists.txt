@@ -3,11 +3,14 @@ include(GoogleTest)
 
 # All unit-test sources, compiled into one executable. To add a test file, append it here.
 set(RIGID_TEST_SOURCES
+    test_lie_groups.cpp
     test_quaternion.cpp
     test_so3.cpp
     test_euler.cpp
     test_se3.cpp
+    test_chain.cpp
     test_kinematics.cpp
+    test_rigid_body.cpp
     test_jacobians_so3.cpp
     test_jacobians_se3.cpp
     test_batch.cpp)
