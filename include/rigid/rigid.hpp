@@ -1,6 +1,8 @@
 // rigid — umbrella header: includes every public header of the library.
 #pragma once
 
+#include "rigid/align.hpp"
+#include "rigid/average.hpp"
 #include "rigid/chain.hpp"
 #include "rigid/common.hpp"
 #include "rigid/euler.hpp"
