@@ -8,7 +8,8 @@ set(RIGID_BENCH_SOURCES
     bench_kinematics.cpp
     bench_jacobians_so3.cpp
     bench_jacobians_se3.cpp
-    bench_batch.cpp)
+    bench_batch.cpp
+    bench_algorithms.cpp)
 
 set(RIGID_BENCH_MIN_TIME
     "0.2"

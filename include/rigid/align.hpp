@@ -100,6 +100,81 @@ SO3<T> wahba_rotation(const Matrix3<T>& h, Vector3<T>& s, int& rank, Vector3<T>&
   return SO3<T>::from_matrix_unchecked(ud * v.transpose());
 }
 
+/// Wahba's rotation without an SVD, for the well-posed case (Horn 1987, with the eigenvalue
+/// by Newton's method as in Theobald's QCP, 2005): R maximising trace(R^T H) is the rotation
+/// of the unit eigenvector q = (w, x, y, z) of the largest eigenvalue l of Horn's traceless
+/// symmetric 4x4 matrix N(H), and l = s0 + s1 + d s2 (the sign-corrected singular values of
+/// wahba_rotation). The characteristic polynomial of N is l^4 - 2 |H|_F^2 l^2 - 8 det(H) l +
+/// det(N); Newton's method from the bound sqrt(3) |H|_F descends monotonically to its largest
+/// root, and q is the largest column of adj(N - l I) = prod_(j != 1) (l_j - l) q q^T. Returns
+/// false, leaving the case to wahba_rotation, when that product is below sqrt(eps) (2 l)^3: the
+/// eigenvalue is then (nearly) double, i.e. the rotation (nearly) not unique.
+template <class T>
+bool horn_rotation(const Matrix3<T>& h, SO3<T>& r, T& l) noexcept {
+  using std::abs;
+  using std::sqrt;
+  // S = H^T in Horn's notation: S_ab = sum x_a y_b for R x ~ y.
+  const T sxx = h(0, 0), sxy = h(1, 0), sxz = h(2, 0);
+  const T syx = h(0, 1), syy = h(1, 1), syz = h(2, 1);
+  const T szx = h(0, 2), szy = h(1, 2), szz = h(2, 2);
+  Matrix4<T> n;
+  n << sxx + syy + szz, syz - szy, szx - sxz, sxy - syx,  //
+      syz - szy, sxx - syy - szz, sxy + syx, szx + sxz,   //
+      szx - sxz, sxy + syx, -sxx + syy - szz, syz + szy,  //
+      sxy - syx, szx + sxz, syz + szy, -sxx - syy + szz;
+  const T f2 = h.squaredNorm();
+  if (!(f2 > T(0)) || !(f2 < std::numeric_limits<T>::infinity())) return false;
+  const T c2 = T(-2) * f2;
+  const T c1 = T(-8) * h.determinant();
+  const T c0 = n.determinant();
+  l = sqrt(T(3) * f2);
+  for (int it = 0; it < 64; ++it) {
+    const T l2 = l * l;
+    const T p = (l2 + c2) * l2 + c1 * l + c0;
+    const T dp = T(4) * l2 * l + T(2) * c2 * l + c1;
+    if (!(dp > T(0))) break;
+    const T step = p / dp;
+    l -= step;
+    if (abs(step) <= T(4) * epsilon<T>() * l) break;
+  }
+  const Matrix4<T> a = n - l * Matrix4<T>::Identity();
+  // adj(A) = kappa q q^T with kappa = prod (l_j - l): its largest diagonal entry (a principal
+  // 3x3 minor) marks the largest |q_j|, and its column j holds the cofactors C_ij =
+  // (-1)^(i+j) M_ij (M_ij: the minor without row i and column j; A is symmetric).
+  static constexpr int rest[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  const auto minor = [&a](int i, int j) {
+    const int* r3 = rest[i];
+    const int* c3 = rest[j];
+    return a(r3[0], c3[0]) *
+               (a(r3[1], c3[1]) * a(r3[2], c3[2]) - a(r3[1], c3[2]) * a(r3[2], c3[1])) -
+           a(r3[0], c3[1]) *
+               (a(r3[1], c3[0]) * a(r3[2], c3[2]) - a(r3[1], c3[2]) * a(r3[2], c3[0])) +
+           a(r3[0], c3[2]) *
+               (a(r3[1], c3[0]) * a(r3[2], c3[1]) - a(r3[1], c3[1]) * a(r3[2], c3[0]));
+  };
+  int jmax = 0;
+  T dmax = T(0);
+  for (int j = 0; j < 4; ++j) {
+    const T d = abs(minor(j, j));
+    if (d > dmax) {
+      dmax = d;
+      jmax = j;
+    }
+  }
+  Vector4<T> best;
+  for (int i = 0; i < 4; ++i) best(i) = ((i + jmax) % 2 ? T(-1) : T(1)) * minor(i, jmax);
+  const T best2 = best.squaredNorm();
+  // |column| = |prod (l_j - l)| |q_j| with max_j |q_j| >= 1/2; the other l_j lie within 2 l.
+  const T scale = T(2) * l;
+  if (!(l > T(0)) || !(sqrt(best2) > T(0.5) * default_tolerance<T>() * scale * scale * scale))
+    return false;
+  best /= sqrt(best2);
+  if (best(0) < T(0)) best = -best;
+  r = SO3<T>::from_quaternion_unchecked(
+      Quaternion<T>::from_wxyz(best(0), best(1), best(2), best(3)));
+  return true;
+}
+
 /// Checks the inputs of an alignment: equal column counts, no weights or one finite
 /// non-negative weight per column; returns an empty string or what is wrong.
 template <class T>
@@ -153,9 +228,18 @@ AlignPointsResult<T> align_points(const Points<T>& a, const Points<T>& b, const 
     var_a += wi * da.squaredNorm();
   }
   AlignPointsResult<T> r;
-  Vector3<T> s;
-  const SO3<T> rot = wahba_rotation(h, s, r.rank, r.null_direction);
-  if (with_scale && var_a > T(0)) r.scale = (s(0) + s(1) + s(2)) / var_a;
+  SO3<T> rot;
+  T trace_ds;
+  if (!horn_rotation(h, rot, trace_ds)) {
+    Vector3<T> s;
+    rot = wahba_rotation(h, s, r.rank, r.null_direction);
+    trace_ds = s(0) + s(1) + s(2);
+  } else {
+    using std::abs;
+    const T f = h.norm();
+    r.rank = abs(h.determinant()) > default_tolerance<T>() * f * f * f ? 3 : 2;
+  }
+  if (with_scale && var_a > T(0)) r.scale = trace_ds / var_a;
   const Matrix3<T> sr = r.scale * rot.matrix();
   const Vector3<T> t = mb - sr * ma;
   r.pose = SE3<T>(rot, t);
