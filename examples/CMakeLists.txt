@@ -41,6 +41,9 @@ target_link_libraries(rigid-convert PRIVATE CLI11::CLI11)
 rigid_add_example(rigid-chain chain.cpp)
 target_link_libraries(rigid-chain PRIVATE CLI11::CLI11)
 
+rigid_add_example(rigid-align align.cpp)
+target_link_libraries(rigid-align PRIVATE CLI11::CLI11)
+
 rigid_add_example(quadrotor-sim quadrotor.cpp)
 target_link_libraries(quadrotor-sim PRIVATE CLI11::CLI11)
 
@@ -67,6 +70,10 @@ if(RIGID_BUILD_TESTS)
   add_test(NAME chain COMMAND Python3::Interpreter "${tests_dir}/check_chain.py"
                               $<TARGET_FILE:rigid-chain>)
 
+  # Generated trajectories with a known transform and noise: alignment, ATE, RPE, bad files.
+  add_test(NAME align COMMAND Python3::Interpreter "${tests_dir}/check_align.py"
+                              $<TARGET_FILE:rigid-align> "${CMAKE_CURRENT_BINARY_DIR}/align_check")
+
   # Hover holds, upsets and steps settle, the circle tracks (tolerances in the script).
   add_test(NAME quadrotor COMMAND Python3::Interpreter "${tests_dir}/check_quadrotor.py"
                                   $<TARGET_FILE:quadrotor-sim>)
@@ -85,6 +92,6 @@ if(RIGID_BUILD_TESTS)
                    "${CMAKE_CURRENT_BINARY_DIR}/quadrotor_plot")
   set_tests_properties(quadrotor_plot PROPERTIES SKIP_RETURN_CODE 77)
 
-  set_tests_properties(tour convert_parse_numbers convert chain quadrotor quadrotor_plot
+  set_tests_properties(tour convert_parse_numbers convert chain align quadrotor quadrotor_plot
                        PROPERTIES LABELS example)
 endif()
