@@ -50,6 +50,25 @@ if(RIGID_TEST_NATIVE)
   endif()
 endif()
 
+# Scalar and batch agree bit for bit where they evaluate the same formula (the one function of
+# include/rigid/detail/formulas/): test_batch.cpp once more, compiled without FMA contraction,
+# its same-formula comparisons exact instead of within 2 ulp (RIGID_TEST_BITEXACT); kernels
+# whose scalar path calls libm keep their derived bound. Twice: for the default target, and
+# with AVX2 (-mavx2), where the AVX register kernels compile. Not with -march=native: where
+# the target has FMA instructions, GCC 12's vectoriser fuses alternating multiply-add and
+# multiply-subtract lanes (vfmaddsub, vfmsubadd) even under -ffp-contract=off, so there only
+# the 2-ulp bound of rigid_tests_native holds.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  rigid_add_gtest_executable(rigid_tests_bitexact unit "bitexact." test_batch.cpp)
+  target_compile_options(rigid_tests_bitexact PRIVATE -ffp-contract=off)
+  target_compile_definitions(rigid_tests_bitexact PRIVATE RIGID_TEST_BITEXACT=1)
+  if(RIGID_TEST_NATIVE)
+    rigid_add_gtest_executable(rigid_tests_bitexact_avx2 native "bitexact_avx2." test_batch.cpp)
+    target_compile_options(rigid_tests_bitexact_avx2 PRIVATE -mavx2 -ffp-contract=off)
+    target_compile_definitions(rigid_tests_bitexact_avx2 PRIVATE RIGID_TEST_BITEXACT=1)
+  endif()
+endif()
+
 # The accuracy table: every kernel against a higher-precision reference (its own executable).
 add_subdirectory(accuracy)
 
@@ -110,9 +129,17 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(rigid_no_exceptions PRIVATE -fno-exceptions)
   add_test(NAME no_exceptions COMMAND rigid_no_exceptions)
   add_test(NAME no_exceptions_abort COMMAND rigid_no_exceptions abort)
-  set_tests_properties(no_exceptions no_exceptions_abort PROPERTIES LABELS no_exceptions)
+  add_test(NAME no_exceptions_batch_abort COMMAND rigid_no_exceptions batch_abort)
+  set_tests_properties(no_exceptions no_exceptions_abort no_exceptions_batch_abort
+                       PROPERTIES LABELS no_exceptions)
   set_tests_properties(
     no_exceptions_abort
     PROPERTIES PASS_REGULAR_EXPRESSION "contract violation [^:]*: rigid::SO3::from_matrix: det R"
+               FAIL_REGULAR_EXPRESSION "FAILED")
+  # The batch kernel names the bad column (1) and the scalar factory's reason.
+  set_tests_properties(
+    no_exceptions_batch_abort
+    PROPERTIES PASS_REGULAR_EXPRESSION
+               "contract violation [^:]*: rigid::batch::from_matrix: column 1: rigid::SO3::from_matrix: det R"
                FAIL_REGULAR_EXPRESSION "FAILED")
 endif()

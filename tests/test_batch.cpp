@@ -1,6 +1,6 @@
 // Tests of rigid::batch: every kernel against the scalar API on random and near-singular
 // inputs (N = 0, 1, 7, 1000; unaligned starts, strided Maps, in place), the size and
-// validation errors, and the accuracy of the polynomials of detail/batch_math.hpp over their
+// validation errors, and the accuracy of the polynomials of detail/simd/trig.hpp over their
 // whole domains against long double references.
 //
 // "ulp" below is normwise: max_i |batch_i - scalar_i| / (eps * scale) with scale the Euclidean
@@ -36,27 +36,31 @@ template <class T, int K>
 using Mat = Eigen::Matrix<T, K, Eigen::Dynamic>;
 
 // Tolerances against the scalar path.
-// - kTolUlp (the issue's 2 ulp): kernels that evaluate the scalar's own formulas (SO3 exp,
-//   products, rotations, matrix conversions, inverse, normalise, transforms, and the Euler
-//   conversions, whose scalar path uses the same fdlibm polynomials through detail/trig3.hpp).
-//   They can differ only by FMA contraction and summation order: one rounding per output
-//   component each side (0.5 + 0.5 ulp), plus as much again in an intermediate product.
-//   normalise multiplies by 1 / |q| where the scalar divides by |q|: the one extra rounding
-//   is that intermediate.
+// - kTolSameUlp: kernels that evaluate the scalar's own formulas, the one function of
+//   detail/formulas/ (SO3 exp, products, rotations, matrix conversions, inverse, transforms,
+//   and the Euler conversions, whose scalar path uses the same fdlibm polynomials of
+//   detail/simd/trig.hpp). Compiled with RIGID_TEST_BITEXACT (the rigid_tests_bitexact
+//   target, -ffp-contract=off) they agree bit for bit: 0. Otherwise they can differ only by
+//   FMA contraction, which the compiler chooses per context: one rounding per output
+//   component each side (0.5 + 0.5 ulp), plus as much again in an intermediate product: 2.
+// - kTolUlp (2 ulp in every build): normalise, which multiplies by 1 / |q| where the scalar
+//   divides by |q| (one division a column instead of four): the one extra rounding.
 // - kTolLibmUlp: kernels where the scalar calls libm (SO3/SE3 log: atan; SE3 exp: sin, cos)
 //   and the batch a polynomial. glibc's functions are correctly rounded in practice and the
 //   polynomials are within 1 ulp (the sweeps below assert it), so the angle (or sin, cos)
 //   differs by up to 1 ulp, i.e. eps relative; it then passes through two roundings each
 //   side (the division by |v| and the product with v: eps relative between the two sides
 //   each), for at most 3 eps relative if every rounding went the same way: that derived
-//   bound is the assert. The issue asks for 2 ulp; measured with GCC (with and without
-//   -march=native) the gap is at most 1.97 ulp (SE3 log), but with Clang SE3 exp's
-//   translation of one input differs by 2.24 ulp (double, FMA) / 2.003 ulp (float) with
-//   each side within 1.6 ulp of a long double reference, on opposite sides. How close each
-//   side is to the exact value is the accuracy table's business (tests/accuracy:
-//   batch::exp<SE3>, batch::log<...> rows against a 113-bit reference, within the same
-//   bounds as the scalar rows).
+//   bound is the assert (each side may be within its own few ulp of the exact value, on
+//   opposite sides). How close each side is to the exact value is the accuracy table's
+//   business (tests/accuracy: batch::exp<SE3>, batch::log<...> rows against a 113-bit
+//   reference, within the same bounds as the scalar rows).
 constexpr double kTolUlp = 2.0;
+#if RIGID_TEST_BITEXACT
+constexpr double kTolSameUlp = 0.0;
+#else
+constexpr double kTolSameUlp = kTolUlp;
+#endif
 constexpr double kTolLibmUlp = 3.0;
 
 /// Normwise difference of two K-vectors in ulp of `scale` (see the file comment).
@@ -177,7 +181,7 @@ const int kCounts[] = {0, 1, 7, 1000};
 /// Runs `check(n)` for each count and asserts the worst difference it returns (recorded as a
 /// test property: the measured figures of the report).
 template <class F>
-void for_counts(const char* what, F&& check, double tol = kTolUlp) {
+void for_counts(const char* what, F&& check, double tol = kTolSameUlp) {
   double worst = 0;
   for (int n : kCounts) worst = std::max(worst, check(n));
   ::testing::Test::RecordProperty(what, std::to_string(worst));
@@ -202,7 +206,7 @@ TEST(BatchMath, SinCosSweep) {
   double worst_s = 0, worst_c = 0;
   auto check = [&](double x) {
     double s, c;
-    rigid::detail::batch::sincos_small(x, s, c);
+    rigid::detail::poly_sincos(x, s, c);
     const Ref rs = std::sin(Ref(x)), rc = std::cos(Ref(x));
     worst_s = std::max(worst_s, double(std::abs(Ref(s) - rs) / Ref(ulp_of(rs))));
     worst_c = std::max(worst_c, double(std::abs(Ref(c) - rc) / Ref(ulp_of(rc))));
@@ -225,7 +229,7 @@ TEST(BatchMath, SinCosSweep) {
   EXPECT_LT(worst_s, 1.0);
   EXPECT_LT(worst_c, 1.0);
   double s, c;
-  rigid::detail::batch::sincos_small(-0.0, s, c);
+  rigid::detail::poly_sincos(-0.0, s, c);
   EXPECT_TRUE(std::signbit(s));
 }
 
@@ -233,29 +237,30 @@ TEST(BatchMath, Atan2Sweep) {
   // Every direction of the plane (a dense sweep of the angle, both axes, the octant
   // boundaries 7/16, 11/16, 1 of the reduction) at radii from 1e-300 to 1e300, in ulp of the
   // correctly rounded angle.
-  // Both variants: atan2 (the log kernels) and atan2_trig3 (the Euler kernels, as trig3.hpp),
+  // Both variants: poly_atan2 (the log kernels) and poly_atan2_horner (the Euler kernels),
   // and atan2 on VecD registers (the SO3 log kernel), each lane against the reference.
-  namespace db = rigid::detail::batch;
   double worst = 0, worst3 = 0, worst_vec = 0;
   auto check = [&](double y, double x) {
     const Ref ref = std::atan2(Ref(y), Ref(x));
-    const double r = db::atan2(y, x);
-    const double r3 = db::atan2_trig3(y, x);
+    const double r = rigid::detail::poly_atan2(y, x);
+    const double r3 = rigid::detail::poly_atan2_horner(y, x);
     // The first-quadrant variant (the log kernels) drops cases, not operations: bit for bit.
     if (x >= 0 && y >= 0 && !std::signbit(x) && !std::signbit(y)) {
-      EXPECT_EQ(db::atan2<true>(y, x), r) << "atan2<true>(" << y << ", " << x << ")";
+      EXPECT_EQ(rigid::detail::poly_atan2<true>(y, x), r)
+          << "atan2<true>(" << y << ", " << x << ")";
     }
     worst = std::max(worst, double(std::abs(Ref(r) - ref) / Ref(ulp_of(ref))));
     worst3 = std::max(worst3, double(std::abs(Ref(r3) - ref) / Ref(ulp_of(ref))));
-#if defined(RIGID_BATCH_VECTOR_EXT)
+#if RIGID_DETAIL_VECTOR_EXT
     // Lane i holds (y, x) scaled by 2^-i: the same angle, other exponents in each lane.
-    double ys[db::kVecLanes], xs[db::kVecLanes], rv[db::kVecLanes];
-    for (int i = 0; i < db::kVecLanes; ++i) {
+    double ys[rigid::detail::kVecLanes], xs[rigid::detail::kVecLanes], rv[rigid::detail::kVecLanes];
+    for (int i = 0; i < rigid::detail::kVecLanes; ++i) {
       ys[i] = std::ldexp(y, -i);
       xs[i] = std::ldexp(x, -i);
     }
-    db::vstore(rv, db::atan2(db::vload(ys), db::vload(xs)));
-    for (int i = 0; i < db::kVecLanes; ++i) {
+    rigid::detail::vstore(
+        rv, rigid::detail::poly_atan2(rigid::detail::vload(ys), rigid::detail::vload(xs)));
+    for (int i = 0; i < rigid::detail::kVecLanes; ++i) {
       const Ref ref_i = std::atan2(Ref(ys[i]), Ref(xs[i]));
       worst_vec = std::max(worst_vec, double(std::abs(Ref(rv[i]) - ref_i) / Ref(ulp_of(ref_i))));
     }
@@ -280,24 +285,26 @@ TEST(BatchMath, Atan2Sweep) {
     }
   }
   RecordProperty("atan2_max_ulp", std::to_string(worst));
-  RecordProperty("atan2_trig3_max_ulp", std::to_string(worst3));
+  RecordProperty("atan2_horner_max_ulp", std::to_string(worst3));
   RecordProperty("atan2_vec_max_ulp", std::to_string(worst_vec));
   // atan2: fdlibm's polynomial (< 2^-57) on the exactly reduced u, and the base angle added
   // once: the division t = mn/mx (0.5 ulp, scaled by at most 1 by atan), the division for u
-  // and the final rounding give < 1.5 ulp. atan2_trig3: trig3.hpp's documented < 2 ulp.
+  // and the final rounding give < 1.5 ulp. poly_atan2_horner: its documented < 2 ulp.
   EXPECT_LT(worst, 1.5);
   EXPECT_LT(worst_vec, 1.5);
   EXPECT_LT(worst3, 2.0);
   // Zeros and signs as std::atan2, for all three.
   auto atan2_vec = [](double y, double x) {
-#if defined(RIGID_BATCH_VECTOR_EXT)
-    return db::atan2(db::splat(y), db::splat(x))[db::kVecLanes - 1];
+#if RIGID_DETAIL_VECTOR_EXT
+    return rigid::detail::poly_atan2(rigid::detail::splat(y),
+                                     rigid::detail::splat(x))[rigid::detail::kVecLanes - 1];
 #else
-    return db::atan2(y, x);
+    return rigid::detail::poly_atan2(y, x);
 #endif
   };
   using Fn = double (*)(double, double);
-  const Fn variants[] = {&db::atan2<false, double>, &db::atan2_trig3<double>, Fn(atan2_vec)};
+  const Fn variants[] = {&rigid::detail::poly_atan2<false, double>,
+                         &rigid::detail::poly_atan2_horner<double>, Fn(atan2_vec)};
   for (Fn f : variants) {
     EXPECT_EQ(f(0.0, 0.0), 0.0);
     EXPECT_TRUE(std::signbit(f(-0.0, 1.0)));
@@ -391,26 +398,29 @@ TYPED_TEST(BatchTest, SO3ComposeInverseNormalize) {
     }
     return worst;
   });
-  for_counts("so3_inverse_normalize", [](int n) {
-    Mat<T, 4> a = quaternions<T>(n, 5);
-    Mat<T, 4> inv(4, a.cols());
-    rigid::batch::inverse<S>(a, inv);
-    double worst = 0;
-    for (Eigen::Index i = 0; i < a.cols(); ++i)
-      worst = std::max(
-          worst,
-          ulp_diff(inv.col(i), Eigen::Map<const S>(a.col(i).data()).inverse().coeffs(), 1.0));
-    // normalize in place on scaled quaternions.
-    auto g = rigid_test::make_rng(6);
-    std::uniform_real_distribution<double> u(0.25, 4.0);
-    for (Eigen::Index i = 0; i < a.cols(); ++i) a.col(i) *= T(u(g));
-    Mat<T, 4> ref = a;
-    for (Eigen::Index i = 0; i < a.cols(); ++i) Eigen::Map<S>(ref.col(i).data()).normalize();
-    rigid::batch::normalize<S>(a);
-    for (Eigen::Index i = 0; i < a.cols(); ++i)
-      worst = std::max(worst, ulp_diff(a.col(i), ref.col(i), 1.0));
-    return worst;
-  });
+  for_counts(
+      "so3_inverse_normalize",
+      [](int n) {
+        Mat<T, 4> a = quaternions<T>(n, 5);
+        Mat<T, 4> inv(4, a.cols());
+        rigid::batch::inverse<S>(a, inv);
+        double worst = 0;
+        for (Eigen::Index i = 0; i < a.cols(); ++i)
+          worst = std::max(
+              worst,
+              ulp_diff(inv.col(i), Eigen::Map<const S>(a.col(i).data()).inverse().coeffs(), 1.0));
+        // normalize in place on scaled quaternions.
+        auto g = rigid_test::make_rng(6);
+        std::uniform_real_distribution<double> u(0.25, 4.0);
+        for (Eigen::Index i = 0; i < a.cols(); ++i) a.col(i) *= T(u(g));
+        Mat<T, 4> ref = a;
+        for (Eigen::Index i = 0; i < a.cols(); ++i) Eigen::Map<S>(ref.col(i).data()).normalize();
+        rigid::batch::normalize<S>(a);
+        for (Eigen::Index i = 0; i < a.cols(); ++i)
+          worst = std::max(worst, ulp_diff(a.col(i), ref.col(i), 1.0));
+        return worst;
+      },
+      kTolUlp);
 }
 
 TYPED_TEST(BatchTest, SO3Rotate) {
@@ -473,8 +483,8 @@ TYPED_TEST(BatchTest, SO3FromMatrixAtPivotTies) {
   rigid::batch::from_matrix_unchecked<S>(m, out_u);
   for (Eigen::Index i = 0; i < m.cols(); ++i) {
     const rigid::Matrix3<T> r = Eigen::Map<const rigid::Matrix3<T>>(m.col(i).data());
-    EXPECT_LE(ulp_diff_q(out.col(i), S::from_matrix(r).coeffs()), kTolUlp) << i;
-    EXPECT_LE(ulp_diff_q(out_u.col(i), S::from_matrix_unchecked(r).coeffs()), kTolUlp) << i;
+    EXPECT_LE(ulp_diff_q(out.col(i), S::from_matrix(r).coeffs()), kTolSameUlp) << i;
+    EXPECT_LE(ulp_diff_q(out_u.col(i), S::from_matrix_unchecked(r).coeffs()), kTolSameUlp) << i;
   }
 }
 
@@ -506,7 +516,7 @@ TYPED_TEST(BatchTest, SO3FromMatrixValidates) {
       ulp_diff_q(out.col(33),
                  S::from_matrix(Eigen::Map<const rigid::Matrix3<T>>(skew.col(33).data()), T(0.1))
                      .coeffs()),
-      kTolUlp);
+      kTolSameUlp);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -616,7 +626,7 @@ TYPED_TEST(BatchTest, SE3VectorOfPosesStride8) {
   const P one = v[3];
   rigid::batch::compose(one, rigid::batch::as_matrix(v), rigid::batch::as_matrix(v));
   for (std::size_t i = 0; i < v.size(); ++i)
-    EXPECT_LE(ulp_diff(v[i].coeffs(), (one * orig[i]).coeffs(), 1.0), kTolUlp) << i;
+    EXPECT_LE(ulp_diff(v[i].coeffs(), (one * orig[i]).coeffs(), 1.0), kTolSameUlp) << i;
   std::vector<rigid::SO3<T>> r;
   for (int i = 0; i < 21; ++i) r.push_back(rigid::SO3<T>::random(g));
   Mat<T, 3> w(3, 21);
@@ -633,7 +643,7 @@ TYPED_TEST(BatchTest, SE3VectorOfPosesStride8) {
     const rigid::Vector3<T> ref = poses16[std::size_t(i)] * rigid::Vector3<T>(pts0.col(i));
     const double size =
         std::max(double(poses16[std::size_t(i)].translation().norm()), double(pts0.col(i).norm()));
-    EXPECT_LE(ulp_diff(pts.col(i), ref, size), kTolUlp) << i;
+    EXPECT_LE(ulp_diff(pts.col(i), ref, size), kTolSameUlp) << i;
   }
 }
 

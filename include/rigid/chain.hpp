@@ -21,11 +21,13 @@ using ScrewChainf = ScrewChain<float>;
 
 namespace detail {
 /// axis / |axis|; throws std::invalid_argument naming `fn` for a zero or non-finite axis.
-template <class D>
-Vector3<typename D::Scalar> unit_axis(const Eigen::MatrixBase<D>& axis, const char* fn) {
-  using T = typename D::Scalar;
+template <class OtherDerived>
+Vector3<typename OtherDerived::Scalar> unit_axis(const Eigen::MatrixBase<OtherDerived>& axis,
+                                                 const char* fn) {
+  using T = typename OtherDerived::Scalar;
   using std::isfinite;
-  static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1, "the axis is a 3-vector");
+  static_assert(OtherDerived::RowsAtCompileTime == 3 && OtherDerived::ColsAtCompileTime == 1,
+                "the axis is a 3-vector");
   const T n = stable_norm3(T(axis(0)), T(axis(1)), T(axis(2)));
   if (!isfinite(n) || !(n > T(0)))
     RIGID_THROW(std::invalid_argument,
@@ -41,11 +43,11 @@ Vector3<typename D::Scalar> unit_axis(const Eigen::MatrixBase<D>& axis, const ch
 /// u = axis/|axis|, q = point, both in the space frame at the home configuration. exp(S theta)
 /// rotates by theta radians about that line. Throws std::invalid_argument for a zero or
 /// non-finite axis or a non-finite point.
-template <class DA, class DP>
-Vector6<typename DA::Scalar> revolute_screw(const Eigen::MatrixBase<DA>& axis,
-                                            const Eigen::MatrixBase<DP>& point) {
-  using T = typename DA::Scalar;
-  static_assert(DP::RowsAtCompileTime == 3 && DP::ColsAtCompileTime == 1,
+template <class DerivedA, class PointDerived>
+Vector6<typename DerivedA::Scalar> revolute_screw(const Eigen::MatrixBase<DerivedA>& axis,
+                                                  const Eigen::MatrixBase<PointDerived>& point) {
+  using T = typename DerivedA::Scalar;
+  static_assert(PointDerived::RowsAtCompileTime == 3 && PointDerived::ColsAtCompileTime == 1,
                 "the point is a 3-vector");
   const Vector3<T> u = detail::unit_axis(axis, "revolute_screw");
   const Vector3<T> q = point;
@@ -60,26 +62,26 @@ Vector6<typename DA::Scalar> revolute_screw(const Eigen::MatrixBase<DA>& axis,
 /// The unit screw axis of a prismatic joint sliding along `axis` (normalised here):
 /// S = (u, 0), u = axis/|axis|; exp(S d) translates by d u. Throws std::invalid_argument for a
 /// zero or non-finite axis.
-template <class DA>
-Vector6<typename DA::Scalar> prismatic_screw(const Eigen::MatrixBase<DA>& axis) {
-  using T = typename DA::Scalar;
+template <class DerivedA>
+Vector6<typename DerivedA::Scalar> prismatic_screw(const Eigen::MatrixBase<DerivedA>& axis) {
+  using T = typename DerivedA::Scalar;
   return detail::stack(detail::unit_axis(axis, "prismatic_screw"), Vector3<T>::Zero());
 }
 
 /// The unit screw axis of a helical joint: rotation about the line through `point` along
 /// `axis` with `pitch` (translation per radian along the axis): S = (q x u + pitch u, u).
 /// pitch = 0 is revolute_screw. Throws as revolute_screw, and for a non-finite pitch.
-template <class DA, class DP>
-Vector6<typename DA::Scalar> helical_screw(const Eigen::MatrixBase<DA>& axis,
-                                           const Eigen::MatrixBase<DP>& point,
-                                           typename DA::Scalar pitch) {
+template <class DerivedA, class PointDerived>
+Vector6<typename DerivedA::Scalar> helical_screw(const Eigen::MatrixBase<DerivedA>& axis,
+                                                 const Eigen::MatrixBase<PointDerived>& point,
+                                                 typename DerivedA::Scalar pitch) {
   using std::isfinite;
   if (!isfinite(pitch))
     RIGID_THROW(
         std::invalid_argument,
         "rigid::helical_screw: the pitch is not finite; expected a finite pitch (length per "
         "radian)");
-  Vector6<typename DA::Scalar> s = revolute_screw(axis, point);
+  Vector6<typename DerivedA::Scalar> s = revolute_screw(axis, point);
   s.template head<3>() += pitch * s.template tail<3>();
   return s;
 }
@@ -110,8 +112,8 @@ class ScrewChain {
   /// prismatic_screw) so that joint values are radians and lengths, but any twist is accepted
   /// (e.g. a gear ratio); the Jacobians hold for any. Throws std::invalid_argument for a
   /// non-finite screw or a matrix without 6 rows.
-  template <class D>
-  ScrewChain(const Eigen::MatrixBase<D>& space_screws, const SE3<T>& home)
+  template <class OtherDerived>
+  ScrewChain(const Eigen::MatrixBase<OtherDerived>& space_screws, const SE3<T>& home)
       : screws_(checked_rows(space_screws)), home_(home) {
     validate();
   }
@@ -140,8 +142,8 @@ class ScrewChain {
 
   /// Forward kinematics T(q) = exp(S_1 q_1) ... exp(S_n q_n) M. Throws std::invalid_argument
   /// unless q is a vector of n joint values.
-  template <class D>
-  SE3<T> forward(const Eigen::MatrixBase<D>& q) const {
+  template <class OtherDerived>
+  SE3<T> forward(const Eigen::MatrixBase<OtherDerived>& q) const {
     check_joints(q, "forward");
     SE3<T> t;
     for (Eigen::Index i = 0; i < num_joints(); ++i)
@@ -152,8 +154,8 @@ class ScrewChain {
   /// Space Jacobian J_s(q) (6 x n): column i is Ad_{exp(S_1 q_1) ... exp(S_{i-1} q_{i-1})} S_i,
   /// the i-th joint's screw carried to the current configuration; vee(Tdot T^-1) = J_s qdot.
   /// Throws std::invalid_argument unless q has n entries.
-  template <class D>
-  Jacobian space_jacobian(const Eigen::MatrixBase<D>& q) const {
+  template <class OtherDerived>
+  Jacobian space_jacobian(const Eigen::MatrixBase<OtherDerived>& q) const {
     check_joints(q, "space_jacobian");
     SE3<T> t;
     return space_jacobian_and_product(q, t);
@@ -161,8 +163,8 @@ class ScrewChain {
 
   /// Body Jacobian J_b(q) = Ad_{T(q)^-1} J_s(q) (6 x n): vee(T^-1 Tdot) = J_b qdot, the twist
   /// in the end-effector frame. Throws std::invalid_argument unless q has n entries.
-  template <class D>
-  Jacobian body_jacobian(const Eigen::MatrixBase<D>& q) const {
+  template <class OtherDerived>
+  Jacobian body_jacobian(const Eigen::MatrixBase<OtherDerived>& q) const {
     check_joints(q, "body_jacobian");
     SE3<T> t;
     Jacobian j = space_jacobian_and_product(q, t);
@@ -174,8 +176,8 @@ class ScrewChain {
  private:
   // J_s(q), and t = exp(S_1 q_1) ... exp(S_n q_n), which body_jacobian needs as well:
   // column i is the i-th screw carried by the product of the joints before it.
-  template <class D>
-  Jacobian space_jacobian_and_product(const Eigen::MatrixBase<D>& q, SE3<T>& t) const {
+  template <class OtherDerived>
+  Jacobian space_jacobian_and_product(const Eigen::MatrixBase<OtherDerived>& q, SE3<T>& t) const {
     Jacobian j(6, num_joints());
     t = SE3<T>();
     for (Eigen::Index i = 0; i < num_joints(); ++i) {
@@ -186,10 +188,12 @@ class ScrewChain {
     return j;
   }
 
-  template <class D>
-  static const Eigen::MatrixBase<D>& checked_rows(const Eigen::MatrixBase<D>& s) {
-    static_assert(D::RowsAtCompileTime == 6 || D::RowsAtCompileTime == Eigen::Dynamic,
-                  "the screws are the columns of a 6 x n matrix");
+  template <class OtherDerived>
+  static const Eigen::MatrixBase<OtherDerived>& checked_rows(
+      const Eigen::MatrixBase<OtherDerived>& s) {
+    static_assert(
+        OtherDerived::RowsAtCompileTime == 6 || OtherDerived::RowsAtCompileTime == Eigen::Dynamic,
+        "the screws are the columns of a 6 x n matrix");
     if (s.rows() != 6) {
       std::ostringstream os;
       os << "rigid::ScrewChain: the screw matrix is " << s.rows() << "x" << s.cols()
@@ -209,8 +213,8 @@ class ScrewChain {
       }
   }
 
-  template <class D>
-  void check_joints(const Eigen::MatrixBase<D>& q, const char* fn) const {
+  template <class OtherDerived>
+  void check_joints(const Eigen::MatrixBase<OtherDerived>& q, const char* fn) const {
     if (q.cols() != 1 || q.rows() != num_joints()) {
       std::ostringstream os;
       os << "rigid::ScrewChain::" << fn << ": got " << q.rows() << "x" << q.cols()

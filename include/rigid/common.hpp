@@ -31,6 +31,10 @@
 // list) passes through as one argument.
 #define RIGID_THROW(Exception, ...) ::rigid::detail::raise<Exception>(__VA_ARGS__)
 
+/// The headers under rigid/detail/ are internal and refuse a direct include (#error) unless
+/// a public rigid header, which all include this one first, has defined this.
+#define RIGID_DETAIL_INSIDE 1
+
 namespace rigid {
 
 namespace detail {
@@ -124,12 +128,12 @@ class OptionalJacobian {
   OptionalJacobian(Matrix& m) noexcept : data_(m.data()) {}  // NOLINT: implicit by design
   OptionalJacobian(Matrix* m) noexcept : data_(m ? m->data() : nullptr) {}  // NOLINT
   /// A writable block (an lvalue, or the temporary `H.block<R, C>(i, j)` returns).
-  template <class D>
-  OptionalJacobian(Eigen::MatrixBase<D>& m) noexcept  // NOLINT: implicit by design
-      : data_(m.derived().data()), stride_(column_stride<D>(m)) {}
-  template <class D>
-  OptionalJacobian(Eigen::MatrixBase<D>&& m) noexcept  // NOLINT: implicit by design
-      : data_(m.derived().data()), stride_(column_stride<D>(m)) {}
+  template <class OtherDerived>
+  OptionalJacobian(Eigen::MatrixBase<OtherDerived>& m) noexcept  // NOLINT: implicit by design
+      : data_(m.derived().data()), stride_(column_stride<OtherDerived>(m)) {}
+  template <class OtherDerived>
+  OptionalJacobian(Eigen::MatrixBase<OtherDerived>&& m) noexcept  // NOLINT: implicit by design
+      : data_(m.derived().data()), stride_(column_stride<OtherDerived>(m)) {}
 
   /// True when a Jacobian was asked for.
   explicit operator bool() const noexcept { return data_ != nullptr; }
@@ -139,14 +143,17 @@ class OptionalJacobian {
  private:
   // The distance between columns of the bound block; entries down a column must be adjacent
   // (a 1-row Jacobian may sit in a row of a column-major matrix: then only columns move).
-  template <class D>
-  static Eigen::Index column_stride(const Eigen::MatrixBase<D>& m) noexcept {
-    static_assert(bool(D::Flags & Eigen::LvalueBit) && bool(D::Flags & Eigen::DirectAccessBit),
+  template <class OtherDerived>
+  static Eigen::Index column_stride(const Eigen::MatrixBase<OtherDerived>& m) noexcept {
+    static_assert(bool(OtherDerived::Flags & Eigen::LvalueBit) &&
+                      bool(OtherDerived::Flags & Eigen::DirectAccessBit),
                   "OptionalJacobian: bind a writable matrix or block with direct access");
-    static_assert((D::RowsAtCompileTime == Eigen::Dynamic || D::RowsAtCompileTime == Rows) &&
-                      (D::ColsAtCompileTime == Eigen::Dynamic || D::ColsAtCompileTime == Cols),
+    static_assert((OtherDerived::RowsAtCompileTime == Eigen::Dynamic ||
+                   OtherDerived::RowsAtCompileTime == Rows) &&
+                      (OtherDerived::ColsAtCompileTime == Eigen::Dynamic ||
+                       OtherDerived::ColsAtCompileTime == Cols),
                   "OptionalJacobian: the block has the wrong size");
-    static_assert(Rows == 1 || Cols == 1 || !bool(D::Flags & Eigen::RowMajorBit),
+    static_assert(Rows == 1 || Cols == 1 || !bool(OtherDerived::Flags & Eigen::RowMajorBit),
                   "OptionalJacobian: the block must be column-major");
     assert(m.rows() == Rows && m.cols() == Cols && "OptionalJacobian: wrong block size");
     assert((Rows == 1 || m.rowStride() == 1) && "OptionalJacobian: column entries not adjacent");

@@ -1,6 +1,6 @@
 // rigid::Euler — Euler angles of the 12 intrinsic axis sequences, with honest gimbal lock.
 //
-// Convention (binding, CONVENTIONS.md): an intrinsic sequence a-b-c (rotations about the
+// Convention (binding, docs/conventions.md): an intrinsic sequence a-b-c (rotations about the
 // moving axes) with angles (al, be, ga) is the rotation R = R_a(al) R_b(be) R_c(ga); angles are
 // stored and passed in sequence order. Tait-Bryan sequences have three distinct axes, proper
 // Euler sequences repeat the first axis last. The principal solution has al, ga in (-pi, pi]
@@ -29,7 +29,9 @@
 #include <string>
 
 #include "rigid/common.hpp"
-#include "rigid/detail/trig3.hpp"
+#include "rigid/detail/errors.hpp"
+#include "rigid/detail/formulas/euler.hpp"
+#include "rigid/detail/simd/trig.hpp"
 #include "rigid/quaternion.hpp"
 #include "rigid/so3.hpp"
 
@@ -99,88 +101,6 @@ using EulerZXZf = EulerZXZ<float>;
 using EulerZYZf = EulerZYZ<float>;
 
 namespace detail {
-
-/// Compile-time description of an axis sequence (see the header comment for P and e).
-template <int A0, int A1, int A2>
-struct EulerAxes {
-  static constexpr bool valid =
-      A0 >= 0 && A0 <= 2 && A1 >= 0 && A1 <= 2 && A2 >= 0 && A2 <= 2 && A0 != A1 && A1 != A2;
-  static constexpr bool proper = A0 == A2;
-  static constexpr int i = A0;
-  static constexpr int j = A1;
-  static constexpr int k = 3 - A0 - A1;
-  /// +1 when (i, j, k) is a cyclic permutation of (0, 1, 2), else -1.
-  static constexpr int parity = (j == (i + 1) % 3) ? 1 : -1;
-  /// Reference axis r (x, y, z) maps to axis p[r] of the sequence, with sign s[r].
-  static constexpr int p[3] = {i, j, k};
-  static constexpr int s[3] = {1, 1, parity};
-  /// The third angle of the reference sequence is third_sign times ga (e for Tait-Bryan).
-  static constexpr int third_sign = proper ? 1 : parity;
-  /// "ZXY" and the extrinsic name "yxz" (the reversed sequence about fixed axes).
-  static constexpr char name[4] = {char('X' + A0), char('X' + A1), char('X' + A2), '\0'};
-  static constexpr char extrinsic_name[4] = {char('x' + A2), char('x' + A1), char('x' + A0), '\0'};
-  /// "rigid::EulerZXY::from_matrix", the prefix of from_matrix's error messages.
-  static constexpr char from_matrix_name[] = {'r',
-                                              'i',
-                                              'g',
-                                              'i',
-                                              'd',
-                                              ':',
-                                              ':',
-                                              'E',
-                                              'u',
-                                              'l',
-                                              'e',
-                                              'r',
-                                              char('X' + A0),
-                                              char('X' + A1),
-                                              char('X' + A2),
-                                              ':',
-                                              ':',
-                                              'f',
-                                              'r',
-                                              'o',
-                                              'm',
-                                              '_',
-                                              'm',
-                                              'a',
-                                              't',
-                                              'r',
-                                              'i',
-                                              'x',
-                                              '\0'};
-};
-
-/// x or -x by a compile-time sign: folds to nothing or a negation.
-template <int S, class T>
-T signed_by(const T& x) noexcept {
-  if constexpr (S > 0) {
-    return x;
-  } else {
-    return -x;
-  }
-}
-
-/// Wraps x from (-3 pi, 3 pi] into (-pi, pi] by one step of 2 pi (exact: 2 pi in T is twice
-/// pi in T, so x = -pi maps to +pi exactly).
-template <class T>
-T wrap_angle_once(const T& x) noexcept {
-  const T p = pi<T>();
-  if (x > p) return x - T(2) * p;
-  if (x <= -p) return x + T(2) * p;
-  return x;
-}
-
-/// Wraps any finite x into (-pi, pi] (x - 2 pi round(x / 2 pi), rounded in T).
-template <class T>
-T wrap_angle(const T& x) noexcept {
-  using std::floor;
-  const T p = pi<T>();
-  if (x > -p && x <= p) return x;
-  const T two_pi = T(2) * p;
-  const T y = x - two_pi * floor((x + p) / two_pi);
-  return wrap_angle_once(y);
-}
 
 /// Per-sequence named accessors; the primary template has none.
 template <class Derived, class T, int A0, int A1, int A2>
@@ -285,6 +205,9 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   using Scalar = T;
   using Vector3 = rigid::Vector3<T>;
   using Matrix3 = rigid::Matrix3<T>;
+  /// Degrees of freedom (the rotation's) and number of stored scalars (the three angles).
+  static constexpr int DoF = 3;
+  static constexpr int num_parameters = 3;
 
   /// The axis sequence (0 = x, 1 = y, 2 = z).
   static constexpr int axis0 = A0;
@@ -328,9 +251,10 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   /// every entry is finite and R is within tol of a rotation (default sqrt(epsilon): 1.5e-8
   /// double, 3.5e-4 float), which rules out det R = -1. See `from_matrix_unchecked` for the
   /// method.
-  template <class D>
-  static Euler from_matrix(const Eigen::MatrixBase<D>& r, T tol = default_tolerance<T>()) {
-    static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 3,
+  template <class OtherDerived>
+  static Euler from_matrix(const Eigen::MatrixBase<OtherDerived>& r,
+                           T tol = default_tolerance<T>()) {
+    static_assert(OtherDerived::RowsAtCompileTime == 3 && OtherDerived::ColsAtCompileTime == 3,
                   "from_matrix takes a 3x3 matrix");
     const auto& m = r.eval();
     detail::check_rotation_matrix(m, tol, Axes::from_matrix_name);
@@ -338,10 +262,10 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   }
   /// As from_matrix without exceptions: the principal angles, or an empty optional when R
   /// fails the test of from_matrix (non-finite, not orthonormal within tol, a reflection).
-  template <class D>
-  static std::optional<Euler> try_from_matrix(const Eigen::MatrixBase<D>& r,
+  template <class OtherDerived>
+  static std::optional<Euler> try_from_matrix(const Eigen::MatrixBase<OtherDerived>& r,
                                               T tol = default_tolerance<T>()) noexcept {
-    static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 3,
+    static_assert(OtherDerived::RowsAtCompileTime == 3 && OtherDerived::ColsAtCompileTime == 3,
                   "try_from_matrix takes a 3x3 matrix");
     const auto& m = r.eval();
     if (!detail::is_rotation_matrix(m, tol)) return std::nullopt;
@@ -358,9 +282,9 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   /// reproduce R to a few ulp up to the lock, even for matrices whose small entries carry
   /// absolute rounding. At the lock (the returned be within lock_tolerance() of it) ga = 0.
   /// Precondition: R is a rotation to within rounding (use from_matrix to check).
-  template <class D>
-  static Euler from_matrix_unchecked(const Eigen::MatrixBase<D>& r) noexcept {
-    static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 3,
+  template <class OtherDerived>
+  static Euler from_matrix_unchecked(const Eigen::MatrixBase<OtherDerived>& r) noexcept {
+    static_assert(OtherDerived::RowsAtCompileTime == 3 && OtherDerived::ColsAtCompileTime == 3,
                   "from_matrix_unchecked takes a 3x3 matrix");
     using std::sqrt;
     const T m00 = ref_entry<0, 0>(r), m01 = ref_entry<0, 1>(r), m02 = ref_entry<0, 2>(r);
@@ -407,10 +331,9 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   /// lock_tolerance()) gives ga = 0. Throws std::invalid_argument for a zero or non-finite q.
   static Euler from_quaternion(const Quaternion<T>& q) {
     if (auto e = try_from_quaternion(q)) return *e;
-    std::ostringstream os;
-    os << "rigid::Euler" << name()
-       << "::from_quaternion: expected a non-zero finite quaternion, got " << q;
-    RIGID_THROW(std::invalid_argument, os.str());
+    RIGID_THROW(std::invalid_argument,
+                detail::invalid_quaternion_message(
+                    std::string("rigid::Euler") + name() + "::from_quaternion", q));
   }
   /// As from_quaternion without exceptions: the principal angles, or an empty optional for a
   /// zero or non-finite quaternion (where from_quaternion throws).
@@ -437,8 +360,8 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   }
 
   /// The principal angles of an SO3 (via its stored unit quaternion, see from_quaternion).
-  template <class D>
-  static Euler from_so3(const SO3Base<D>& r) noexcept {
+  template <class OtherDerived>
+  static Euler from_so3(const SO3Base<OtherDerived>& r) noexcept {
     return from_unit_quaternion(r.quaternion());
   }
 
@@ -448,8 +371,8 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   /// angles have lock_distance() <= tol (default lock_tolerance(), 4 epsilon), as
   /// angle_rates_from_body does; beyond, J is finite and grows as 1/lock_distance(). An empty
   /// J skips the Jacobian and the check.
-  template <class D>
-  static Euler from_so3(const SO3Base<D>& r, OptionalJacobian<T, 3, 3> J,
+  template <class OtherDerived>
+  static Euler from_so3(const SO3Base<OtherDerived>& r, OptionalJacobian<T, 3, 3> J,
                         T tol = lock_tolerance()) {
     const Euler e = from_unit_quaternion(r.quaternion());
     if (J) {
@@ -464,45 +387,14 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   /// Angle number i in sequence order (0 <= i < 3, precondition).
   T operator[](int i) const noexcept { return angles_[i]; }
 
-  /// The entries m[i][j] of the canonical rotation R_x(al) R_y(be) R_z(ga) (Tait-Bryan) or
-  /// R_x(al) R_y(be) R_x(ga) (proper), from the sines and cosines of the three angles (the
-  /// third sine already signed by the sequence's parity). The one statement of this product,
-  /// shared by matrix() and the batch kernels (rigid/batch.hpp). V is T or a SIMD vector of
-  /// lanes of it.
-  template <class V>
-  static void canonical_matrix(V sa, V ca, V sb, V cb, V sc, V cc, V (&m)[3][3]) noexcept {
-    if constexpr (is_proper) {
-      m[0][0] = cb;
-      m[0][1] = sb * sc;
-      m[0][2] = sb * cc;
-      m[1][0] = sa * sb;
-      m[1][1] = ca * cc - sa * cb * sc;
-      m[1][2] = -ca * sc - sa * cb * cc;
-      m[2][0] = -ca * sb;
-      m[2][1] = sa * cc + ca * cb * sc;
-      m[2][2] = -sa * sc + ca * cb * cc;
-    } else {
-      const V sasb = sa * sb, casb = ca * sb;
-      m[0][0] = cb * cc;
-      m[0][1] = -cb * sc;
-      m[0][2] = sb;
-      m[1][0] = ca * sc + sasb * cc;
-      m[1][1] = ca * cc - sasb * sc;
-      m[1][2] = -sa * cb;
-      m[2][0] = sa * sc - casb * cc;
-      m[2][1] = sa * cc + casb * sc;
-      m[2][2] = ca * cb;
-    }
-  }
-
   /// The rotation matrix R = R_A0(al) R_A1(be) R_A2(ga), by its closed form (three sin/cos
-  /// pairs computed together, see detail/trig3.hpp, and 14 products; no matrix product).
+  /// pairs computed together, see detail/simd/trig.hpp, and 14 products; no matrix product).
   /// Entries within 4 eps of the exact product.
   Matrix3 matrix() const noexcept {
     T sa, ca, sb, cb, sc, cc;
     sin_cos(T(1), sa, ca, sb, cb, sc, cc);
     T m[3][3];
-    canonical_matrix(sa, ca, sb, cb, sc, cc, m);
+    detail::euler_canonical_matrix<is_proper>(sa, ca, sb, cb, sc, cc, m);
     Matrix3 r;
     scatter<0, 0>(r, m);
     scatter<0, 1>(r, m);
@@ -525,20 +417,7 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
     sin_cos(T(0.5), sa, ca, sb, cb, sc, cc);
     T v[3];
     T w;
-    if constexpr (is_proper) {
-      const T cs = ca * cc - sa * sc, sp = ca * sc + sa * cc;  // cos, sin of (al + ga)/2
-      const T cd = ca * cc + sa * sc, sd = sa * cc - ca * sc;  // cos, sin of (al - ga)/2
-      w = cb * cs;
-      v[0] = cb * sp;
-      v[1] = sb * cd;
-      v[2] = sb * sd;
-    } else {
-      const T cacb = ca * cb, sasb = sa * sb, sacb = sa * cb, casb = ca * sb;
-      w = cacb * cc - sasb * sc;
-      v[0] = sacb * cc + casb * sc;
-      v[1] = casb * cc - sacb * sc;
-      v[2] = cacb * sc + sasb * cc;
-    }
+    detail::euler_canonical_quaternion<is_proper>(sa, ca, sb, cb, sc, cc, v, w);
     T out[3];
     out[i_] = v[0];
     out[j_] = v[1];
@@ -754,8 +633,8 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
 
   /// M(a, b) = s[a] s[b] R(p[a], p[b]): entry (a, b) of P^T R P, R in the reference
   /// sequence's axes.
-  template <int A, int B, class D>
-  static T ref_entry(const Eigen::MatrixBase<D>& r) noexcept {
+  template <int A, int B, class OtherDerived>
+  static T ref_entry(const Eigen::MatrixBase<OtherDerived>& r) noexcept {
     return detail::signed_by<Axes::s[A] * Axes::s[B]>(T(r(Axes::p[A], Axes::p[B])));
   }
 
@@ -793,29 +672,19 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   static Euler from_unit_quaternion(const Quaternion<T>& q) noexcept {
     using std::sqrt;
     const auto& c = q.xyzw();
-    const T w = q.w();
-    const T v0 = c[i_], v1 = c[j_], v2 = detail::signed_by<par_>(T(c[k_]));
-    // An x-y-x quaternion (cos(be'/2) (cos h, sin h), sin(be'/2) (cos d, sin d)) with
-    // h = (al + ga')/2, d = (al - ga')/2; for Tait-Bryan q q_y(pi/2) (times sqrt 2), where
-    // be' = be + pi/2 and ga' = -e ga.
     T qw, qx, qy, qz;
-    if constexpr (is_proper) {
-      qw = w, qx = v0, qy = v1, qz = v2;
-    } else {
-      qw = w - v1, qx = v0 - v2, qy = v1 + w, qz = v2 + v0;
-    }
+    detail::euler_reference_quaternion<is_proper, par_>(T(q.w()), T(c[i_]), T(c[j_]), T(c[k_]), qw,
+                                                        qx, qy, qz);
     const T n_wx = sqrt(qw * qw + qx * qx);
     const T n_yz = sqrt(qy * qy + qz * qz);
     const T y[3] = {n_yz, qx, qz};
     const T x[3] = {n_wx, qw, qy};
     T a[3];
     detail::atan2_3(y, x, a);
-    const T b = T(2) * a[0];
     const T h = a[1];
     const T d = a[2];
-    const T be = is_proper ? b : T(b - pi<T>() / T(2));
-    T al = h + d;
-    T ga = is_proper ? T(h - d) : detail::signed_by<-par_>(T(h - d));
+    T al, be, ga;
+    detail::euler_angles_from_reference<is_proper, par_>(a[0], h, d, al, be, ga);
     // lock_distance ~ 2 n_yz / n_wx near be' = 0 and 2 n_wx / n_yz near be' = pi: only
     // within 4 tolerances of the lock is the exact test (on the returned be) needed.
     const T near = T(2) * lock_tolerance();

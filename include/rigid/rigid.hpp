@@ -1,6 +1,7 @@
 // rigid — umbrella header: includes every public header of the library.
 #pragma once
 
+#include "rigid/batch.hpp"
 #include "rigid/chain.hpp"
 #include "rigid/common.hpp"
 #include "rigid/euler.hpp"

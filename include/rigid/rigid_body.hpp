@@ -36,10 +36,10 @@ using RigidBodyf = RigidBody<float>;
 
 /// The same inertia tensor (about the same point) expressed in frame a: I_a = R_a_b I_b R_a_b^T,
 /// so that I_a (R w) = R (I_b w) and w^T I_b w = (R w)^T I_a (R w).
-template <class D, class DI>
-Matrix3<typename SO3Base<D>::Scalar> rotate_inertia(const SO3Base<D>& R_a_b,
-                                                    const Eigen::MatrixBase<DI>& I_b) noexcept {
-  using T = typename SO3Base<D>::Scalar;
+template <class OtherDerived, class InertiaDerived>
+Matrix3<typename SO3Base<OtherDerived>::Scalar> rotate_inertia(
+    const SO3Base<OtherDerived>& R_a_b, const Eigen::MatrixBase<InertiaDerived>& I_b) noexcept {
+  using T = typename SO3Base<OtherDerived>::Scalar;
   const Matrix3<T> r = R_a_b.matrix();
   return r * Matrix3<T>(I_b) * r.transpose();
 }
@@ -48,12 +48,13 @@ Matrix3<typename SO3Base<D>::Scalar> rotate_inertia(const SO3Base<D>& R_a_b,
 /// `mass` whose inertia about its centre of mass is I_c, I_P = I_c + m (|d|^2 I - d d^T), where
 /// d is the offset between P and the centre of mass (either sign), all in the same axes. The
 /// shift only adds inertia: the centre of mass has the smallest tensor of all points.
-template <class DI, class DR>
-Matrix3<typename DI::Scalar> parallel_axis(const Eigen::MatrixBase<DI>& I_c,
-                                           typename DI::Scalar mass,
-                                           const Eigen::MatrixBase<DR>& d) noexcept {
-  using T = typename DI::Scalar;
-  static_assert(DR::RowsAtCompileTime == 3 && DR::ColsAtCompileTime == 1, "d is a 3-vector");
+template <class InertiaDerived, class RotationDerived>
+Matrix3<typename InertiaDerived::Scalar> parallel_axis(
+    const Eigen::MatrixBase<InertiaDerived>& I_c, typename InertiaDerived::Scalar mass,
+    const Eigen::MatrixBase<RotationDerived>& d) noexcept {
+  using T = typename InertiaDerived::Scalar;
+  static_assert(RotationDerived::RowsAtCompileTime == 3 && RotationDerived::ColsAtCompileTime == 1,
+                "d is a 3-vector");
   const Vector3<T> v = d;
   return Matrix3<T>(I_c) + mass * (v.squaredNorm() * Matrix3<T>::Identity() - v * v.transpose());
 }
@@ -105,19 +106,21 @@ std::string inertia_problem(const Matrix3<T>& I, T tol) {
 /// positive definite (smallest principal moment > tol times the largest: Euler's equations
 /// need I invertible) and obeying the triangle inequality I_1 + I_2 >= I_3 (1 - tol) for the
 /// principal moments (equality is a lamina). Default tol sqrt(epsilon).
-template <class DI>
-bool is_valid_inertia(const Eigen::MatrixBase<DI>& I,
-                      typename DI::Scalar tol = default_tolerance<typename DI::Scalar>()) {
-  using T = typename DI::Scalar;
+template <class InertiaDerived>
+bool is_valid_inertia(
+    const Eigen::MatrixBase<InertiaDerived>& I,
+    typename InertiaDerived::Scalar tol = default_tolerance<typename InertiaDerived::Scalar>()) {
+  using T = typename InertiaDerived::Scalar;
   return detail::inertia_problem<T>(Matrix3<T>(I), tol).empty();
 }
 
 /// Throws std::invalid_argument, saying which test failed (non-finite, not symmetric, not
 /// positive definite, triangle inequality), unless is_valid_inertia(I, tol).
-template <class DI>
-void check_inertia(const Eigen::MatrixBase<DI>& I,
-                   typename DI::Scalar tol = default_tolerance<typename DI::Scalar>()) {
-  using T = typename DI::Scalar;
+template <class InertiaDerived>
+void check_inertia(
+    const Eigen::MatrixBase<InertiaDerived>& I,
+    typename InertiaDerived::Scalar tol = default_tolerance<typename InertiaDerived::Scalar>()) {
+  using T = typename InertiaDerived::Scalar;
   const std::string p = detail::inertia_problem<T>(Matrix3<T>(I), tol);
   if (!p.empty())
     RIGID_THROW(std::invalid_argument,
@@ -127,11 +130,11 @@ void check_inertia(const Eigen::MatrixBase<DI>& I,
 /// Principal moments (ascending) and axes of the inertia tensor I_b by a symmetric
 /// eigen-decomposition (of (I + I^T)/2). Validates I_b as check_inertia and throws
 /// std::invalid_argument if it is not an inertia tensor.
-template <class DI>
-PrincipalInertia<typename DI::Scalar> principal_axes(
-    const Eigen::MatrixBase<DI>& I_b,
-    typename DI::Scalar tol = default_tolerance<typename DI::Scalar>()) {
-  using T = typename DI::Scalar;
+template <class InertiaDerived>
+PrincipalInertia<typename InertiaDerived::Scalar> principal_axes(
+    const Eigen::MatrixBase<InertiaDerived>& I_b,
+    typename InertiaDerived::Scalar tol = default_tolerance<typename InertiaDerived::Scalar>()) {
+  using T = typename InertiaDerived::Scalar;
   const Matrix3<T> I = I_b;
   const std::string p = detail::inertia_problem<T>(I, tol);
   if (!p.empty())

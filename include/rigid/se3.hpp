@@ -10,11 +10,11 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
-#if defined(__AVX2__) && defined(__FMA__) && defined(__GNUC__)
-#include <immintrin.h>
-#endif
 
 #include "rigid/common.hpp"
+#include "rigid/detail/formulas/quaternion.hpp"
+#include "rigid/detail/formulas/rotation_matrix.hpp"
+#include "rigid/detail/formulas/se3_jacobian.hpp"
 #include "rigid/detail/math.hpp"
 #include "rigid/quaternion.hpp"
 #include "rigid/so3.hpp"
@@ -66,11 +66,12 @@ Matrix6<typename Derived::Scalar> ad(const Eigen::MatrixBase<Derived>& xi) noexc
 
 /// Lie bracket of se(3): [xi, eta] = vee(hat(xi) hat(eta) - hat(eta) hat(xi))
 /// = (w1 x v2 - w2 x v1, w1 x w2) for xi = (v1, w1), eta = (v2, w2).
-template <class DA, class DB,
-          std::enable_if_t<DA::RowsAtCompileTime == 6 && DA::ColsAtCompileTime == 1, int> = 0>
-Vector6<typename DA::Scalar> lie_bracket(const Eigen::MatrixBase<DA>& xi,
-                                         const Eigen::MatrixBase<DB>& eta) noexcept {
-  using T = typename DA::Scalar;
+template <
+    class DerivedA, class DerivedB,
+    std::enable_if_t<DerivedA::RowsAtCompileTime == 6 && DerivedA::ColsAtCompileTime == 1, int> = 0>
+Vector6<typename DerivedA::Scalar> lie_bracket(const Eigen::MatrixBase<DerivedA>& xi,
+                                               const Eigen::MatrixBase<DerivedB>& eta) noexcept {
+  using T = typename DerivedA::Scalar;
   const Vector3<T> v1 = xi.template head<3>(), w1 = xi.template tail<3>();
   const Vector3<T> v2 = eta.template head<3>(), w2 = eta.template tail<3>();
   return detail::stack(w1.cross(v2) - w2.cross(v1), w1.cross(w2));
@@ -82,150 +83,6 @@ struct traits<SE3<T>> {
   using Scalar = T;
 };
 
-/// The scalars of se3_jacobian_blocks (below) that both of its implementations use: s = |w|^2,
-/// wv = w.v, the diagonal gd = 1 - beta s of G, and of DG k = 2 beta' (w.v),
-/// m = 2 beta (w.v) + k s and du = 2 alpha' (w.v) (u = alpha v + du w).
-template <class T>
-struct Se3JacobianScalars {
-  T s, wv, gd, k, m, du;
-  EIGEN_ALWAYS_INLINE Se3JacobianScalars(const Vector3<T>& v, const Vector3<T>& w, T beta, T dalpha,
-                                         T dbeta) noexcept {
-    s = w(0) * w(0) + w(1) * w(1) + w(2) * w(2);
-    wv = w(0) * v(0) + w(1) * v(1) + w(2) * v(2);
-    gd = T(1) - beta * s;
-    k = T(2) * dbeta * wv;
-    m = T(2) * beta * wv + k * s;
-    du = T(2) * dalpha * wv;
-  }
-};
-
-#if defined(__AVX2__) && defined(__FMA__) && defined(__GNUC__)
-/// The double-precision se3_jacobian_blocks (below) on 4-lane registers (x, y, z, 0), for a
-/// column-major 6x6 destination p with column stride os. Column j of G is
-/// (1 - beta s) e_j + beta w_j w + alpha w x e_j, column j of DG is
-/// -m e_j + (beta v_j + k w_j) w + beta w_j v + u x e_j (k, m, u as in the scalar version), and
-/// x e_j is a lane permutation with signs. 15 stores and about 50 vector operations instead of
-/// 36 stores and 80 scalar ones: se3/log_jac 0.37 -> 0.43, se3/exp_jac 0.52 -> 0.56
-/// (bench_jacobians_se3.cpp; the ratio of the call with its Jacobian to the call without).
-EIGEN_ALWAYS_INLINE void se3_jacobian_blocks_avx2(const Vector3<double>& v,
-                                                  const Vector3<double>& w, double alpha,
-                                                  double beta, double dalpha, double dbeta,
-                                                  double* p, Eigen::Index os) noexcept {
-  const Se3JacobianScalars<double> c(v, w, beta, dalpha, dbeta);
-  const __m256d W = _mm256_setr_pd(w(0), w(1), w(2), 0.0);
-  const __m256d V = _mm256_setr_pd(v(0), v(1), v(2), 0.0);
-  const __m256d bt = _mm256_set1_pd(beta);
-  const __m256d U =
-      _mm256_fmadd_pd(_mm256_set1_pd(alpha), V, _mm256_mul_pd(_mm256_set1_pd(c.du), W));
-  const __m256d BW = _mm256_mul_pd(bt, W);                                          // beta w
-  const __m256d C = _mm256_fmadd_pd(bt, V, _mm256_mul_pd(_mm256_set1_pd(c.k), W));  // beta v + k w
-  const __m256d gd = _mm256_set1_pd(c.gd), mm = _mm256_set1_pd(-c.m);
-  const __m256d zero = _mm256_setzero_pd();
-  // x e_0 = (0, x2, -x1), x e_1 = (-x2, 0, x0), x e_2 = (x1, -x0, 0): lane 3 (zero) supplies
-  // the zero entry.
-  const __m256d sg0 = _mm256_setr_pd(1.0, 1.0, -1.0, 1.0),
-                sg1 = _mm256_setr_pd(-1.0, 1.0, 1.0, 1.0),
-                sg2 = _mm256_setr_pd(1.0, -1.0, 1.0, 1.0);
-  const __m256d al = _mm256_set1_pd(alpha);
-  const auto column = [&](auto j_tag, __m256d sg, __m256d pw, __m256d pu) {
-    constexpr int j = decltype(j_tag)::value;
-    constexpr int bc = j * 0x55;  // broadcast lane j
-    const __m256d bwj = _mm256_permute4x64_pd(BW, bc);
-    const __m256d g = _mm256_fmadd_pd(
-        bwj, W, _mm256_fmadd_pd(_mm256_mul_pd(al, sg), pw, _mm256_blend_pd(zero, gd, 1 << j)));
-    const __m256d dg = _mm256_fmadd_pd(
-        _mm256_permute4x64_pd(C, bc), W,
-        _mm256_fmadd_pd(bwj, V, _mm256_fmadd_pd(sg, pu, _mm256_blend_pd(zero, mm, 1 << j))));
-    double* lo = p + j * os;                            // column j: (G e_j, 0)
-    double* hi = p + (3 + j) * os;                      // column 3 + j: (DG e_j, G e_j)
-    _mm256_storeu_pd(lo, _mm256_blend_pd(g, zero, 8));  // row 3 is 0 even for NaN input
-    _mm_storeu_pd(lo + 4, _mm_setzero_pd());
-    _mm256_storeu_pd(hi, dg);  // row 3 is rewritten next
-    _mm_storeu_pd(hi + 3, _mm256_castpd256_pd128(g));
-    _mm_store_sd(hi + 5, _mm256_extractf128_pd(g, 1));
-  };
-  // Lanes (3, 2, 1, 3), (2, 3, 0, 3) and (1, 0, 3, 3) of x.
-  column(std::integral_constant<int, 0>{}, sg0, _mm256_permute4x64_pd(W, 0xDB),
-         _mm256_permute4x64_pd(U, 0xDB));
-  column(std::integral_constant<int, 1>{}, sg1, _mm256_permute4x64_pd(W, 0xCE),
-         _mm256_permute4x64_pd(U, 0xCE));
-  column(std::integral_constant<int, 2>{}, sg2, _mm256_permute4x64_pd(W, 0xF1),
-         _mm256_permute4x64_pd(U, 0xF1));
-}
-#endif
-
-/// Writes the 6x6 matrix [[G(w), DG(w)[v]], [0, G(w)]] for a twist (v, w), where
-/// G(w) = I + alpha W + beta W^2 (W = hat(w), alpha and beta functions of s = |w|^2) and
-/// DG(w)[v] = alpha V + 2 alpha' (w.v) W + beta (W V + V W) + 2 beta' (w.v) W^2 (V = hat(v),
-/// ' = d/ds) is its derivative along v. Every SE3 Jacobian of exp and log has this form: for an
-/// analytic f, f([[W, V], [0, W]]) = [[f(W), Df(W)[V]], [0, f(W)]] (the Frechet derivative in
-/// the corner), and ad(xi) = [[W, V], [0, W]]. J_r(xi): alpha = -a, beta = b (a, b of exp);
-/// J_r^-1(xi): alpha = 1/2, beta = c (the inverse SO3 coefficient); J_l^-1(xi): alpha = -1/2.
-/// Uses W^2 = w w^T - s I and W V + V W = w v^T + v w^T - 2 (w.v) I, entry by entry in
-/// scalars: no 3x3 products, and no Eigen 3x3 temporaries (whose odd size GCC handles badly).
-template <class T, class D>
-// Forced inline: GCC 12 otherwise emits a call from log and exp, passing the coefficients
-// through memory.
-EIGEN_ALWAYS_INLINE void se3_jacobian_blocks(const Vector3<T>& v, const Vector3<T>& w, T alpha,
-                                             T beta, T dalpha, T dbeta,
-                                             const Eigen::MatrixBase<D>& out_const) noexcept {
-  auto& out = const_cast<Eigen::MatrixBase<D>&>(out_const);  // Eigen's idiom for a view
-#if defined(__AVX2__) && defined(__FMA__) && defined(__GNUC__)
-  if constexpr (std::is_same_v<T, double> && (D::Flags & Eigen::DirectAccessBit) &&
-                !(D::Flags & Eigen::RowMajorBit) && D::InnerStrideAtCompileTime == 1) {
-    se3_jacobian_blocks_avx2(v, w, alpha, beta, dalpha, dbeta, out.derived().data(),
-                             out.derived().outerStride());
-    return;
-  }
-#endif
-  const T w0 = w(0), w1 = w(1), w2 = w(2), v0 = v(0), v1 = v(1), v2 = v(2);
-  const Se3JacobianScalars<T> c(v, w, beta, dalpha, dbeta);
-  // G = (1 - beta s) I + beta w w^T + alpha hat(w).
-  const T gd = c.gd;
-  const T a0 = alpha * w0, a1 = alpha * w1, a2 = alpha * w2;
-  const T b00 = beta * w0 * w0, b11 = beta * w1 * w1, b22 = beta * w2 * w2;
-  const T b01 = beta * w0 * w1, b02 = beta * w0 * w2, b12 = beta * w1 * w2;
-  // DG = -m I + beta (w v^T + v w^T) + k w w^T + hat(u), u = alpha v + 2 alpha' (w.v) w,
-  // k = 2 beta' (w.v), m = 2 beta (w.v) + k s.
-  const T k = c.k, m = c.m, du = c.du;
-  const T u0 = alpha * v0 + du * w0, u1 = alpha * v1 + du * w1, u2 = alpha * v2 + du * w2;
-  const T bw0 = beta * w0, bw1 = beta * w1, bw2 = beta * w2;
-  const T kw0 = k * w0, kw1 = k * w1, kw2 = k * w2;
-  const T s01 = bw0 * v1 + bw1 * v0 + kw0 * w1;
-  const T s02 = bw0 * v2 + bw2 * v0 + kw0 * w2;
-  const T s12 = bw1 * v2 + bw2 * v1 + kw1 * w2;
-  for (int o = 0; o < 6; o += 3) {  // the two diagonal blocks
-    out(o + 0, o + 0) = gd + b00;
-    out(o + 0, o + 1) = b01 - a2;
-    out(o + 0, o + 2) = b02 + a1;
-    out(o + 1, o + 0) = b01 + a2;
-    out(o + 1, o + 1) = gd + b11;
-    out(o + 1, o + 2) = b12 - a0;
-    out(o + 2, o + 0) = b02 - a1;
-    out(o + 2, o + 1) = b12 + a0;
-    out(o + 2, o + 2) = gd + b22;
-  }
-  out(0, 3) = T(2) * bw0 * v0 + kw0 * w0 - m;
-  out(0, 4) = s01 - u2;
-  out(0, 5) = s02 + u1;
-  out(1, 3) = s01 + u2;
-  out(1, 4) = T(2) * bw1 * v1 + kw1 * w1 - m;
-  out(1, 5) = s12 - u0;
-  out(2, 3) = s02 - u1;
-  out(2, 4) = s12 + u0;
-  out(2, 5) = T(2) * bw2 * v2 + kw2 * w2 - m;
-  for (int j = 0; j < 3; ++j)
-    for (int i = 3; i < 6; ++i) out(i, j) = T(0);
-}
-
-/// Ad_{X^-1} = [[R^T, -R^T hat(t)], [0, R^T]] for X = (R, t), without inverting X first.
-template <class T>
-Matrix6<T> se3_inverse_adjoint(const Matrix3<T>& r, const Vector3<T>& t) noexcept {
-  const Matrix3<T> rt = r.transpose();
-  Matrix6<T> m;
-  m << rt, rt * hat(Vector3<T>(-t)), Matrix3<T>::Zero(), rt;
-  return m;
-}
 }  // namespace detail
 
 /// Storage-agnostic rigid-motion operations shared by SE3<T>, Eigen::Map<SE3<T>> and
@@ -324,9 +181,10 @@ class SE3Base {
     const T k = T(2) * detail::canonical_sign(x, y, z, qw) * c;
     const Vector3 w(k * x, k * y, k * z);
     const T cinv = detail::inverse_jacobian_coefficient_from_cot(w.squaredNorm(), c * aw);
-    const Vector3 p(d[4], d[5], d[6]);
-    const Vector3 wxp = w.cross(p);
-    const Tangent xi = detail::stack(p - wxp / T(2) + cinv * w.cross(wxp), w);
+    Vector3 v;
+    detail::so3_jacobian_form_apply(w(0), w(1), w(2), d[4], d[5], d[6], T(-0.5), cinv, v(0), v(1),
+                                    v(2));
+    const Tangent xi = detail::stack(v, w);
     if (J) {
       const T dc = detail::inverse_jacobian_coefficient_derivative(w.squaredNorm(), c, c * aw);
       detail::se3_jacobian_blocks(Vector3(xi.template head<3>()), w, T(0.5), cinv, T(0), dc, *J);
@@ -350,30 +208,27 @@ class SE3Base {
   Plain operator*(const SE3Base<Other>& o) const noexcept {
     const T* a = data();
     const T* b = o.data();
-    const T ax = a[0], ay = a[1], az = a[2], aw = a[3];
-    const T bx = b[0], by = b[1], bz = b[2], bw = b[3];
-    const T x = aw * bx + ax * bw + ay * bz - az * by;
-    const T y = aw * by - ax * bz + ay * bw + az * bx;
-    const T z = aw * bz + ax * by - ay * bx + az * bw;
-    const T w = aw * bw - ax * bx - ay * by - az * bz;
-    const T k = detail::unit_norm_correction((x * x + y * y) + (z * z + w * w));
+    T x, y, z, w;
+    detail::quat_product(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], x, y, z, w);
     const Vector3 t = rotate(a, b[4], b[5], b[6], a[4], a[5], a[6]);
-    return Plain(x * k, y * k, z * k, w * k, t(0), t(1), t(2));
+    return Plain(x, y, z, w, t(0), t(1), t(2));
   }
 
   /// Transforms a point: R p + t.
-  template <class D,
-            std::enable_if_t<D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1, int> = 0>
-  Vector3 operator*(const Eigen::MatrixBase<D>& p) const noexcept {
+  template <class OtherDerived, std::enable_if_t<OtherDerived::RowsAtCompileTime == 3 &&
+                                                     OtherDerived::ColsAtCompileTime == 1,
+                                                 int> = 0>
+  Vector3 operator*(const Eigen::MatrixBase<OtherDerived>& p) const noexcept {
     const T* d = data();
     return rotate(d, p(0), p(1), p(2), d[4], d[5], d[6]);
   }
 
   /// Transforms homogeneous coordinates (x, s): (R x + s t, s). A point is (p, 1), a free
   /// vector (v, 0); translation moves points and leaves vectors unchanged.
-  template <class D,
-            std::enable_if_t<D::RowsAtCompileTime == 4 && D::ColsAtCompileTime == 1, int> = 0>
-  Vector4 operator*(const Eigen::MatrixBase<D>& h) const noexcept {
+  template <class OtherDerived, std::enable_if_t<OtherDerived::RowsAtCompileTime == 4 &&
+                                                     OtherDerived::ColsAtCompileTime == 1,
+                                                 int> = 0>
+  Vector4 operator*(const Eigen::MatrixBase<OtherDerived>& h) const noexcept {
     const T* d = data();
     const T s = h(3);
     const Vector3 r = rotate(d, h(0), h(1), h(2), s * d[4], s * d[5], s * d[6]);
@@ -393,9 +248,10 @@ class SE3Base {
 
   /// Transforms a point, R p + t (the same value as `*this * p`). J_this (3x6, tau = (v, w)):
   /// [R, -R hat(p)], since X exp(tau) p = R (p + w x p + v) + t to first order; J_point = R.
-  template <class D,
-            std::enable_if_t<D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1, int> = 0>
-  Vector3 act(const Eigen::MatrixBase<D>& p, OptionalJacobian<T, 3, 6> J_this = {},
+  template <class OtherDerived, std::enable_if_t<OtherDerived::RowsAtCompileTime == 3 &&
+                                                     OtherDerived::ColsAtCompileTime == 1,
+                                                 int> = 0>
+  Vector3 act(const Eigen::MatrixBase<OtherDerived>& p, OptionalJacobian<T, 3, 6> J_this = {},
               OptionalJacobian<T, 3, 3> J_point = {}) const noexcept {
     const Vector3 r = *this * p;
     if (J_this || J_point) {
@@ -412,9 +268,10 @@ class SE3Base {
 
   /// Transforms homogeneous coordinates (x, s) to (R x + s t, s) (the same value as
   /// `*this * h`). J_this (4x6) = [[s R, -R hat(x)], [0, 0]]; J_point (4x4) = matrix().
-  template <class D,
-            std::enable_if_t<D::RowsAtCompileTime == 4 && D::ColsAtCompileTime == 1, int> = 0>
-  Vector4 act(const Eigen::MatrixBase<D>& h, OptionalJacobian<T, 4, 6> J_this = {},
+  template <class OtherDerived, std::enable_if_t<OtherDerived::RowsAtCompileTime == 4 &&
+                                                     OtherDerived::ColsAtCompileTime == 1,
+                                                 int> = 0>
+  Vector4 act(const Eigen::MatrixBase<OtherDerived>& h, OptionalJacobian<T, 4, 6> J_this = {},
               OptionalJacobian<T, 4, 4> J_point = {}) const noexcept {
     const Vector4 r = *this * h;
     if (J_this) {
@@ -429,8 +286,8 @@ class SE3Base {
   }
 
   /// Right plus X (+) tau = X exp(tau). J_this = Ad_{exp(tau)}^-1, J_tau = J_r(tau).
-  template <class D>
-  Plain plus(const Eigen::MatrixBase<D>& tau, OptionalJacobian<T, 6, 6> J_this = {},
+  template <class OtherDerived>
+  Plain plus(const Eigen::MatrixBase<OtherDerived>& tau, OptionalJacobian<T, 6, 6> J_this = {},
              OptionalJacobian<T, 6, 6> J_tau = {}) const noexcept {
     return compose(Plain::exp(tau, J_tau), J_this);
   }
@@ -461,8 +318,8 @@ class SE3Base {
 
   /// Left plus exp(tau) X. Jacobians in the right convention: J_this = I (exp(tau) X exp(d)),
   /// J_tau = Ad_X^-1 J_r(tau). Recipe: exp(tau) X = X exp(Ad_X^-1 tau).
-  template <class D>
-  Plain lplus(const Eigen::MatrixBase<D>& tau, OptionalJacobian<T, 6, 6> J_this = {},
+  template <class OtherDerived>
+  Plain lplus(const Eigen::MatrixBase<OtherDerived>& tau, OptionalJacobian<T, 6, 6> J_this = {},
               OptionalJacobian<T, 6, 6> J_tau = {}) const noexcept {
     if (J_this) (*J_this).setIdentity();
     if (!J_tau) return Plain::exp(tau) * *this;
@@ -490,9 +347,9 @@ class SE3Base {
 
   /// Transforms a free vector (a direction, a velocity, a difference of points): R v. The
   /// translation does not act on vectors.
-  template <class D>
-  Vector3 transform_vector(const Eigen::MatrixBase<D>& v) const noexcept {
-    static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1,
+  template <class OtherDerived>
+  Vector3 transform_vector(const Eigen::MatrixBase<OtherDerived>& v) const noexcept {
+    static_assert(OtherDerived::RowsAtCompileTime == 3 && OtherDerived::ColsAtCompileTime == 1,
                   "transform_vector takes a 3-vector");
     return rotate(data(), v(0), v(1), v(2), T(0), T(0), T(0));
   }
@@ -501,28 +358,29 @@ class SE3Base {
   /// converted once to [R, t], then each point costs 9 multiply-adds, written in scalars so
   /// that the loop over points vectorises. Precondition: out is 3xN, like points (it may be
   /// points itself: each column is read before it is written).
-  template <class DIn, class DOut>
-  void transform_points(const Eigen::MatrixBase<DIn>& points,
-                        Eigen::MatrixBase<DOut>& out) const noexcept {
-    static_assert(DIn::RowsAtCompileTime == 3 && DOut::RowsAtCompileTime == 3,
+  template <class InDerived, class OutDerived>
+  void transform_points(const Eigen::MatrixBase<InDerived>& points,
+                        Eigen::MatrixBase<OutDerived>& out) const noexcept {
+    static_assert(InDerived::RowsAtCompileTime == 3 && OutDerived::RowsAtCompileTime == 3,
                   "transform_points takes 3xN matrices");
-    const Matrix3x4 m = matrix3x4();
-    const T r00 = m(0, 0), r01 = m(0, 1), r02 = m(0, 2), t0 = m(0, 3);
-    const T r10 = m(1, 0), r11 = m(1, 1), r12 = m(1, 2), t1 = m(1, 3);
-    const T r20 = m(2, 0), r21 = m(2, 1), r22 = m(2, 2), t2 = m(2, 3);
+    const Matrix3x4 mt = matrix3x4();
+    T m[12];  // [R t] row by row
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) m[4 * r + c] = mt(r, c);
     const Eigen::Index n = points.cols();
     for (Eigen::Index i = 0; i < n; ++i) {
-      const T x = points(0, i), y = points(1, i), z = points(2, i);
-      out(0, i) = r00 * x + r01 * y + r02 * z + t0;
-      out(1, i) = r10 * x + r11 * y + r12 * z + t1;
-      out(2, i) = r20 * x + r21 * y + r22 * z + t2;
+      T o0, o1, o2;
+      detail::affine_apply(m, T(points(0, i)), T(points(1, i)), T(points(2, i)), o0, o1, o2);
+      out(0, i) = o0;
+      out(1, i) = o1;
+      out(2, i) = o2;
     }
   }
   /// Transforms the points in the columns of a 3xN matrix; returns the 3xN result.
-  template <class D>
-  Eigen::Matrix<T, 3, D::ColsAtCompileTime> transform_points(
-      const Eigen::MatrixBase<D>& points) const {
-    Eigen::Matrix<T, 3, D::ColsAtCompileTime> out(3, points.cols());
+  template <class OtherDerived>
+  Eigen::Matrix<T, 3, OtherDerived::ColsAtCompileTime> transform_points(
+      const Eigen::MatrixBase<OtherDerived>& points) const {
+    Eigen::Matrix<T, 3, OtherDerived::ColsAtCompileTime> out(3, points.cols());
     transform_points(points, out);
     return out;
   }
@@ -538,10 +396,11 @@ class SE3Base {
   /// Ad_T xi = (R v + t x (R w), R w) for xi = (v, w), without forming the 6x6 matrix.
   /// J_this = -Ad_T ad(xi) (Ad_{T exp(e)} xi = Ad_T (xi - ad(xi) e) to first order),
   /// J_tau = Ad_T.
-  template <class D>
-  Tangent apply_adjoint(const Eigen::MatrixBase<D>& xi, OptionalJacobian<T, 6, 6> J_this = {},
+  template <class OtherDerived>
+  Tangent apply_adjoint(const Eigen::MatrixBase<OtherDerived>& xi,
+                        OptionalJacobian<T, 6, 6> J_this = {},
                         OptionalJacobian<T, 6, 6> J_tau = {}) const noexcept {
-    static_assert(D::RowsAtCompileTime == 6 && D::ColsAtCompileTime == 1,
+    static_assert(OtherDerived::RowsAtCompileTime == 6 && OtherDerived::ColsAtCompileTime == 1,
                   "apply_adjoint takes a 6-vector");
     const Quaternion<T> q = quaternion();
     const Vector3 rw = q.rotate(xi.template tail<3>());
@@ -588,11 +447,9 @@ class SE3Base {
     return rotate(d[0], d[1], d[2], d[3], px, py, pz, ox, oy, oz);
   }
   static Vector3 rotate(T x, T y, T z, T w, T px, T py, T pz, T ox, T oy, T oz) noexcept {
-    const T cx = y * pz - z * py, cy = z * px - x * pz, cz = x * py - y * px;
-    const T ex = w * cx + (y * cz - z * cy);
-    const T ey = w * cy + (z * cx - x * cz);
-    const T ez = w * cz + (x * cy - y * cx);
-    return Vector3(px + T(2) * ex + ox, py + T(2) * ey + oy, pz + T(2) * ez + oz);
+    Vector3 r;
+    detail::pose_apply(x, y, z, w, px, py, pz, ox, oy, oz, r(0), r(1), r(2));
+    return r;
   }
 };
 
@@ -652,15 +509,13 @@ class SE3 : public SE3MutableBase<SE3<T>> {
   SE3() noexcept : data_{T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(0)} {}
   /// Copies any SE3 (including a Map).
   template <class Other>
-  SE3(const SE3Base<Other>& o)
-  noexcept {  // NOLINT: implicit by design
+  SE3(const SE3Base<Other>& o) noexcept {  // NOLINT: implicit by design
     set(o.coeffs());
   }
   /// The motion (R, t): p -> R p + t.
-  template <class OR, class D>
-  SE3(const SO3Base<OR>& r, const Eigen::MatrixBase<D>& t)
-  noexcept {
-    static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1,
+  template <class OtherRotation, class OtherDerived>
+  SE3(const SO3Base<OtherRotation>& r, const Eigen::MatrixBase<OtherDerived>& t) noexcept {
+    static_assert(OtherDerived::RowsAtCompileTime == 3 && OtherDerived::ColsAtCompileTime == 1,
                   "the translation is a 3-vector");
     const auto& q = r.coeffs();
     data_[0] = q[0];
@@ -684,17 +539,19 @@ class SE3 : public SE3MutableBase<SE3<T>> {
   /// J_r(w) = I - a hat(w) + b hat(w)^2 (a, b as above) and B its derivative along v,
   /// -a V - 2 a' (w.v) W + b (W V + V W) + 2 b' (w.v) W^2 (equal to Q(-v, -w); ' = d/d|w|^2),
   /// from the same a, b and series: no further trigonometric call.
-  template <class D>
-  static SE3 exp(const Eigen::MatrixBase<D>& xi, OptionalJacobian<T, 6, 6> J = {}) noexcept {
-    static_assert(D::RowsAtCompileTime == 6 && D::ColsAtCompileTime == 1, "exp takes a 6-vector");
+  template <class OtherDerived>
+  static SE3 exp(const Eigen::MatrixBase<OtherDerived>& xi,
+                 OptionalJacobian<T, 6, 6> J = {}) noexcept {
+    static_assert(OtherDerived::RowsAtCompileTime == 6 && OtherDerived::ColsAtCompileTime == 1,
+                  "exp takes a 6-vector");
     const Vector3 v = xi.template head<3>();
     const Vector3 w = xi.template tail<3>();
     const T t2 = w.squaredNorm();
     T cos_half, sinc_half, a, b;
     detail::se3_exp_coefficients(t2, cos_half, sinc_half, a, b);
     const T k = sinc_half / T(2);
-    const Vector3 wxv = w.cross(v);
-    const Vector3 t = v + a * wxv + b * w.cross(wxv);
+    Vector3 t;
+    detail::so3_jacobian_form_apply(w(0), w(1), w(2), v(0), v(1), v(2), a, b, t(0), t(1), t(2));
     Coeffs c;
     c << k * w(0), k * w(1), k * w(2), cos_half, t(0), t(1), t(2);
     if (J) {
@@ -709,9 +566,9 @@ class SE3 : public SE3MutableBase<SE3<T>> {
   /// naming the failed test, unless every entry is finite, the bottom row is (0, 0, 0, 1)
   /// within tol, and the rotation block passes SO3::from_matrix(R, tol) (orthonormal within
   /// tol, det R > 0). Default tol: sqrt(epsilon) (double 1.5e-8, float 3.5e-4).
-  template <class D>
-  static SE3 from_matrix(const Eigen::MatrixBase<D>& m, T tol = default_tolerance<T>()) {
-    static_assert(D::RowsAtCompileTime == 4 && D::ColsAtCompileTime == 4,
+  template <class OtherDerived>
+  static SE3 from_matrix(const Eigen::MatrixBase<OtherDerived>& m, T tol = default_tolerance<T>()) {
+    static_assert(OtherDerived::RowsAtCompileTime == 4 && OtherDerived::ColsAtCompileTime == 4,
                   "from_matrix takes a 4x4 matrix");
     // A reference for a plain matrix (a copy is stored and reloaded entry by entry), a
     // temporary for an expression.
@@ -724,10 +581,10 @@ class SE3 : public SE3MutableBase<SE3<T>> {
   }
   /// As from_matrix without exceptions: the transform, or an empty optional when the matrix
   /// fails a test of from_matrix (a non-finite entry, the bottom row, the rotation block).
-  template <class D>
-  static std::optional<SE3> try_from_matrix(const Eigen::MatrixBase<D>& m,
+  template <class OtherDerived>
+  static std::optional<SE3> try_from_matrix(const Eigen::MatrixBase<OtherDerived>& m,
                                             T tol = default_tolerance<T>()) noexcept {
-    static_assert(D::RowsAtCompileTime == 4 && D::ColsAtCompileTime == 4,
+    static_assert(OtherDerived::RowsAtCompileTime == 4 && OtherDerived::ColsAtCompileTime == 4,
                   "try_from_matrix takes a 4x4 matrix");
     const auto& a = m.eval();  // as in from_matrix
     if (!is_valid_transform(a, tol)) return std::nullopt;
@@ -736,8 +593,8 @@ class SE3 : public SE3MutableBase<SE3<T>> {
   }
 
   /// From a homogeneous matrix assumed valid (not checked; the bottom row is ignored).
-  template <class D>
-  static SE3 from_matrix_unchecked(const Eigen::MatrixBase<D>& m) noexcept {
+  template <class OtherDerived>
+  static SE3 from_matrix_unchecked(const Eigen::MatrixBase<OtherDerived>& m) noexcept {
     return SE3(SO3<T>::from_matrix_unchecked(m.template topLeftCorner<3, 3>()),
                m.template topRightCorner<3, 1>());
   }
@@ -757,13 +614,13 @@ class SE3 : public SE3MutableBase<SE3<T>> {
   }
 
   /// The pure translation (I, t): p -> p + t.
-  template <class D>
-  static SE3 from_translation(const Eigen::MatrixBase<D>& t) noexcept {
+  template <class OtherDerived>
+  static SE3 from_translation(const Eigen::MatrixBase<OtherDerived>& t) noexcept {
     return SE3(SO3<T>(), t);
   }
   /// The pure rotation (R, 0).
-  template <class OR>
-  static SE3 from_rotation(const SO3Base<OR>& r) noexcept {
+  template <class OtherRotation>
+  static SE3 from_rotation(const SO3Base<OtherRotation>& r) noexcept {
     return SE3(r, Vector3::Zero());
   }
   /// Pure rotations about the coordinate axes: (Rot(x, t), 0), (Rot(y, t), 0), (Rot(z, t), 0).
@@ -778,8 +635,8 @@ class SE3 : public SE3MutableBase<SE3<T>> {
     const SO3<T> r = SO3<T>::random(gen);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     const double x = u(gen), y = u(gen), z = u(gen);
-    return SE3(
-        r, Vector3(T(x) * translation_scale, T(y) * translation_scale, T(z) * translation_scale));
+    return SE3(r, Vector3(T(x) * translation_scale, T(y) * translation_scale,
+                          T(z) * translation_scale));
   }
 
   /// Left Jacobian of exp, exp(xi + d) ~ exp(J_l(xi) d) exp(xi), for xi = (v, w):
@@ -788,9 +645,9 @@ class SE3 : public SE3MutableBase<SE3<T>> {
   ///   + d (W V W W + W W V W),  V = hat(v), W = hat(w), t = |w|,
   /// b = (t - sin t)/t^3, c = (t^2 + 2 cos t - 2)/(2 t^4), d = (2 t - 3 sin t + t cos t)/(2 t^5)
   /// (Barfoot & Furgale 2014; Sola et al. 2018, eq. 180), coefficients without cancellation.
-  template <class D>
-  static Matrix6 left_jacobian(const Eigen::MatrixBase<D>& xi) noexcept {
-    static_assert(D::RowsAtCompileTime == 6 && D::ColsAtCompileTime == 1,
+  template <class OtherDerived>
+  static Matrix6 left_jacobian(const Eigen::MatrixBase<OtherDerived>& xi) noexcept {
+    static_assert(OtherDerived::RowsAtCompileTime == 6 && OtherDerived::ColsAtCompileTime == 1,
                   "left_jacobian takes a 6-vector");
     const Vector3 v = xi.template head<3>();
     const Vector3 w = xi.template tail<3>();
@@ -800,9 +657,9 @@ class SE3 : public SE3MutableBase<SE3<T>> {
     return j;
   }
   /// J_l(xi)^-1 = [[J_l(w)^-1, -J_l(w)^-1 Q J_l(w)^-1], [0, J_l(w)^-1]], finite for |w| < 2 pi.
-  template <class D>
-  static Matrix6 left_jacobian_inverse(const Eigen::MatrixBase<D>& xi) noexcept {
-    static_assert(D::RowsAtCompileTime == 6 && D::ColsAtCompileTime == 1,
+  template <class OtherDerived>
+  static Matrix6 left_jacobian_inverse(const Eigen::MatrixBase<OtherDerived>& xi) noexcept {
+    static_assert(OtherDerived::RowsAtCompileTime == 6 && OtherDerived::ColsAtCompileTime == 1,
                   "left_jacobian_inverse takes a 6-vector");
     const Vector3 v = xi.template head<3>();
     const Vector3 w = xi.template tail<3>();
@@ -813,13 +670,13 @@ class SE3 : public SE3MutableBase<SE3<T>> {
   }
   /// Right Jacobian J_r(xi) = J_l(-xi): exp(xi + d) ~ exp(xi) exp(J_r(xi) d); the derivative of
   /// exp in the sense of Sola et al. Also J_l(xi) = Ad_exp(xi) J_r(xi).
-  template <class D>
-  static Matrix6 right_jacobian(const Eigen::MatrixBase<D>& xi) noexcept {
+  template <class OtherDerived>
+  static Matrix6 right_jacobian(const Eigen::MatrixBase<OtherDerived>& xi) noexcept {
     return left_jacobian(Vector6(-xi));
   }
   /// J_r(xi)^-1 = J_l(-xi)^-1: log(exp(xi) exp(d)) ~ xi + J_r(xi)^-1 d.
-  template <class D>
-  static Matrix6 right_jacobian_inverse(const Eigen::MatrixBase<D>& xi) noexcept {
+  template <class OtherDerived>
+  static Matrix6 right_jacobian_inverse(const Eigen::MatrixBase<OtherDerived>& xi) noexcept {
     return left_jacobian_inverse(Vector6(-xi));
   }
 
@@ -832,11 +689,11 @@ class SE3 : public SE3MutableBase<SE3<T>> {
   friend class SE3Base;
 
   explicit SE3(const Coeffs& c) noexcept { set(c); }
-  SE3(T qx, T qy, T qz, T qw, T tx, T ty, T tz)
-  noexcept : data_{qx, qy, qz, qw, tx, ty, tz, T(0)} {}
+  SE3(T qx, T qy, T qz, T qw, T tx, T ty, T tz) noexcept
+      : data_{qx, qy, qz, qw, tx, ty, tz, T(0)} {}
 
-  template <class D>
-  void set(const Eigen::MatrixBase<D>& c) noexcept {
+  template <class OtherDerived>
+  void set(const Eigen::MatrixBase<OtherDerived>& c) noexcept {
     for (int i = 0; i < 7; ++i) data_[i] = c[i];
     data_[7] = T(0);
   }
@@ -914,12 +771,12 @@ class SE3 : public SE3MutableBase<SE3<T>> {
 /// twist (a screw motion). At a relative half turn the arc is log's choice.
 /// With D = a^-1 b, d = log(D), E = exp(t d): J_b = t J_r(t d) J_r^-1(d) and
 /// J_a = Ad_E^-1 - t J_r(t d) J_l^-1(d) (J_l^-1(d) = J_r^-1(d) Ad_D^-1 = J_r^-1(d) - ad(d)).
-template <class DA, class DB>
-SE3<typename DA::Scalar> interpolate(
-    const SE3Base<DA>& a, const SE3Base<DB>& b, typename DA::Scalar t,
-    OptionalJacobian<typename DA::Scalar, 6, 6> J_a = {},
-    OptionalJacobian<typename DA::Scalar, 6, 6> J_b = {}) noexcept {
-  using S = typename DA::Scalar;
+template <class DerivedA, class DerivedB>
+SE3<typename DerivedA::Scalar> interpolate(
+    const SE3Base<DerivedA>& a, const SE3Base<DerivedB>& b, typename DerivedA::Scalar t,
+    OptionalJacobian<typename DerivedA::Scalar, 6, 6> J_a = {},
+    OptionalJacobian<typename DerivedA::Scalar, 6, 6> J_b = {}) noexcept {
+  using S = typename DerivedA::Scalar;
   if (!J_a && !J_b) return a * SE3<S>::exp(t * (a.inverse() * b).log());
   Matrix6<S> jlog, jexp;
   const Vector6<S> d = (a.inverse() * b).log(jlog);

@@ -15,6 +15,9 @@
 #include <type_traits>
 
 #include "rigid/common.hpp"
+#include "rigid/detail/errors.hpp"
+#include "rigid/detail/formulas/quaternion.hpp"
+#include "rigid/detail/formulas/rotation_matrix.hpp"
 #include "rigid/detail/math.hpp"
 #include "rigid/quaternion.hpp"
 
@@ -56,10 +59,11 @@ Vector3<typename Derived::Scalar> vee(const Eigen::MatrixBase<Derived>& m) noexc
 }
 
 /// Lie bracket of so(3): [a, b] = vee(hat(a) hat(b) - hat(b) hat(a)) = a x b.
-template <class DA, class DB,
-          std::enable_if_t<DA::RowsAtCompileTime == 3 && DA::ColsAtCompileTime == 1, int> = 0>
-Vector3<typename DA::Scalar> lie_bracket(const Eigen::MatrixBase<DA>& a,
-                                         const Eigen::MatrixBase<DB>& b) noexcept {
+template <
+    class DerivedA, class DerivedB,
+    std::enable_if_t<DerivedA::RowsAtCompileTime == 3 && DerivedA::ColsAtCompileTime == 1, int> = 0>
+Vector3<typename DerivedA::Scalar> lie_bracket(const Eigen::MatrixBase<DerivedA>& a,
+                                               const Eigen::MatrixBase<DerivedB>& b) noexcept {
   return a.cross(b);
 }
 
@@ -72,159 +76,6 @@ struct traits<SO3<T>> {
   using Scalar = T;
   using Coeffs = Vector4<T>;
 };
-}  // namespace detail
-
-namespace detail {
-
-// Out of line so that the validating factories stay small enough to inline.
-template <class T>
-[[noreturn]] void throw_invalid_rotation_matrix(const Matrix3<T>& m, T tol, const char* who) {
-  std::ostringstream os;
-  os << who << ": ";
-  const T err = (m.transpose() * m - Matrix3<T>::Identity()).norm();
-  if (!m.allFinite())
-    os << "the matrix has a non-finite entry (NaN or inf); expected a finite rotation matrix";
-  else if (!(err <= tol))
-    os << "the matrix is not orthonormal: |R^T R - I| = " << err
-       << " (Frobenius) exceeds the tolerance " << tol << "; expected a rotation matrix";
-  else
-    os << "det R = " << m.determinant() << " (a reflection); expected a rotation with det R = +1";
-  RIGID_THROW(std::invalid_argument, os.str());
-}
-
-/// e^2 = (|r0|^2 - 1)^2 + (|r1|^2 - 1)^2 + 2 (r0.r1)^2 + |r2 - r0 x r1|^2 for the columns
-/// r0, r1, r2 of R, given as its 9 entries in column-major order; the one formula of every
-/// rotation-matrix test (scalar factories and batch kernels alike, so they accept the same
-/// matrices). T is a scalar or a SIMD vector of lanes (then `one`, `two` the broadcast
-/// constants). Written on scalars: built from Eigen's Vector3 operations, GCC stored the
-/// cross product as two scalars and reloaded it as one vector, a failed store forwarding
-/// that made the validated from_matrix 2.7x the unchecked one (Zen 3).
-template <class T>
-EIGEN_ALWAYS_INLINE T rotation_error2(const T* m, T one = T(1), T two = T(2)) noexcept {
-  const T d00 = ((m[0] * m[0] + m[1] * m[1]) + m[2] * m[2]) - one;
-  const T d11 = ((m[3] * m[3] + m[4] * m[4]) + m[5] * m[5]) - one;
-  const T d01 = (m[0] * m[3] + m[1] * m[4]) + m[2] * m[5];
-  const T e0 = m[6] - (m[1] * m[5] - m[2] * m[4]);
-  const T e1 = m[7] - (m[2] * m[3] - m[0] * m[5]);
-  const T e2 = m[8] - (m[0] * m[4] - m[1] * m[3]);
-  return d00 * d00 + d11 * d11 + two * d01 * d01 + ((e0 * e0 + e1 * e1) + e2 * e2);
-}
-
-/// R(q) for q = (x, y, z, w), written to e as its 9 entries in column-major order: the one
-/// formula of SO3::matrix and of the batch kernels. T is a scalar or a SIMD vector of lanes
-/// (then `one`, `two` the broadcast constants).
-template <class T>
-EIGEN_ALWAYS_INLINE void quat_to_matrix_entries(T x, T y, T z, T w, T* e, T one = T(1),
-                                                T two = T(2)) noexcept {
-  const T tx = two * x, ty = two * y, tz = two * z;
-  const T twx = tx * w, twy = ty * w, twz = tz * w;
-  const T txx = tx * x, txy = ty * x, txz = tz * x;
-  const T tyy = ty * y, tyz = tz * y, tzz = tz * z;
-  e[0] = one - (tyy + tzz);
-  e[1] = txy + twz;
-  e[2] = txz - twy;
-  e[3] = txy - twz;
-  e[4] = one - (txx + tzz);
-  e[5] = tyz + twx;
-  e[6] = txz + twy;
-  e[7] = tyz - twx;
-  e[8] = one - (txx + tyy);
-}
-
-/// The compares, masks and select of shepperd_row on scalars; AvxRegs (batch.hpp) has the
-/// same members on SIMD lanes.
-template <class T>
-struct ScalarMasks {
-  static bool gt(T a, T b) noexcept { return a > b; }
-  static bool ge(T a, T b) noexcept { return a >= b; }
-  static bool mask_and(bool a, bool b) noexcept { return a && b; }
-  static bool mask_or(bool a, bool b) noexcept { return a || b; }
-  static bool mask_andnot(bool a, bool b) noexcept { return !a && b; }
-  static T select(bool m, T a, T b) noexcept { return m ? a : b; }
-};
-
-/// Shepperd's largest pivot for R given as its 9 entries m in column-major order, the one
-/// formula of SO3::from_matrix (SO3::shepperd) and of the batch kernels (SoA lanes and AVX
-/// registers). With d_w = 1 + tr R and d_x = 1 + R00 - R11 - R22 (d_y, d_z alike), 4 q_p q
-/// is, for the pivot p:
-/// w -> (A, B, C, d_w), x -> (d_x, D, E, A), y -> (D, d_y, F, B), z -> (E, F, d_z, C), where
-/// A, B, C = R21 - R12, R02 - R20, R10 - R01 and D, E, F = R01 + R10, R02 + R20, R12 + R21.
-/// The largest d (>= 1, as the four sum to 4; ties to w, then x, y) is the pivot, so no
-/// component comes from cancellation; the row is returned unnormalised in (x, y, z, w).
-/// Selects instead of branches: the pivot is unpredictable (on SIMD lanes they stay selects;
-/// on scalars the compiler may branch). M supplies the compares (ordered: false on NaN),
-/// masks and select over T (ScalarMasks, or batch's AvxRegs).
-template <class M, class T>
-EIGEN_ALWAYS_INLINE void shepperd_row(const T* m, T one, T& x, T& y, T& z, T& w) noexcept {
-  const T dw = one + m[0] + m[4] + m[8];
-  const T dx = one + m[0] - m[4] - m[8];
-  const T dy = one - m[0] + m[4] - m[8];
-  const T dz = one - m[0] - m[4] + m[8];
-  const T a = m[5] - m[7], b = m[6] - m[2], c = m[1] - m[3];
-  const T d = m[3] + m[1], e = m[6] + m[2], f = m[7] + m[5];
-  const auto px = M::mask_and(M::gt(dx, dw), M::mask_and(M::ge(dx, dy), M::ge(dx, dz)));
-  const auto py = M::mask_andnot(px, M::mask_and(M::gt(dy, dw), M::ge(dy, dz)));
-  const auto pz = M::mask_andnot(M::mask_or(px, py), M::gt(dz, dw));
-  auto sel = [&](T vx, T vy, T vz, T vw) {
-    return M::select(px, vx, M::select(py, vy, M::select(pz, vz, vw)));
-  };
-  x = sel(dx, d, e, a);
-  y = sel(d, dy, f, b);
-  z = sel(e, f, dz, c);
-  w = sel(a, b, c, dw);
-}
-
-/// rotation_error2 of a 3x3 matrix expression (any storage order).
-template <class D>
-EIGEN_ALWAYS_INLINE typename D::Scalar rotation_error2(const Eigen::MatrixBase<D>& m) noexcept {
-  using T = typename D::Scalar;
-  const T e[9] = {m(0, 0), m(1, 0), m(2, 0), m(0, 1), m(1, 1), m(2, 1), m(0, 2), m(1, 2), m(2, 2)};
-  return rotation_error2(e);
-}
-
-/// The test of check_rotation_matrix (below) without the error: true when R is within tol
-/// of a rotation, false for anything else, NaN and inf included. Shared by the throwing
-/// factories and their `try_` counterparts.
-template <class D>
-EIGEN_ALWAYS_INLINE bool is_rotation_matrix(const Eigen::MatrixBase<D>& m,
-                                            typename D::Scalar tol) noexcept {
-  return rotation_error2(m) <= tol * tol;
-}
-
-/// The validation of every factory that takes a rotation matrix (SO3, SE3, Euler angles):
-/// throws std::invalid_argument, its message starting with `who` and naming the failed test
-/// (a non-finite entry, not orthonormal, or a reflection), unless R is within tol of a
-/// rotation: rotation_error2(R) = e^2 <= tol^2 (to first order e is the Frobenius norm of
-/// R^T R - I). R is a rotation exactly when its first two columns are orthonormal and the
-/// third is their cross product, which also rules out det R = -1. One branch for every test:
-/// a NaN or inf entry makes e^2 NaN or inf and fails too; which test failed is worked out
-/// only when throwing.
-template <class D>
-// Forced inline: GCC's unit-growth budget otherwise leaves it out of line in larger
-// translation units, which costs from_matrix 2.5x (measured in the benchmark suite).
-EIGEN_ALWAYS_INLINE void check_rotation_matrix(const Eigen::MatrixBase<D>& m,
-                                               typename D::Scalar tol, const char* who) {
-  if (!(rotation_error2(m) <= tol * tol))
-    throw_invalid_rotation_matrix<typename D::Scalar>(m, tol, who);
-}
-
-/// d I + m u u^T + a hat(v) for v = (x, y, z), u u^T = v v^T r with r = 1/|v|^2 (0 for
-/// v = 0). The SO3 Jacobians I + alpha hat(w) + beta hat(w)^2 take this form through
-/// hat(w)^2 = t^2 (u u^T - I): d = 1 - beta t^2, m = beta t^2, e.g. J_r(w) for exp.
-/// 21 operations. (log writes its J_r^-1 in another form, see SO3Base::log.)
-template <class T>
-Matrix3<T> so3_jacobian(T x, T y, T z, T r, T d, T m, T a) noexcept {
-  const T mr = m * r;
-  const T mx = mr * x, my = mr * y, mz = mr * z;
-  const T mxy = mx * y, mxz = mx * z, myz = my * z;
-  const T ax = a * x, ay = a * y, az = a * z;
-  Matrix3<T> j;
-  j << d + mx * x, mxy - az, mxz + ay,  //
-      mxy + az, d + my * y, myz - ax,   //
-      mxz - ay, myz + ax, d + mz * z;
-  return j;
-}
-
 }  // namespace detail
 
 /// Storage-agnostic rotation operations shared by SO3<T>, Eigen::Map<SO3<T>> and
@@ -297,8 +148,8 @@ class SO3Base {
       // (t/2) cot(t/2) = h |w_q| and J = P + h Q with P = u u^T = v v^T/n2 and
       // Q = |w_q| (I - P) + s hat(v) (s the canonical sign): no trigonometric call and no
       // division by sin t. P and Q do not wait for the atan inside h, so only the last nine
-      // multiply-adds do; built from h throughout, log(J) cost 1.8x the plain log in a loop
-      // (bench_jacobians_so3.cpp), this way 1.55x. J's absolute error is a few eps at every t.
+      // multiply-adds do (built from h throughout, all of J would wait for it). J's absolute
+      // error is a few eps at every t.
       const T r = n2 > std::numeric_limits<T>::min() ? T(1) / n2 : T(0);
       const T x = c[0], y = c[1], z = c[2], aw = abs(c[3]);
       const T rx = r * x, ry = r * y, rz = r * z;
@@ -349,30 +200,26 @@ class SO3Base {
   Plain operator*(const SO3Base<Other>& o) const noexcept {
     const auto& a = coeffs();
     const auto& b = o.coeffs();
-    // The Hamilton product written out on the (x, y, z, w) coefficients, and the norm as
-    // scalar sums: through Quaternion temporaries or Eigen's squaredNorm (a horizontal
-    // vector reduction) GCC emits code twice as slow.
-    const T x = a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1];
-    const T y = a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0];
-    const T z = a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3];
-    const T w = a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2];
-    const T k =
-        detail::unit_norm_correction((x * x + y * y) + (z * z + w * w));  // tree: shorter chain
-    return Plain::from_quaternion_unchecked(Quaternion<T>::from_xyzw(x * k, y * k, z * k, w * k));
+    // Written out on the (x, y, z, w) coefficients, and the norm as scalar sums: through
+    // Quaternion temporaries or Eigen's squaredNorm (a horizontal vector reduction) GCC emits
+    // slower code.
+    T x, y, z, w;
+    detail::quat_product(T(a[0]), T(a[1]), T(a[2]), T(a[3]), T(b[0]), T(b[1]), T(b[2]), T(b[3]), x,
+                         y, z, w);
+    return Plain::from_quaternion_unchecked(Quaternion<T>::from_xyzw(x, y, z, w));
   }
 
   /// Rotates a vector (or point): R p, via the quaternion (15 multiplications).
-  template <class D,
-            std::enable_if_t<D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1, int> = 0>
-  Vector3 operator*(const Eigen::MatrixBase<D>& p) const noexcept {
+  template <class OtherDerived, std::enable_if_t<OtherDerived::RowsAtCompileTime == 3 &&
+                                                     OtherDerived::ColsAtCompileTime == 1,
+                                                 int> = 0>
+  Vector3 operator*(const Eigen::MatrixBase<OtherDerived>& p) const noexcept {
     const auto& c = coeffs();
-    const T x = c[0], y = c[1], z = c[2], w = c[3];
-    // t = 2 u x p, then p + w t + u x t (written out: scalar code vectorises best here).
-    const T tx = T(2) * (y * p(2) - z * p(1));
-    const T ty = T(2) * (z * p(0) - x * p(2));
-    const T tz = T(2) * (x * p(1) - y * p(0));
-    return Vector3(p(0) + w * tx + (y * tz - z * ty), p(1) + w * ty + (z * tx - x * tz),
-                   p(2) + w * tz + (x * ty - y * tx));
+    // Written out on scalars (detail::quat_rotate): scalar code vectorises best here.
+    Vector3 out;
+    detail::quat_rotate(T(c[0]), T(c[1]), T(c[2]), T(c[3]), T(p(0)), T(p(1)), T(p(2)), out(0),
+                        out(1), out(2));
+    return out;
   }
 
   /// Adjoint matrix Ad_R = R: R exp(w) R^-1 = exp(Ad_R w).
@@ -396,9 +243,10 @@ class SO3Base {
 
   /// Rotates a point: R p, the same result as operator*. J_this = -R hat(p) (computed as
   /// the columns r_i x (R p)), J_point = R.
-  template <class D,
-            std::enable_if_t<D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1, int> = 0>
-  Vector3 act(const Eigen::MatrixBase<D>& p, OptionalJacobian<T, 3, 3> J_this = {},
+  template <class OtherDerived, std::enable_if_t<OtherDerived::RowsAtCompileTime == 3 &&
+                                                     OtherDerived::ColsAtCompileTime == 1,
+                                                 int> = 0>
+  Vector3 act(const Eigen::MatrixBase<OtherDerived>& p, OptionalJacobian<T, 3, 3> J_this = {},
               OptionalJacobian<T, 3, 3> J_point = {}) const noexcept {
     const Vector3 out = *this * p;
     if (J_this || J_point) {
@@ -416,8 +264,8 @@ class SO3Base {
   }
 
   /// Right plus R (+) tau = R exp(tau). J_this = Ad_exp(tau)^-1 = exp(tau)^T, J_tau = J_r(tau).
-  template <class D>
-  Plain plus(const Eigen::MatrixBase<D>& tau, OptionalJacobian<T, 3, 3> J_this = {},
+  template <class OtherDerived>
+  Plain plus(const Eigen::MatrixBase<OtherDerived>& tau, OptionalJacobian<T, 3, 3> J_this = {},
              OptionalJacobian<T, 3, 3> J_tau = {}) const noexcept {
     const Plain e = Plain::exp(tau, J_tau);
     if (J_this) *J_this = e.matrix().transpose();
@@ -450,9 +298,11 @@ class SO3Base {
 
   /// The adjoint action Ad_R tau = R tau (for SO3 the rotation of tau, so the same call as
   /// act). J_this = -R hat(tau), J_tau = R.
-  template <class D,
-            std::enable_if_t<D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1, int> = 0>
-  Tangent apply_adjoint(const Eigen::MatrixBase<D>& tau, OptionalJacobian<T, 3, 3> J_this = {},
+  template <class OtherDerived, std::enable_if_t<OtherDerived::RowsAtCompileTime == 3 &&
+                                                     OtherDerived::ColsAtCompileTime == 1,
+                                                 int> = 0>
+  Tangent apply_adjoint(const Eigen::MatrixBase<OtherDerived>& tau,
+                        OptionalJacobian<T, 3, 3> J_this = {},
                         OptionalJacobian<T, 3, 3> J_tau = {}) const noexcept {
     return act(tau, J_this, J_tau);
   }
@@ -460,8 +310,8 @@ class SO3Base {
   /// Left plus exp(tau) R = R exp(R^T tau). Jacobians in the right convention (w.r.t. a right
   /// perturbation R exp(d) of this, and tau + d): J_this = I (exp(tau) R exp(d) is the result
   /// perturbed by d), J_tau = Ad_Z^-1 J_l(tau) = R^T J_r(tau) with Z = exp(tau) R.
-  template <class D>
-  Plain lplus(const Eigen::MatrixBase<D>& tau, OptionalJacobian<T, 3, 3> J_this = {},
+  template <class OtherDerived>
+  Plain lplus(const Eigen::MatrixBase<OtherDerived>& tau, OptionalJacobian<T, 3, 3> J_this = {},
               OptionalJacobian<T, 3, 3> J_tau = {}) const noexcept {
     if (J_this) *J_this = Matrix3::Identity();
     if (!J_tau) return Plain::exp(tau) * *this;
@@ -559,8 +409,7 @@ class SO3 : public SO3MutableBase<SO3<T>> {
   SO3() noexcept : q_(T(0), T(0), T(0), T(1)) {}
   /// Copies any SO3 (including a Map).
   template <class Other>
-  SO3(const SO3Base<Other>& o)
-  noexcept : q_(o.coeffs()) {}  // NOLINT: implicit by design
+  SO3(const SO3Base<Other>& o) noexcept : q_(o.coeffs()) {}  // NOLINT: implicit by design
 
   /// The identity rotation.
   static SO3 identity() noexcept { return SO3(); }
@@ -568,9 +417,11 @@ class SO3 : public SO3MutableBase<SO3<T>> {
   /// exp(w) = I + (sin t/t) hat(w) + ((1 - cos t)/t^2) hat(w)^2 with t = |w| (Rodrigues),
   /// built as the quaternion (cos(t/2), sin(t/2) w/t). Accurate to a few ulp for every w.
   /// J = J_r(w) = I - ((1 - cos t)/t^2) hat(w) + ((t - sin t)/t^3) hat(w)^2.
-  template <class D>
-  static SO3 exp(const Eigen::MatrixBase<D>& w, OptionalJacobian<T, 3, 3> J = {}) noexcept {
-    static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1, "exp takes a 3-vector");
+  template <class OtherDerived>
+  static SO3 exp(const Eigen::MatrixBase<OtherDerived>& w,
+                 OptionalJacobian<T, 3, 3> J = {}) noexcept {
+    static_assert(OtherDerived::RowsAtCompileTime == 3 && OtherDerived::ColsAtCompileTime == 1,
+                  "exp takes a 3-vector");
     const T h2 = (w(0) * w(0) + w(1) * w(1) + w(2) * w(2)) / T(4);
     T cw;
     T s;
@@ -593,10 +444,8 @@ class SO3 : public SO3MutableBase<SO3<T>> {
   /// underflow). Throws std::invalid_argument for a zero or non-finite quaternion.
   static SO3 from_quaternion(const Quaternion<T>& q) {
     if (auto r = try_from_quaternion(q)) return *r;
-    RIGID_THROW(
-        std::invalid_argument,
-        std::string("rigid::SO3::from_quaternion: expected a non-zero finite quaternion, got ") +
-            describe(q));
+    RIGID_THROW(std::invalid_argument,
+                detail::invalid_quaternion_message("rigid::SO3::from_quaternion", q));
   }
   /// As from_quaternion without exceptions: the rotation, or an empty optional for a zero or
   /// non-finite quaternion (where from_quaternion throws).
@@ -630,9 +479,9 @@ class SO3 : public SO3MutableBase<SO3<T>> {
   /// default tol sqrt(epsilon): 1.5e-8 for double, 3.5e-4 for float). Converted by the
   /// largest-pivot (Shepperd) method, then brought to unit norm, so a slightly
   /// non-orthonormal input gives the nearby unit quaternion.
-  template <class D>
-  static SO3 from_matrix(const Eigen::MatrixBase<D>& r, T tol = default_tolerance<T>()) {
-    static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 3,
+  template <class OtherDerived>
+  static SO3 from_matrix(const Eigen::MatrixBase<OtherDerived>& r, T tol = default_tolerance<T>()) {
+    static_assert(OtherDerived::RowsAtCompileTime == 3 && OtherDerived::ColsAtCompileTime == 3,
                   "from_matrix takes a 3x3 matrix");
     // A reference for a plain matrix (a copy here would stall the vector loads that
     // follow), a temporary for an expression.
@@ -642,10 +491,10 @@ class SO3 : public SO3MutableBase<SO3<T>> {
   }
   /// As from_matrix without exceptions: the rotation, or an empty optional when R fails the
   /// test of from_matrix (non-finite, not orthonormal within tol, or a reflection).
-  template <class D>
-  static std::optional<SO3> try_from_matrix(const Eigen::MatrixBase<D>& r,
+  template <class OtherDerived>
+  static std::optional<SO3> try_from_matrix(const Eigen::MatrixBase<OtherDerived>& r,
                                             T tol = default_tolerance<T>()) noexcept {
-    static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 3,
+    static_assert(OtherDerived::RowsAtCompileTime == 3 && OtherDerived::ColsAtCompileTime == 3,
                   "try_from_matrix takes a 3x3 matrix");
     const auto& m = r.eval();
     if (!detail::is_rotation_matrix(m, tol)) return std::nullopt;
@@ -654,8 +503,8 @@ class SO3 : public SO3MutableBase<SO3<T>> {
 
   /// From a matrix assumed to be a rotation (not checked): the largest-pivot (Shepperd)
   /// method, accurate to a few ulp near 0 and near pi alike, normalised.
-  template <class D>
-  static SO3 from_matrix_unchecked(const Eigen::MatrixBase<D>& m) noexcept {
+  template <class OtherDerived>
+  static SO3 from_matrix_unchecked(const Eigen::MatrixBase<OtherDerived>& m) noexcept {
     return SO3(shepperd(m));
   }
 
@@ -663,8 +512,8 @@ class SO3 : public SO3MutableBase<SO3<T>> {
   /// SVD M = U S V^T. Throws std::invalid_argument for a non-finite M or one of rank < 3
   /// (smallest singular value <= 3 eps times the largest), where the nearest rotation is
   /// not unique or not meaningful.
-  template <class D>
-  static SO3 project(const Eigen::MatrixBase<D>& mat) {
+  template <class OtherDerived>
+  static SO3 project(const Eigen::MatrixBase<OtherDerived>& mat) {
     const Matrix3 m = mat;
     if (!m.allFinite())
       RIGID_THROW(std::invalid_argument,
@@ -692,8 +541,8 @@ class SO3 : public SO3MutableBase<SO3<T>> {
 
   /// The rotation by `angle` radians about `axis` (right-hand rule); the axis need not be
   /// unit. Throws std::invalid_argument for a zero or non-finite axis or a non-finite angle.
-  template <class D>
-  static SO3 from_axis_angle(const Eigen::MatrixBase<D>& axis, T angle) {
+  template <class OtherDerived>
+  static SO3 from_axis_angle(const Eigen::MatrixBase<OtherDerived>& axis, T angle) {
     using std::cos;
     using std::isfinite;
     using std::sin;
@@ -726,8 +575,9 @@ class SO3 : public SO3MutableBase<SO3<T>> {
   /// of a onto the direction of b. For antiparallel a, b it is the half turn about the axis
   /// perpendicular to a nearest to the coordinate axis a is least aligned with. Throws
   /// std::invalid_argument for a zero or non-finite vector.
-  template <class DA, class DB>
-  static SO3 from_two_vectors(const Eigen::MatrixBase<DA>& a, const Eigen::MatrixBase<DB>& b) {
+  template <class DerivedA, class DerivedB>
+  static SO3 from_two_vectors(const Eigen::MatrixBase<DerivedA>& a,
+                              const Eigen::MatrixBase<DerivedB>& b) {
     using std::abs;
     using std::isfinite;
     const T na = detail::stable_norm3(T(a(0)), T(a(1)), T(a(2)));
@@ -770,28 +620,28 @@ class SO3 : public SO3MutableBase<SO3<T>> {
 
   /// J_l(w) = I + ((1 - cos t)/t^2) hat(w) + ((t - sin t)/t^3) hat(w)^2, t = |w|:
   /// exp(w + d) ~ exp(J_l(w) d) exp(w). Coefficients by series where the closed form cancels.
-  template <class D>
-  static Matrix3 left_jacobian(const Eigen::MatrixBase<D>& w) noexcept {
+  template <class OtherDerived>
+  static Matrix3 left_jacobian(const Eigen::MatrixBase<OtherDerived>& w) noexcept {
     const T t2 = w.squaredNorm();
     const Matrix3 k = hat(w);
     return Matrix3::Identity() + detail::one_minus_cos_over_t2(t2) * k +
            detail::t_minus_sin_over_t3(t2) * (k * k);
   }
   /// J_l(w)^-1 = I - hat(w)/2 + ((1 - (t/2) cot(t/2))/t^2) hat(w)^2, finite for t < 2 pi.
-  template <class D>
-  static Matrix3 left_jacobian_inverse(const Eigen::MatrixBase<D>& w) noexcept {
+  template <class OtherDerived>
+  static Matrix3 left_jacobian_inverse(const Eigen::MatrixBase<OtherDerived>& w) noexcept {
     const T t2 = w.squaredNorm();
     const Matrix3 k = hat(w);
     return Matrix3::Identity() - k / T(2) + detail::inverse_jacobian_coefficient(t2) * (k * k);
   }
   /// J_r(w) = J_l(-w) = J_l(w)^T: exp(w + d) ~ exp(w) exp(J_r(w) d).
-  template <class D>
-  static Matrix3 right_jacobian(const Eigen::MatrixBase<D>& w) noexcept {
+  template <class OtherDerived>
+  static Matrix3 right_jacobian(const Eigen::MatrixBase<OtherDerived>& w) noexcept {
     return left_jacobian(-w);
   }
   /// J_r(w)^-1 = J_l(-w)^-1.
-  template <class D>
-  static Matrix3 right_jacobian_inverse(const Eigen::MatrixBase<D>& w) noexcept {
+  template <class OtherDerived>
+  static Matrix3 right_jacobian_inverse(const Eigen::MatrixBase<OtherDerived>& w) noexcept {
     return left_jacobian_inverse(-w);
   }
 
@@ -812,11 +662,10 @@ class SO3 : public SO3MutableBase<SO3<T>> {
 
   // Unit quaternion (x, y, z, w) of a rotation matrix by detail::shepperd_row's pivot,
   // divided by its norm, so q is exactly normalised. (On scalars GCC compiles the selects
-  // as branches either way; a spelling of its own with && and ?: was 4% faster over one
-  // batch of matrices whose branches the predictor had learned, and 2-4% slower on a
-  // stream of them, so the one formula serves here too.)
-  template <class D>
-  EIGEN_ALWAYS_INLINE static Vector4<T> shepperd(const Eigen::MatrixBase<D>& m) noexcept {
+  // as branches either way; the one formula serves here too.)
+  template <class OtherDerived>
+  EIGEN_ALWAYS_INLINE static Vector4<T> shepperd(
+      const Eigen::MatrixBase<OtherDerived>& m) noexcept {
     using std::sqrt;
     const T e[9] = {T(m(0, 0)), T(m(1, 0)), T(m(2, 0)), T(m(0, 1)), T(m(1, 1)),
                     T(m(2, 1)), T(m(0, 2)), T(m(1, 2)), T(m(2, 2))};
@@ -826,18 +675,13 @@ class SO3 : public SO3MutableBase<SO3<T>> {
     return Vector4<T>(x * k, y * k, z * k, w * k);
   }
 
-  static std::string describe(const Quaternion<T>& q) {
-    std::ostringstream os;
-    os << q;
-    return os.str();
-  }
-
   Vector4<T> q_;
 };
 
 /// Geodesic distance |log(a^-1 b)| in [0, pi]: the angle of the rotation b a^-1.
-template <class DA, class DB>
-typename DA::Scalar distance(const SO3Base<DA>& a, const SO3Base<DB>& b) noexcept {
+template <class DerivedA, class DerivedB>
+typename DerivedA::Scalar distance(const SO3Base<DerivedA>& a,
+                                   const SO3Base<DerivedB>& b) noexcept {
   return (a.inverse() * b).angle();
 }
 
@@ -845,12 +689,12 @@ typename DA::Scalar distance(const SO3Base<DA>& a, const SO3Base<DB>& b) noexcep
 /// arc, at constant angular rate. At exactly a half turn apart the arc is log's choice.
 /// Right Jacobians, with tau = b (-) a: J_b = t J_r(t tau) J_r^-1(tau),
 /// J_a = exp(t tau)^T - t J_r(t tau) J_l^-1(tau). The result is the same with or without them.
-template <class DA, class DB>
-SO3<typename DA::Scalar> interpolate(
-    const SO3Base<DA>& a, const SO3Base<DB>& b, typename DA::Scalar t,
-    OptionalJacobian<typename DA::Scalar, 3, 3> J_a = {},
-    OptionalJacobian<typename DA::Scalar, 3, 3> J_b = {}) noexcept {
-  using S = typename DA::Scalar;
+template <class DerivedA, class DerivedB>
+SO3<typename DerivedA::Scalar> interpolate(
+    const SO3Base<DerivedA>& a, const SO3Base<DerivedB>& b, typename DerivedA::Scalar t,
+    OptionalJacobian<typename DerivedA::Scalar, 3, 3> J_a = {},
+    OptionalJacobian<typename DerivedA::Scalar, 3, 3> J_b = {}) noexcept {
+  using S = typename DerivedA::Scalar;
   if (!J_a && !J_b) return a * SO3<S>::exp(t * (a.inverse() * b).log());
   Matrix3<S> jinv, jr;
   const Vector3<S> tau = (a.inverse() * b).log(jinv);

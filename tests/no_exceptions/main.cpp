@@ -2,11 +2,15 @@
 // input gives the element, bad input an empty optional), and a throwing factory given bad
 // input is a contract violation: it writes its message to stderr and aborts.
 //
-// Usage: rigid_no_exceptions          checks the try_ factories (exit status 0 = pass)
-//        rigid_no_exceptions abort    calls SO3::from_matrix on a reflection; passes when the
-//                                     process aborts (the SIGABRT handler exits with 0)
+// Usage: rigid_no_exceptions               checks the try_ factories and a batch kernel on
+//                                          good input (exit status 0 = pass)
+//        rigid_no_exceptions abort         calls SO3::from_matrix on a reflection; passes when
+//                                          the process aborts (the SIGABRT handler exits with 0)
+//        rigid_no_exceptions batch_abort   calls batch::from_matrix on 3 matrices, the second a
+//                                          reflection; passes when the process aborts
 #include <unistd.h>
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -100,6 +104,31 @@ void check_scalar() {
         "EulerZYZ::try_from_quaternion NaN");
 }
 
+/// batch::from_matrix on three matrices (about z by 0.5, 1.0 and 1.5; the column order of
+/// batch.hpp): with reflect, the second one's third column negated (det R = -1).
+Eigen::Matrix<double, 9, 3> batch_matrices(bool reflect) {
+  Eigen::Matrix<double, 9, 3> m;
+  for (int c = 0; c < 3; ++c) {
+    rigid::Matrix3<double> r = rigid::SO3d::rot_z(0.5 * (c + 1)).matrix();
+    if (reflect && c == 1) r.col(2) = -r.col(2);
+    m.col(c) = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(r.data());
+  }
+  return m;
+}
+
+void check_batch() {
+  const Eigen::Matrix<double, 9, 3> m = batch_matrices(false);
+  Eigen::Matrix<double, 4, 3> q;
+  rigid::batch::from_matrix<rigid::SO3d>(m, q);
+  for (int c = 0; c < 3; ++c) {
+    // rot_z(t) is the quaternion (0, 0, sin(t/2), cos(t/2)).
+    const double h = 0.25 * (c + 1);
+    check(std::abs(q(2, c) - std::sin(h)) <= 1e-15 && std::abs(q(3, c) - std::cos(h)) <= 1e-15 &&
+              q(0, c) == 0 && q(1, c) == 0,
+          "batch::from_matrix<SO3d> converts rotations");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,7 +140,16 @@ int main(int argc, char** argv) {
     std::printf("FAILED: from_matrix returned %g instead of aborting\n", r.coeffs()[3]);
     return 1;
   }
+  if (argc > 1 && std::strcmp(argv[1], "batch_abort") == 0) {
+    std::signal(SIGABRT, on_abort);
+    const Eigen::Matrix<double, 9, 3> m = batch_matrices(true);
+    Eigen::Matrix<double, 4, 3> q;
+    rigid::batch::from_matrix<rigid::SO3d>(m, q);
+    std::printf("FAILED: batch::from_matrix returned %g instead of aborting\n", q(3, 1));
+    return 1;
+  }
   check_scalar<float>();
+  check_batch();
   check_scalar<double>();
   if (failures == 0) std::printf("rigid without exceptions: all checks passed\n");
   return failures == 0 ? 0 : 1;

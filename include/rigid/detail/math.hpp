@@ -3,21 +3,18 @@
 // `using std::...;` and unqualified calls, comparisons only on values.
 #pragma once
 
+#if !RIGID_DETAIL_INSIDE
+#error "rigid/detail/ is internal: include a public header such as <rigid/rigid.hpp>"
+#endif
+
 #include <cmath>
 #include <cstddef>
 #include <limits>
 
 #include "rigid/common.hpp"
+#include "rigid/detail/simd/lanes.hpp"
 
 namespace rigid::detail {
-
-/// The constant v in the lane type T: T(v) for a scalar. detail/batch_math.hpp specialises it
-/// for its SIMD lane types, so that the pure-arithmetic series below (those the batch kernels
-/// call) serve scalars and lanes alike.
-template <class T>
-struct LaneConstant {
-  static T of(long double v) noexcept { return T(v); }
-};
 
 /// Euclidean norm of a 3-vector without overflow or underflow: the plain formula when the
 /// squared norm is a normal number far from overflow, else scaled by the largest component.
@@ -61,24 +58,14 @@ T stable_norm4(T w, T x, T y, T z) {
   return m * sqrt(w * w + x * x + y * y + z * z);
 }
 
-/// +1 or -1: the sign that makes the quaternion (x, y, z, w) canonical (w >= 0). At w = 0 (a
-/// half turn, where q and -q are both canonical) the first non-zero of x, y, z is made
-/// positive, so that log and axis_angle depend on the rotation only, not on its storage.
-template <class T>
-T canonical_sign(T x, T y, T z, T w) noexcept {
-  if (w > T(0)) return T(1);
-  if (w < T(0)) return T(-1);
-  const T first = x != T(0) ? x : (y != T(0) ? y : z);
-  return first < T(0) ? T(-1) : T(1);
-}
-
 /// The factor (3 - n2)/2 that scales a vector of squared norm n2 = (1 + d)^2 to norm
 /// 1 - (3/2) d^2 + O(d^3): one Newton step of 1/sqrt(n2) from 1. It keeps a quaternion unit
 /// to rounding when |d| < sqrt(eps), with a multiply instead of a square root and a division.
+/// T is a scalar or a lane type.
 template <class T>
-T unit_norm_correction(T n2) {
+EIGEN_ALWAYS_INLINE T unit_norm_correction(T n2) noexcept {
   // = (3 - n2) / 2 bit for bit (halving commutes with rounding), as one multiply-add.
-  return T(1.5) - T(0.5) * n2;
+  return splat_as(n2, 1.5) - splat_as(n2, 0.5) * n2;
 }
 
 /// Unit quaternion exp(pure(v)) = (cos|v|, sin|v| v/|v|), written into w and the factor
@@ -201,8 +188,8 @@ EIGEN_ALWAYS_INLINE T estrin_reduce(const T (&c)[N], T p) noexcept {
 
 /// a0 + sum_{i=1..N} hi[N - i] x^i (hi highest degree first, as the series are tabulated) by
 /// Estrin's scheme: depth log2(N + 1) multiply-adds instead of Horner's N, for the series on
-/// the dependency chain of SE3's log (measured: batch::log<SE3> 9.4 -> 8.8 ns, the scalar log
-/// with its Jacobian about 1 ns faster). For positive x and coefficients (the use here) every
+/// the dependency chain of SE3's log (the batch kernel and the scalar log with its
+/// Jacobian). For positive x and coefficients (the use here) every
 /// operation adds positive terms, so the rounding error stays a few ulp.
 template <class T, std::size_t N>
 EIGEN_ALWAYS_INLINE T estrin(T x, T a0, const long double (&hi)[N]) noexcept {
@@ -215,7 +202,7 @@ EIGEN_ALWAYS_INLINE T estrin(T x, T a0, const long double (&hi)[N]) noexcept {
 
 /// The series branch of `inverse_jacobian_coefficient`, for t^2 < 4 (precondition): pure
 /// arithmetic, so loops over it vectorise (rigid/batch.hpp). Forced inline: a call left in
-/// the lane loop of batch::log<SE3> stops its vectorisation (23.8 instead of 8.8 ns).
+/// the lane loop of batch::log<SE3> stops its vectorisation.
 template <class T>
 EIGEN_ALWAYS_INLINE T inverse_jacobian_series(T t2) {
   static constexpr long double c[] = {
@@ -269,6 +256,25 @@ T t_minus_sin_over_t3_series(T t2) {
   return C::of(1) / C::of(6) - t2 * r;
 }
 
+/// The coefficients of `se3_exp_coefficients` (below, which states the method and the error
+/// bounds) from t^2, t = |w| and the sine and cosine of the half angle h = t/2, which the
+/// caller supplies: libm's on the scalar path, the polynomial's on the batch lanes. Selects
+/// on values: V is a scalar or a lane type.
+template <class V>
+EIGEN_ALWAYS_INLINE void se3_exp_coefficients_from_sincos(V t2, V t, V sin_h, V cos_h, V& cos_half,
+                                                          V& sinc_half, V& a, V& b) {
+  using S = lane_scalar_t<V>;
+  const V h2 = t2 / S(4);
+  const V h = t / S(2);
+  const auto tiny = h2 < epsilon<S>();
+  cos_half = tiny ? V(S(1) - h2 / S(2)) : cos_h;
+  sinc_half = tiny ? V(S(1) - h2 / S(6)) : V(sin_h / h);
+  a = sinc_half * sinc_half / S(2);
+  const V b_small = t_minus_sin_over_t3_series(t2);
+  const V b_big = (t - S(2) * (sinc_half * h) * cos_half) / (t2 * t);
+  b = t2 < S(4) ? b_small : b_big;
+}
+
 /// Every coefficient of SE3's exp from one sine-cosine pair of the half angle h = t/2, given
 /// t^2 = |w|^2: cos_half = cos h, sinc_half = sin(h)/h (the quaternion is (cos h, sinc_half
 /// w/2)), a = (1 - cos t)/t^2 = sinc_half^2/2 and b = (t - sin t)/t^3, so that
@@ -282,23 +288,22 @@ void se3_exp_coefficients(T t2, T& cos_half, T& sinc_half, T& a, T& b) {
   using std::cos;
   using std::sin;
   using std::sqrt;
-  const T h2 = t2 / T(4);
-  if (h2 < epsilon<T>()) {
-    cos_half = T(1) - h2 / T(2);
-    sinc_half = T(1) - h2 / T(6);
-  } else {
-    const T h = sqrt(h2);
-    cos_half = cos(h);
-    sinc_half = sin(h) / h;
-  }
-  a = sinc_half * sinc_half / T(2);
-  if (t2 < T(4)) {
-    b = t_minus_sin_over_t3_series(t2);
-  } else {
-    const T t = sqrt(t2);
-    const T h = t / T(2);
-    b = (t - T(2) * (sinc_half * h) * cos_half) / (t2 * t);
-  }
+  const T t = sqrt(t2);
+  const T h = t / T(2);  // = sqrt(t2 / 4): scaling by 4 commutes with the rounded sqrt
+  se3_exp_coefficients_from_sincos(t2, t, sin(h), cos(h), cos_half, sinc_half, a, b);
+}
+
+/// o = v + alpha (w x v) + beta w x (w x v), i.e. (I + alpha hat(w) + beta hat(w)^2) v: the
+/// translation of SE3's exp (alpha = a, beta = b: J_l(w) v) and of its log (alpha = -1/2,
+/// beta = the inverse coefficient: J_l(w)^-1 t), on the scalar path and the batch lanes.
+template <class V>
+EIGEN_ALWAYS_INLINE void so3_jacobian_form_apply(V w0, V w1, V w2, V v0, V v1, V v2, V alpha,
+                                                 V beta, V& o0, V& o1, V& o2) noexcept {
+  const V c0 = w1 * v2 - w2 * v1, c1 = w2 * v0 - w0 * v2, c2 = w0 * v1 - w1 * v0;
+  const V d0 = w1 * c2 - w2 * c1, d1 = w2 * c0 - w0 * c2, d2 = w0 * c1 - w1 * c0;
+  o0 = v0 + alpha * c0 + beta * d0;
+  o1 = v1 + alpha * c1 + beta * d1;
+  o2 = v2 + alpha * c2 + beta * d2;
 }
 
 /// The hat(w)^2 coefficient of the inverse SO3 Jacobian, (1 - (t/2) cot(t/2))/t^2, as
@@ -306,10 +311,13 @@ void se3_exp_coefficients(T t2, T& cos_half, T& sinc_half, T& a, T& b) {
 /// unit quaternion (cos h, sin h u) as h cos h / sin h: the same series below t^2 < 4; above,
 /// 1 - h cot h cancels by at most 1/(1 - cot 1) < 2.8 and no trigonometric function is called.
 /// Near t = pi, h cot h -> 0 and the result -> 1/pi^2 without any division by sin t.
+/// Selects on values: T is a scalar or a lane type (the batch log).
 template <class T>
-T inverse_jacobian_coefficient_from_cot(T t2, T h_cot_h) {
-  if (t2 < T(4)) return inverse_jacobian_coefficient(t2);
-  return (T(1) - h_cot_h) / t2;
+EIGEN_ALWAYS_INLINE T inverse_jacobian_coefficient_from_cot(T t2, T h_cot_h) {
+  using S = lane_scalar_t<T>;
+  const T series = inverse_jacobian_series(t2);
+  const T closed = (S(1) - h_cot_h) / t2;
+  return t2 < S(4) ? series : closed;
 }
 
 /// (t^2 + 2 cos t - 2)/(2 t^4) from t^2 (the third coefficient of SE3's Q block, 1/24 at 0).

@@ -1,0 +1,189 @@
+// rigid — internal: the Euler-angle formulas shared by rigid::Euler and the batch kernels:
+// the compile-time axis sequence, the angle wrap, and the canonical (x-y-z / x-y-x) matrix
+// and quaternion from sines and cosines. Each is written once over its lane type.
+#pragma once
+
+#if !RIGID_DETAIL_INSIDE
+#error "rigid/detail/ is internal: include a public header such as <rigid/rigid.hpp>"
+#endif
+
+#include <cmath>
+
+#include "rigid/common.hpp"
+#include "rigid/detail/simd/lanes.hpp"
+
+namespace rigid::detail {
+
+/// Compile-time description of an axis sequence (see the header comment for P and e).
+template <int A0, int A1, int A2>
+struct EulerAxes {
+  static constexpr bool valid =
+      A0 >= 0 && A0 <= 2 && A1 >= 0 && A1 <= 2 && A2 >= 0 && A2 <= 2 && A0 != A1 && A1 != A2;
+  static constexpr bool proper = A0 == A2;
+  static constexpr int i = A0;
+  static constexpr int j = A1;
+  static constexpr int k = 3 - A0 - A1;
+  /// +1 when (i, j, k) is a cyclic permutation of (0, 1, 2), else -1.
+  static constexpr int parity = (j == (i + 1) % 3) ? 1 : -1;
+  /// Reference axis r (x, y, z) maps to axis p[r] of the sequence, with sign s[r].
+  static constexpr int p[3] = {i, j, k};
+  static constexpr int s[3] = {1, 1, parity};
+  /// The third angle of the reference sequence is third_sign times ga (e for Tait-Bryan).
+  static constexpr int third_sign = proper ? 1 : parity;
+  /// "ZXY" and the extrinsic name "yxz" (the reversed sequence about fixed axes).
+  static constexpr char name[4] = {char('X' + A0), char('X' + A1), char('X' + A2), '\0'};
+  static constexpr char extrinsic_name[4] = {char('x' + A2), char('x' + A1), char('x' + A0), '\0'};
+  /// "rigid::EulerZXY::from_matrix", the prefix of from_matrix's error messages.
+  static constexpr char from_matrix_name[] = {'r',
+                                              'i',
+                                              'g',
+                                              'i',
+                                              'd',
+                                              ':',
+                                              ':',
+                                              'E',
+                                              'u',
+                                              'l',
+                                              'e',
+                                              'r',
+                                              char('X' + A0),
+                                              char('X' + A1),
+                                              char('X' + A2),
+                                              ':',
+                                              ':',
+                                              'f',
+                                              'r',
+                                              'o',
+                                              'm',
+                                              '_',
+                                              'm',
+                                              'a',
+                                              't',
+                                              'r',
+                                              'i',
+                                              'x',
+                                              '\0'};
+};
+
+/// x or -x by a compile-time sign: folds to nothing or a negation.
+template <int S, class T>
+EIGEN_ALWAYS_INLINE T signed_by(const T& x) noexcept {
+  if constexpr (S > 0) {
+    return x;
+  } else {
+    return -x;
+  }
+}
+
+/// Wraps x from (-3 pi, 3 pi] into (-pi, pi] by one step of 2 pi (exact: 2 pi in T is twice
+/// pi in T, so x = -pi maps to +pi exactly). Selects, not branches: T is a scalar or a lane
+/// type (the batch kernels), and the step x - 2 pi is the same rounding on both.
+template <class V>
+EIGEN_ALWAYS_INLINE V wrap_angle_once(const V& x) noexcept {
+  using S = lane_scalar_t<V>;
+  const S p = pi<S>();
+  const V two_pi = splat_as(x, 0.0) + S(2) * p;
+  return x - (x > p ? two_pi : (x <= -p ? V(-two_pi) : splat_as(x, 0.0)));
+}
+
+/// Wraps any finite x into (-pi, pi] (x - 2 pi round(x / 2 pi), rounded in T).
+template <class T>
+T wrap_angle(const T& x) noexcept {
+  using std::floor;
+  const T p = pi<T>();
+  if (x > -p && x <= p) return x;
+  const T two_pi = T(2) * p;
+  const T y = x - two_pi * floor((x + p) / two_pi);
+  return wrap_angle_once(y);
+}
+
+/// The entries m[i][j] of the canonical rotation R_x(al) R_y(be) R_z(ga) (Tait-Bryan) or
+/// R_x(al) R_y(be) R_x(ga) (Proper), from the sines and cosines of the three angles (the
+/// third sine already signed by the sequence's parity): Euler::matrix and the batch kernels.
+/// V is a scalar or a lane type.
+template <bool Proper, class V>
+EIGEN_ALWAYS_INLINE void euler_canonical_matrix(V sa, V ca, V sb, V cb, V sc, V cc,
+                                                V (&m)[3][3]) noexcept {
+  if constexpr (Proper) {
+    m[0][0] = cb;
+    m[0][1] = sb * sc;
+    m[0][2] = sb * cc;
+    m[1][0] = sa * sb;
+    m[1][1] = ca * cc - sa * cb * sc;
+    m[1][2] = -ca * sc - sa * cb * cc;
+    m[2][0] = -ca * sb;
+    m[2][1] = sa * cc + ca * cb * sc;
+    m[2][2] = -sa * sc + ca * cb * cc;
+  } else {
+    const V sasb = sa * sb, casb = ca * sb;
+    m[0][0] = cb * cc;
+    m[0][1] = -cb * sc;
+    m[0][2] = sb;
+    m[1][0] = ca * sc + sasb * cc;
+    m[1][1] = ca * cc - sasb * sc;
+    m[1][2] = -sa * cb;
+    m[2][0] = sa * sc - casb * cc;
+    m[2][1] = sa * cc + casb * sc;
+    m[2][2] = ca * cb;
+  }
+}
+
+/// The canonical quaternion q_x(al) q_y(be) q_z(ga) (Tait-Bryan) or q_x(al) q_y(be) q_x(ga)
+/// (Proper) as (v, w), from the sines and cosines of the half angles (the third sine signed
+/// as for euler_canonical_matrix): the three half-angle quaternions multiplied with the zeros
+/// folded. Euler::to_quaternion and the batch kernels; V is a scalar or a lane type.
+template <bool Proper, class V>
+EIGEN_ALWAYS_INLINE void euler_canonical_quaternion(V sa, V ca, V sb, V cb, V sc, V cc, V (&v)[3],
+                                                    V& w) noexcept {
+  if constexpr (Proper) {
+    const V cs = ca * cc - sa * sc, sp = ca * sc + sa * cc;  // cos, sin of (al + ga)/2
+    const V cd = ca * cc + sa * sc, sd = sa * cc - ca * sc;  // cos, sin of (al - ga)/2
+    w = cb * cs;
+    v[0] = cb * sp;
+    v[1] = sb * cd;
+    v[2] = sb * sd;
+  } else {
+    const V cacb = ca * cb, sasb = sa * sb, sacb = sa * cb, casb = ca * sb;
+    w = cacb * cc - sasb * sc;
+    v[0] = sacb * cc + casb * sc;
+    v[1] = casb * cc - sacb * sc;
+    v[2] = cacb * sc + sasb * cc;
+  }
+}
+
+/// The quaternion (w, vi, vj, vk) (its components on the sequence's axes i, j, k) as the
+/// reference x-y-x quaternion (qw, qx, qy, qz) = (cos(be'/2) (cos h, sin h), sin(be'/2)
+/// (cos d, sin d)) with h = (al + ga')/2, d = (al - ga')/2: for Proper the components
+/// permuted (vk signed by the parity), for Tait-Bryan also multiplied by the quarter turn
+/// q_y(pi/2) (times sqrt 2), where be' = be + pi/2 and ga' = -e ga. The sums and differences
+/// are exact where they cancel (Sterbenz). Euler::from_quaternion and the batch kernels.
+template <bool Proper, int Parity, class V>
+EIGEN_ALWAYS_INLINE void euler_reference_quaternion(V w, V vi, V vj, V vk, V& qw, V& qx, V& qy,
+                                                    V& qz) noexcept {
+  const V v2 = signed_by<Parity>(vk);
+  if constexpr (Proper) {
+    qw = w, qx = vi, qy = vj, qz = v2;
+  } else {
+    qw = w - vj, qx = vi - v2, qy = vj + w, qz = v2 + vi;
+  }
+}
+
+/// The angles from the arctangents of the reference quaternion (euler_reference_quaternion):
+/// a0 = atan2(hypot(qy, qz), hypot(qw, qx)) = be'/2, h = atan2(qx, qw), d = atan2(qz, qy);
+/// be = 2 a0 (Tait-Bryan: minus pi/2), al = h + d, ga = h - d (Tait-Bryan: times -e). Not
+/// wrapped, and without the gimbal-lock convention (the callers apply both).
+template <bool Proper, int Parity, class V>
+EIGEN_ALWAYS_INLINE void euler_angles_from_reference(V a0, V h, V d, V& al, V& be, V& ga) noexcept {
+  using S = lane_scalar_t<V>;
+  const V b = S(2) * a0;
+  if constexpr (Proper) {
+    be = b;
+    ga = h - d;
+  } else {
+    be = b - pi<S>() / S(2);
+    ga = signed_by<-Parity>(V(h - d));
+  }
+  al = h + d;
+}
+
+}  // namespace rigid::detail

@@ -1,0 +1,204 @@
+// rigid — internal: the lane types that every lane-generic formula is written over.
+//
+// A formula of detail/formulas/ is a template over its lane type V: a scalar (float, double,
+// or an autodiff scalar for the scalar API), or a SIMD register of lanes (VecD, VecF: GCC's
+// and Clang's vector extensions, 2 lanes of SSE2 or 4 of AVX; VecF8 and the AVX register
+// types of detail/arch/). Arithmetic and comparisons read as on scalars; `m ? a : b` selects
+// lane by lane in both compilers. What differs between lane types is here: constants
+// (splat_as, LaneConstant), widening to double and back (widen, narrow), abs and copysign
+// by sign-bit masks, and loads and stores (ld, st).
+//
+// The vector types exist because GCC 12 does not if-convert a select whose arms hold
+// floating-point operations (-ftrapping-math), and its jump threading and PRE put such
+// operations back into the arms however the select is written: written on vectors, the
+// selects stay selects, and the loops stay vector code without AVX-512 and at -O2.
+#pragma once
+
+#if !RIGID_DETAIL_INSIDE
+#error "rigid/detail/ is internal: include a public header such as <rigid/rigid.hpp>"
+#endif
+
+#include <Eigen/Core>
+#include <cmath>
+#include <type_traits>
+
+/// 1 where GCC's and Clang's vector extensions give the lane types VecD and VecF, else 0.
+#if defined(__GNUC__)
+#define RIGID_DETAIL_VECTOR_EXT 1
+#else
+#define RIGID_DETAIL_VECTOR_EXT 0
+#endif
+
+/// 1 where the target has AVX (the 256-bit lane types and register kernels), else 0.
+#if defined(__AVX__)
+#define RIGID_DETAIL_AVX 1
+#else
+#define RIGID_DETAIL_AVX 0
+#endif
+
+/// Forces a lambda inline (after its parameter list): the lane lambdas of the batch kernels
+/// are large, and GCC 12 otherwise calls them out of line once per register of lanes.
+#if defined(__GNUC__)
+#define RIGID_DETAIL_LANES_INLINE __attribute__((always_inline))
+#else
+#define RIGID_DETAIL_LANES_INLINE
+#endif
+
+namespace rigid::detail {
+
+/// The constant v in the lane type T: T(v) for a scalar; the SIMD lane types below
+/// specialise it, so that the pure-arithmetic series of detail/math.hpp serve scalars and
+/// lanes alike.
+template <class T>
+struct LaneConstant {
+  static T of(long double v) noexcept { return T(v); }
+};
+
+/// c in x's lane type: T(c) for a scalar (long double, an autodiff scalar); the overloads
+/// below for float, double and the SIMD lane types (which are neither class nor
+/// floating-point types).
+template <class T, std::enable_if_t<std::is_class_v<T> || std::is_floating_point_v<T>, int> = 0>
+EIGEN_ALWAYS_INLINE T splat_as(const T&, double c) noexcept {
+  return T(c);
+}
+EIGEN_ALWAYS_INLINE float splat_as(float, double c) noexcept { return static_cast<float>(c); }
+EIGEN_ALWAYS_INLINE double splat_as(double, double c) noexcept { return c; }
+
+/// The lanes in double: float widened (the polynomials are evaluated in double), double and
+/// VecD as they are.
+EIGEN_ALWAYS_INLINE double widen(float x) noexcept { return x; }
+EIGEN_ALWAYS_INLINE double widen(double x) noexcept { return x; }
+EIGEN_ALWAYS_INLINE float lane_abs(float x) noexcept { return std::abs(x); }
+EIGEN_ALWAYS_INLINE double lane_abs(double x) noexcept { return std::abs(x); }
+EIGEN_ALWAYS_INLINE double lane_copysign(double m, double s) noexcept {
+  return std::copysign(m, s);
+}
+
+#if RIGID_DETAIL_VECTOR_EXT
+/// Lanes of VecD: 4 under AVX, else 2 (SSE2, NEON; plain scalar code elsewhere).
+#if RIGID_DETAIL_AVX
+inline constexpr int kVecLanes = 4;
+#else
+inline constexpr int kVecLanes = 2;
+#endif
+typedef double VecD __attribute__((vector_size(8 * kVecLanes)));
+typedef long long VecL __attribute__((vector_size(8 * kVecLanes)));
+/// kVecLanes floats, which widen to one VecD (the polynomials run in double, as for float
+/// scalars) and narrow back.
+typedef float VecF __attribute__((vector_size(4 * kVecLanes)));
+typedef int VecI __attribute__((vector_size(4 * kVecLanes)));
+
+EIGEN_ALWAYS_INLINE VecD splat(double c) noexcept {
+  VecD v{};  // (not VecD{} + c, which turns -0.0 into +0.0)
+  for (int i = 0; i < kVecLanes; ++i) v[i] = c;
+  return v;
+}
+EIGEN_ALWAYS_INLINE VecD vload(const double* p) noexcept {
+  VecD v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+EIGEN_ALWAYS_INLINE void vstore(double* p, VecD v) noexcept { __builtin_memcpy(p, &v, sizeof v); }
+EIGEN_ALWAYS_INLINE VecF vload(const float* p) noexcept {
+  VecF v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+EIGEN_ALWAYS_INLINE void vstore(float* p, VecF v) noexcept { __builtin_memcpy(p, &v, sizeof v); }
+
+EIGEN_ALWAYS_INLINE VecD splat_as(VecD, double c) noexcept { return splat(c); }
+#if RIGID_DETAIL_AVX
+/// A register of 8 floats (the same type as __m256), for the AVX register kernels.
+typedef float VecF8 __attribute__((vector_size(32)));
+EIGEN_ALWAYS_INLINE VecF8 splat_as(VecF8, double c) noexcept {
+  const float f = static_cast<float>(c);
+  return VecF8{f, f, f, f, f, f, f, f};
+}
+#endif
+EIGEN_ALWAYS_INLINE VecD widen(VecD x) noexcept { return x; }
+EIGEN_ALWAYS_INLINE VecD widen(VecF x) noexcept { return __builtin_convertvector(x, VecD); }
+EIGEN_ALWAYS_INLINE VecF splat_as(VecF, double c) noexcept {
+  return __builtin_convertvector(splat(c), VecF);
+}
+EIGEN_ALWAYS_INLINE VecD lane_abs(VecD x) noexcept {
+  return reinterpret_cast<VecD>(reinterpret_cast<VecL>(x) & ~reinterpret_cast<VecL>(splat(-0.0)));
+}
+EIGEN_ALWAYS_INLINE VecF lane_abs(VecF x) noexcept {
+  return reinterpret_cast<VecF>(reinterpret_cast<VecI>(x) &
+                                ~reinterpret_cast<VecI>(splat_as(VecF{}, -0.0)));
+}
+EIGEN_ALWAYS_INLINE VecD lane_copysign(VecD m, VecD s) noexcept {
+  const VecL sign = reinterpret_cast<VecL>(splat(-0.0));
+  return reinterpret_cast<VecD>((reinterpret_cast<VecL>(lane_abs(m))) |
+                                (reinterpret_cast<VecL>(s) & sign));
+}
+
+/// The series constants in the lane types: rounded once to the lane's scalar, as T(v).
+template <>
+struct LaneConstant<VecD> {
+  static VecD of(long double v) noexcept { return splat(static_cast<double>(v)); }
+};
+template <>
+struct LaneConstant<VecF> {
+  static VecF of(long double v) noexcept {
+    const float f = static_cast<float>(v);
+    VecF r{};
+    for (int i = 0; i < kVecLanes; ++i) r[i] = f;
+    return r;
+  }
+};
+#endif
+
+/// The scalar of a lane type: float, double, or the scalar of VecD and VecF.
+template <class V>
+struct lane_scalar {
+  using type = V;
+};
+#if RIGID_DETAIL_VECTOR_EXT
+template <>
+struct lane_scalar<VecD> {
+  using type = double;
+};
+template <>
+struct lane_scalar<VecF> {
+  using type = float;
+};
+#endif
+template <class V>
+using lane_scalar_t = typename lane_scalar<V>::type;
+
+/// The inverse of widen for the lane type V: a double (or VecD) result of the double
+/// polynomials rounded to V's lanes (float, VecF), or kept (double, VecD).
+template <class V, class W>
+EIGEN_ALWAYS_INLINE V narrow(W x) noexcept {
+  if constexpr (std::is_same_v<V, W>) {
+    return x;
+#if RIGID_DETAIL_VECTOR_EXT
+  } else if constexpr (std::is_same_v<V, VecF>) {
+    return __builtin_convertvector(x, VecF);
+#endif
+  } else {
+    return static_cast<V>(x);
+  }
+}
+
+/// Lanes j.. of the array p as the lane type V (one scalar when V is the scalar T).
+template <class V, class T>
+EIGEN_ALWAYS_INLINE V ld(const T* p, int j) noexcept {
+  if constexpr (std::is_same_v<V, T>) {
+    return p[j];
+  } else {
+    return vload(p + j);
+  }
+}
+/// Writes the lanes v to p[j..].
+template <class V, class T>
+EIGEN_ALWAYS_INLINE void st(T* p, int j, V v) noexcept {
+  if constexpr (std::is_same_v<V, T>) {
+    p[j] = v;
+  } else {
+    vstore(p + j, v);
+  }
+}
+
+}  // namespace rigid::detail
