@@ -3,6 +3,7 @@
 
 #include "rigid/align.hpp"
 #include "rigid/average.hpp"
+#include "rigid/batch.hpp"
 #include "rigid/chain.hpp"
 #include "rigid/common.hpp"
 #include "rigid/euler.hpp"
