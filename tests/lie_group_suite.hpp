@@ -1,13 +1,14 @@
 // The generic Lie-group property suite: one GoogleTest typed suite that every group runs.
 //
-// A group G joins by one entry in the type list of test_lie_groups.cpp. The suite reads G
-// through LieGroupAdapter<G>: the tangent as a DoF-vector (a group whose Tangent is a plain
-// scalar, as SO2's angle, converts in to_vec / from_vec), the point type it acts on, how to
-// draw random elements and tangents, and the hard elements of the group. The default adapter
-// serves every group with rigid's member vocabulary (Scalar, DoF, num_parameters, Tangent, exp,
-// log, inverse, compose, between, plus, minus, lplus, lminus, act, adjoint, apply_adjoint,
-// left/right Jacobians and their inverses, matrix(), interpolate, Eigen::Map over the raw
-// parameters); a group specialises only what differs.
+// A group G joins by one entry in the type list of test_lie_groups.cpp and one
+// GroupSampler<G> specialisation: its name, the dimension of the points it acts on, how to draw
+// random elements and a tangent of a given rotation angle, and its hard elements. The suite
+// reads everything else through LieGroupAdapter<G>, whose default serves every group with
+// rigid's member vocabulary (Scalar, DoF, num_parameters, Tangent, exp, log, inverse, compose,
+// between, plus, minus, lplus, lminus, act, adjoint, apply_adjoint, left/right Jacobians and
+// their inverses, matrix(), interpolate, Eigen::Map over the raw parameters), and which converts
+// a Tangent that is a plain scalar (SO2's angle) to and from the 1-vector the Jacobians'
+// columns index.
 //
 // What it asserts, for every group and scalar:
 // - group axioms: identity, associativity, inverse on both sides, matrix() a homomorphism;
@@ -64,9 +65,10 @@ using rebind_t = typename rebind<G, U>::type;
 template <class G>
 struct GroupSampler;
 
-/// The view the suite has of a group. Specialise (or derive from this default and override a
-/// member) for a group that differs; the default fits groups with rigid's vocabulary whose
-/// Tangent is an Eigen vector.
+/// The view the suite has of a group: its tangent as a DoF-vector, its matrix form, and the
+/// calls that take or return a tangent, converted. It fits every group with rigid's member
+/// vocabulary, whether its Tangent is an Eigen vector or a plain scalar; a group that differs
+/// further specialises it.
 template <class G>
 struct LieGroupAdapter {
   using Scalar = typename G::Scalar;
@@ -81,8 +83,25 @@ struct LieGroupAdapter {
   using Point = Eigen::Matrix<Scalar, PointDim, 1>;
   using Mat = Eigen::Matrix<Scalar, N, N>;
 
-  static Vec to_vec(const typename G::Tangent& t) { return Vec(t); }
-  static typename G::Tangent from_vec(const Vec& v) { return typename G::Tangent(v); }
+  using Tangent = typename G::Tangent;
+  /// A scalar tangent (SO2's angle) is the one entry of a 1-vector; a vector tangent is itself.
+  static constexpr bool scalar_tangent = std::is_same_v<Tangent, Scalar>;
+  static Vec to_vec(const Tangent& t) {
+    if constexpr (scalar_tangent) {
+      Vec v;
+      v(0) = t;
+      return v;
+    } else {
+      return Vec(t);
+    }
+  }
+  static Tangent from_vec(const Vec& v) {
+    if constexpr (scalar_tangent) {
+      return v(0);
+    } else {
+      return Tangent(v);
+    }
+  }
   static G exp(const Vec& v) { return G::exp(from_vec(v)); }
   static Vec log(const G& x) { return to_vec(x.log()); }
   static Mat hat(const Vec& v) { return rigid::hat(from_vec(v)); }
