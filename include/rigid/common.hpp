@@ -74,10 +74,28 @@ Vector6<typename A::Scalar> stack(const Eigen::MatrixBase<A>& a, const Eigen::Ma
 }
 }  // namespace detail
 
+namespace detail {
+/// The builtin floating type with T's precision (std::numeric_limits<T>::digits): T itself for
+/// float, double and long double; the underlying type of an autodiff scalar (ceres::Jet<double,
+/// N>, Eigen::AutoDiffScalar<VectorXd>: double), whose constructors take only that type.
+template <class T>
+using literal_t = std::conditional_t<
+    (std::numeric_limits<T>::digits <= std::numeric_limits<float>::digits), float,
+    std::conditional_t<(std::numeric_limits<T>::digits <= std::numeric_limits<double>::digits),
+                       double, long double>>;
+
+/// The long double constant v in the scalar T: rounded once to T's own precision, explicitly
+/// (no narrowing inside an autodiff type's constructor under -Wconversion), then converted.
+template <class T>
+inline T constant(long double v) noexcept {
+  return T(static_cast<literal_t<T>>(v));
+}
+}  // namespace detail
+
 /// pi rounded to the scalar type (long double literal keeps it exact for float and double).
 template <class T>
 inline T pi() {
-  return static_cast<T>(3.141592653589793238462643383279502884L);
+  return detail::constant<T>(3.141592653589793238462643383279502884L);
 }
 
 /// Machine epsilon of T.

@@ -178,7 +178,7 @@ T wrap_angle(const T& x) noexcept {
   const T p = pi<T>();
   if (x > -p && x <= p) return x;
   const T two_pi = T(2) * p;
-  const T y = x - two_pi * floor((x + p) / two_pi);
+  const T y = x - two_pi * floor(T((x + p) / two_pi));
   return wrap_angle_once(y);
 }
 

@@ -389,16 +389,16 @@ SO3<typename SO3Base<D>::Scalar> rkmk4_step_body(const SO3Base<D>& R_w_b, F&& w_
   using V = Vector3<T>;
   const SO3<T> r0 = R_w_b;
   const T h2 = dt / T(2);
-  const V k1 = detail::call_rate(w_b, t, [&] { return r0; });
+  const V k1 = detail::call_rate<T>(w_b, t, [&] { return r0; });
   const V u2 = h2 * k1;
   const V k2 = detail::dexpinv_body(
-      u2, detail::call_rate(w_b, t + h2, [&] { return SO3<T>(r0 * SO3<T>::exp(u2)); }));
+      u2, detail::call_rate<T>(w_b, t + h2, [&] { return SO3<T>(r0 * SO3<T>::exp(u2)); }));
   const V u3 = h2 * k2;
   const V k3 = detail::dexpinv_body(
-      u3, detail::call_rate(w_b, t + h2, [&] { return SO3<T>(r0 * SO3<T>::exp(u3)); }));
+      u3, detail::call_rate<T>(w_b, t + h2, [&] { return SO3<T>(r0 * SO3<T>::exp(u3)); }));
   const V u4 = dt * k3;
   const V k4 = detail::dexpinv_body(
-      u4, detail::call_rate(w_b, t + dt, [&] { return SO3<T>(r0 * SO3<T>::exp(u4)); }));
+      u4, detail::call_rate<T>(w_b, t + dt, [&] { return SO3<T>(r0 * SO3<T>::exp(u4)); }));
   const V u = (dt / T(6)) * (k1 + T(2) * (k2 + k3) + k4);
   return r0 * SO3<T>::exp(u);
 }
@@ -414,16 +414,16 @@ SO3<typename SO3Base<D>::Scalar> rkmk4_step_spatial(const SO3Base<D>& R_w_b, F&&
   using V = Vector3<T>;
   const SO3<T> r0 = R_w_b;
   const T h2 = dt / T(2);
-  const V k1 = detail::call_rate(w_s, t, [&] { return r0; });
+  const V k1 = detail::call_rate<T>(w_s, t, [&] { return r0; });
   const V u2 = h2 * k1;
   const V k2 = detail::dexpinv_spatial(
-      u2, detail::call_rate(w_s, t + h2, [&] { return SO3<T>(SO3<T>::exp(u2) * r0); }));
+      u2, detail::call_rate<T>(w_s, t + h2, [&] { return SO3<T>(SO3<T>::exp(u2) * r0); }));
   const V u3 = h2 * k2;
   const V k3 = detail::dexpinv_spatial(
-      u3, detail::call_rate(w_s, t + h2, [&] { return SO3<T>(SO3<T>::exp(u3) * r0); }));
+      u3, detail::call_rate<T>(w_s, t + h2, [&] { return SO3<T>(SO3<T>::exp(u3) * r0); }));
   const V u4 = dt * k3;
   const V k4 = detail::dexpinv_spatial(
-      u4, detail::call_rate(w_s, t + dt, [&] { return SO3<T>(SO3<T>::exp(u4) * r0); }));
+      u4, detail::call_rate<T>(w_s, t + dt, [&] { return SO3<T>(SO3<T>::exp(u4) * r0); }));
   const V u = (dt / T(6)) * (k1 + T(2) * (k2 + k3) + k4);
   return SO3<T>::exp(u) * r0;
 }

@@ -319,16 +319,17 @@ class SE3Base {
     const T* d = data();
     const T x = d[0], y = d[1], z = d[2], qw = d[3];
     const T n2 = x * x + y * y + z * z;
-    const T aw = abs(qw);
+    const T sg = detail::canonical_sign(x, y, z, qw);
+    const T aw = sg * qw;  // |qw|, also in its derivative at the half turn (see SO3::log)
     const T c = detail::unit_log_coefficient(n2, aw);  // h / |v_q|
-    const T k = T(2) * detail::canonical_sign(x, y, z, qw) * c;
+    const T k = T(2) * sg * c;
     const Vector3 w(k * x, k * y, k * z);
-    const T cinv = detail::inverse_jacobian_coefficient_from_cot(w.squaredNorm(), c * aw);
+    const T cinv = detail::inverse_jacobian_coefficient_from_cot<T>(w.squaredNorm(), c * aw);
     const Vector3 p(d[4], d[5], d[6]);
     const Vector3 wxp = w.cross(p);
     const Tangent xi = detail::stack(p - wxp / T(2) + cinv * w.cross(wxp), w);
     if (J) {
-      const T dc = detail::inverse_jacobian_coefficient_derivative(w.squaredNorm(), c, c * aw);
+      const T dc = detail::inverse_jacobian_coefficient_derivative<T>(w.squaredNorm(), c, c * aw);
       detail::se3_jacobian_blocks(Vector3(xi.template head<3>()), w, T(0.5), cinv, T(0), dc, *J);
     }
     return xi;
@@ -356,7 +357,7 @@ class SE3Base {
     const T y = aw * by - ax * bz + ay * bw + az * bx;
     const T z = aw * bz + ax * by - ay * bx + az * bw;
     const T w = aw * bw - ax * bx - ay * by - az * bz;
-    const T k = detail::unit_norm_correction((x * x + y * y) + (z * z + w * w));
+    const T k = detail::unit_norm_correction<T>((x * x + y * y) + (z * z + w * w));
     const Vector3 t = rotate(a, b[4], b[5], b[6], a[4], a[5], a[6]);
     return Plain(x * k, y * k, z * k, w * k, t(0), t(1), t(2));
   }
@@ -700,7 +701,7 @@ class SE3 : public SE3MutableBase<SE3<T>> {
     if (J) {
       T da, db;
       detail::se3_exp_coefficient_derivatives(t2, a, b, da, db);
-      detail::se3_jacobian_blocks(v, w, -a, b, -da, db, *J);
+      detail::se3_jacobian_blocks<T>(v, w, -a, b, -da, db, *J);
     }
     return SE3(c);
   }

@@ -287,8 +287,9 @@ class SO3Base {
     using std::abs;
     const auto& c = coeffs();
     const T n2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
-    const T h = detail::unit_log_coefficient(n2, abs(c[3]));
     const T sg = canonical_sign();
+    // sg w = |w|, also in its derivative at w = 0 (the half turn), where abs has none.
+    const T h = detail::unit_log_coefficient<T>(n2, sg * c[3]);
     const T k = T(2) * sg * h;
     const Tangent w(k * c[0], k * c[1], k * c[2]);
     if (J) {
@@ -357,7 +358,7 @@ class SO3Base {
     const T z = a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3];
     const T w = a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2];
     const T k =
-        detail::unit_norm_correction((x * x + y * y) + (z * z + w * w));  // tree: shorter chain
+        detail::unit_norm_correction<T>((x * x + y * y) + (z * z + w * w));  // tree: shorter chain
     return Plain::from_quaternion_unchecked(Quaternion<T>::from_xyzw(x * k, y * k, z * k, w * k));
   }
 
@@ -574,7 +575,7 @@ class SO3 : public SO3MutableBase<SO3<T>> {
     const T h2 = (w(0) * w(0) + w(1) * w(1) + w(2) * w(2)) / T(4);
     T cw;
     T s;
-    detail::unit_exp_coefficients(h2, cw, s, w(0) / T(2), w(1) / T(2), w(2) / T(2));
+    detail::unit_exp_coefficients<T>(h2, cw, s, w(0) / T(2), w(1) / T(2), w(2) / T(2));
     const T k = s / T(2);
     if (J) {
       // J_r = (sin t/t) I + (1 - sin t/t) u u^T - ((1 - cos t)/t^2) hat(w), u = w/t, from the
@@ -612,7 +613,7 @@ class SO3 : public SO3MutableBase<SO3<T>> {
     // A tiny norm, or finite components whose norm overflows (up to 2 max): divided by its
     // largest component (one rounding each), q has a norm in [1, 2].
     T big = abs(q.w());
-    for (const T c : {q.x(), q.y(), q.z()}) big = abs(c) > big ? abs(c) : big;
+    for (const T& c : {q.x(), q.y(), q.z()}) big = abs(c) > big ? abs(c) : big;
     const Vector4<T> h = q.xyzw() / big;
     return SO3(Vector4<T>(h / h.norm()));
   }

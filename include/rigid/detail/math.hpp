@@ -16,7 +16,7 @@ namespace rigid::detail {
 /// call) serve scalars and lanes alike.
 template <class T>
 struct LaneConstant {
-  static T of(long double v) noexcept { return T(v); }
+  static T of(long double v) noexcept { return constant<T>(v); }
 };
 
 /// Euclidean norm of a 3-vector without overflow or underflow: the plain formula when the
@@ -112,11 +112,11 @@ void unit_exp_series(T n2, T& w, T& s) {
       2.811457254345520763199e-15L,  -7.647163731819816475901e-13L, 1.605904383682161459939e-10L,
       -2.505210838544171877505e-8L,  2.755731922398589065256e-6L,   -1.984126984126984126984e-4L,
       8.333333333333333333333e-3L,   -1.666666666666666666667e-1L,  1.0L};
-  T pc = static_cast<T>(c[0]), ps = static_cast<T>(d[0]);
+  T pc = constant<T>(c[0]), ps = constant<T>(d[0]);
 #pragma GCC unroll 16  // straight-line code, so that loops over it vectorise even at -O2
   for (int k = 1; k < 12; ++k) {
-    pc = static_cast<T>(c[k]) + n2 * pc;
-    ps = static_cast<T>(d[k]) + n2 * ps;
+    pc = constant<T>(c[k]) + n2 * pc;
+    ps = constant<T>(d[k]) + n2 * ps;
   }
   w = pc;
   s = ps;
@@ -143,11 +143,18 @@ void unit_exp_coefficients(T n2, T& w, T& s, T vx, T vy, T vz) {
 template <class T>
 T unit_log_coefficient(T n2, T w) {
   using std::atan;
+  using std::atan2;
   using std::sqrt;
   if (n2 < epsilon<T>()) return (T(1) - n2 / (T(3) * w * w)) / w;
   const T n = sqrt(n2);
-  if (w > T(0)) return atan(n / w) / n;
-  return pi<T>() / (T(2) * n);
+  // The angles are named Ts: an autodiff quotient of a temporary would refer into it.
+  if (w > T(0)) {
+    const T a = atan(T(n / w));
+    return a / n;
+  }
+  // atan2(n, 0) / n = (pi/2)/n, with the derivative in w that an autodiff scalar carries.
+  const T a = atan2(n, w);
+  return a / n;
 }
 
 /// (1 - cos t)/t^2 from t^2, written as sin(t/2)^2/(t^2/4)/2 so that it never cancels.
@@ -170,14 +177,14 @@ T t_minus_sin_over_t3(T t2) {
   using std::sqrt;
   if (t2 < T(1)) {
     // Horner in t^2 of sum_k (-1)^k t^(2k) / (2k+3)!.
-    T r = T(1) / T(121645100408832000.0L);      // 1/19!
-    r = T(1) / T(355687428096000.0L) - t2 * r;  // 1/17!
-    r = T(1) / T(1307674368000.0L) - t2 * r;    // 1/15!
-    r = T(1) / T(6227020800.0L) - t2 * r;       // 1/13!
-    r = T(1) / T(39916800.0L) - t2 * r;         // 1/11!
-    r = T(1) / T(362880.0L) - t2 * r;           // 1/9!
-    r = T(1) / T(5040.0L) - t2 * r;             // 1/7!
-    r = T(1) / T(120.0L) - t2 * r;              // 1/5!
+    T r = T(1) / constant<T>(121645100408832000.0L);      // 1/19!
+    r = T(1) / constant<T>(355687428096000.0L) - t2 * r;  // 1/17!
+    r = T(1) / constant<T>(1307674368000.0L) - t2 * r;    // 1/15!
+    r = T(1) / constant<T>(6227020800.0L) - t2 * r;       // 1/13!
+    r = T(1) / constant<T>(39916800.0L) - t2 * r;         // 1/11!
+    r = T(1) / constant<T>(362880.0L) - t2 * r;           // 1/9!
+    r = T(1) / constant<T>(5040.0L) - t2 * r;             // 1/7!
+    r = T(1) / constant<T>(120.0L) - t2 * r;              // 1/5!
     return T(1) / T(6) - t2 * r;
   }
   const T t = sqrt(t2);
@@ -195,7 +202,8 @@ EIGEN_ALWAYS_INLINE T estrin_reduce(const T (&c)[N], T p) noexcept {
 #pragma GCC unroll 16
     for (std::size_t i = 0; i < N / 2; ++i) d[i] = c[2 * i] + c[2 * i + 1] * p;
     if constexpr (N % 2 == 1) d[N / 2] = c[N - 1];
-    return estrin_reduce(d, p * p);
+    const T p2 = p * p;
+    return estrin_reduce(d, p2);
   }
 }
 
@@ -346,8 +354,8 @@ T two_t_minus_3sin_plus_tcos_over_2t5(T t2) {
         1.761564695705213510776e-19L, 6.576508197299463773565e-17L, 1.968020078041864534239e-14L,
         4.588298239091889885541e-12L, 8.029521918410807299696e-10L, 1.002084335417668751002e-7L,
         8.267195767195767195767e-6L,  3.968253968253968253968e-4L};
-    T r = T(c[0]);
-    for (int i = 1; i < 14; ++i) r = T(c[i]) - t2 * r;
+    T r = constant<T>(c[0]);
+    for (int i = 1; i < 14; ++i) r = constant<T>(c[i]) - t2 * r;
     return T(1) / T(120) - t2 * r;
   }
   return (T(3) * t_minus_sin_over_t3(t2) - one_minus_cos_over_t2(t2)) / (T(2) * t2);
@@ -400,8 +408,8 @@ void se3_exp_coefficient_derivatives(T t2, T a, T b, T& da, T& db) {
         3.699285860980948372630e-18L, 1.249536557486898116977e-15L, 3.345634132671169708207e-13L,
         6.882447358637834828311e-11L, 1.043837849393404948961e-8L,  1.102292768959435626102e-6L,
         7.440476190476190476190e-5L,  2.777777777777777777778e-3L};
-    T r = T(c[0]);
-    for (int i = 1; i < 14; ++i) r = T(c[i]) - t2 * r;
+    T r = constant<T>(c[0]);
+    for (int i = 1; i < 14; ++i) r = constant<T>(c[i]) - t2 * r;
     da = t2 * r - T(1) / T(24);
     db = -two_t_minus_3sin_plus_tcos_over_2t5(t2);
     return;
