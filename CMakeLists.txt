@@ -22,6 +22,10 @@ option(RIGID_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (Clang only)"
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
+# Optional: Ceres Solver >= 2.1 (the ceres::Manifold API; Debian libceres-dev) for
+# rigid/ceres.hpp, its tests, the pose-graph example and its benchmarks.
+find_package(Ceres 2.1 QUIET CONFIG)
+
 # ---------------------------------------------------------------------------------------------
 # The library
 # ---------------------------------------------------------------------------------------------
@@ -31,6 +35,14 @@ target_include_directories(rigid INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DI
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(rigid INTERFACE cxx_std_17)
 target_link_libraries(rigid INTERFACE Eigen3::Eigen)
+
+# rigid::ceres: rigid plus Ceres, for rigid/ceres.hpp (find_package(rigid COMPONENTS ceres)).
+if(Ceres_FOUND)
+  add_library(rigid_ceres INTERFACE)
+  add_library(rigid::ceres ALIAS rigid_ceres)
+  set_target_properties(rigid_ceres PROPERTIES EXPORT_NAME ceres)
+  target_link_libraries(rigid_ceres INTERFACE rigid Ceres::ceres)
+endif()
 
 # ---------------------------------------------------------------------------------------------
 # Our own targets (tests, benchmarks, examples)
@@ -87,6 +99,15 @@ if(RIGID_INSTALL)
     EXPORT rigidTargets
     NAMESPACE rigid::
     DESTINATION "${RIGID_INSTALL_CMAKEDIR}")
+  # The ceres component in its own export set: plain find_package(rigid) never loads it, so
+  # it needs no Ceres.
+  if(TARGET rigid_ceres)
+    install(TARGETS rigid_ceres EXPORT rigidCeresTargets)
+    install(
+      EXPORT rigidCeresTargets
+      NAMESPACE rigid::
+      DESTINATION "${RIGID_INSTALL_CMAKEDIR}")
+  endif()
 
   configure_package_config_file(
     "${PROJECT_SOURCE_DIR}/cmake/rigidConfig.cmake.in" "${PROJECT_BINARY_DIR}/rigidConfig.cmake"

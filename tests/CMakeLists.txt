@@ -37,6 +37,14 @@ endfunction()
 
 rigid_add_gtest_executable(rigid_tests unit "" ${RIGID_TEST_SOURCES})
 
+# rigid with real autodiff scalars (ceres::Jet, Eigen::AutoDiffScalar) and rigid/ceres.hpp's
+# manifolds and cost functions: one executable, two translation units (Ceres headers compile
+# slowly), built when Ceres is found.
+if(TARGET rigid::ceres)
+  rigid_add_gtest_executable(rigid_tests_ceres ceres "" test_autodiff.cpp test_ceres.cpp)
+  target_link_libraries(rigid_tests_ceres PRIVATE rigid::ceres GTest::gmock)
+endif()
+
 # The register-level SIMD paths (AVX in batch.hpp, AVX2 + FMA in se3.hpp's Jacobians) compile
 # only when the target has those instructions, which the default x86-64 (SSE2) builds above do
 # not: with RIGID_TEST_NATIVE the tests that reach them run once more, built for this machine.
@@ -64,6 +72,10 @@ if(RIGID_INSTALL)
   else()
     set(_rigid_package_config "${CMAKE_BUILD_TYPE}")
   endif()
+  set(_rigid_package_ceres OFF)
+  if(TARGET rigid_ceres)
+    set(_rigid_package_ceres ON)
+  endif()
   add_test(
     NAME package
     COMMAND
@@ -73,7 +85,7 @@ if(RIGID_INSTALL)
       "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}" "-DBUILD_TYPE=${_rigid_package_config}"
       "-DGENERATOR=${CMAKE_GENERATOR}" "-DGENERATOR_PLATFORM=${CMAKE_GENERATOR_PLATFORM}"
       "-DGENERATOR_TOOLSET=${CMAKE_GENERATOR_TOOLSET}" "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}"
-      "-DEXECUTABLE_SUFFIX=${CMAKE_EXECUTABLE_SUFFIX}" -P
+      "-DEXECUTABLE_SUFFIX=${CMAKE_EXECUTABLE_SUFFIX}" "-DWITH_CERES=${_rigid_package_ceres}" -P
       "${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.cmake")
   set_tests_properties(package PROPERTIES LABELS package TIMEOUT 300)
 endif()

@@ -3,7 +3,8 @@
 #   2. configure and build the consumer project CONSUMER_SOURCE_DIR against that prefix,
 #   3. check that find_package found rigid in the prefix, and run the consumer.
 # Inputs: RIGID_BUILD_DIR, CONSUMER_SOURCE_DIR, WORK_DIR, CXX_COMPILER, BUILD_TYPE, GENERATOR,
-# and optionally GENERATOR_PLATFORM, GENERATOR_TOOLSET, MAKE_PROGRAM, EXECUTABLE_SUFFIX.
+# and optionally GENERATOR_PLATFORM, GENERATOR_TOOLSET, MAKE_PROGRAM, EXECUTABLE_SUFFIX, and
+# WITH_CERES (ON: also the consumer of the ceres component).
 cmake_minimum_required(VERSION 3.25)
 
 foreach(var IN ITEMS RIGID_BUILD_DIR CONSUMER_SOURCE_DIR WORK_DIR CXX_COMPILER GENERATOR)
@@ -53,6 +54,9 @@ if(NOT "${BUILD_TYPE}" STREQUAL "")
   list(APPEND configure_args "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}"
        "-DCMAKE_RUNTIME_OUTPUT_DIRECTORY_${build_type_upper}=${consumer_bin}")
 endif()
+if(WITH_CERES)
+  list(APPEND configure_args -DRIGID_PACKAGE_TEST_CERES=ON)
+endif()
 run_step("configure the consumer" "${CMAKE_COMMAND}" ${configure_args})
 
 # find_package must have used the freshly installed package, not some other rigid.
@@ -65,4 +69,7 @@ endif()
 
 run_step("build the consumer" "${CMAKE_COMMAND}" --build "${consumer_build}" ${config_args})
 run_step("run the consumer" "${consumer_bin}/consumer${EXECUTABLE_SUFFIX}")
+if(WITH_CERES)
+  run_step("run the ceres consumer" "${consumer_bin}/consumer_ceres${EXECUTABLE_SUFFIX}")
+endif()
 message(STATUS "package test: passed")
