@@ -11,7 +11,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
 endif()
 
 if(NOT TARGET rigid::rigid)
-  find_package(rigid REQUIRED)
+  find_package(rigid REQUIRED OPTIONAL_COMPONENTS ceres)
 endif()
 
 # Every example lands in <build>/bin (e.g. build/dev/bin/rigid-tour with the dev preset).
@@ -43,6 +43,12 @@ target_link_libraries(rigid-chain PRIVATE CLI11::CLI11)
 
 rigid_add_example(quadrotor-sim quadrotor.cpp)
 target_link_libraries(quadrotor-sim PRIVATE CLI11::CLI11)
+
+# The pose-graph solver needs Ceres (rigid::ceres, rigid/ceres.hpp).
+if(TARGET rigid::ceres)
+  rigid_add_example(rigid-posegraph posegraph.cpp)
+  target_link_libraries(rigid-posegraph PRIVATE rigid::ceres CLI11::CLI11)
+endif()
 
 if(RIGID_BUILD_TESTS)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -84,6 +90,17 @@ if(RIGID_BUILD_TESTS)
                    "${CMAKE_CURRENT_SOURCE_DIR}/plot_quadrotor.py"
                    "${CMAKE_CURRENT_BINARY_DIR}/quadrotor_plot")
   set_tests_properties(quadrotor_plot PROPERTIES SKIP_RETURN_CODE 77)
+
+  # The small sphere graph: the optimum against the truth and against Ceres's own quaternion
+  # manifold, bad input, and the plot. The generator needs numpy (Debian python3-numpy).
+  if(TARGET rigid-posegraph)
+    add_test(NAME posegraph
+             COMMAND "${plot_python}" "${tests_dir}/check_posegraph.py" $<TARGET_FILE:rigid-posegraph>
+                     "${CMAKE_CURRENT_SOURCE_DIR}/make_sphere_graph.py"
+                     "${CMAKE_CURRENT_SOURCE_DIR}/plot_posegraph.py"
+                     "${CMAKE_CURRENT_BINARY_DIR}/posegraph")
+    set_tests_properties(posegraph PROPERTIES LABELS example)
+  endif()
 
   set_tests_properties(tour convert_parse_numbers convert chain quadrotor quadrotor_plot
                        PROPERTIES LABELS example)
