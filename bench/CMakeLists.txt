@@ -20,8 +20,16 @@ set(RIGID_BENCH_FILTER
     "."
     CACHE STRING "Google Benchmark regex of the benchmarks the bench-report target runs")
 
+# rigid/ceres.hpp against Ceres's autodiff and quaternion manifold, when Ceres is found.
+if(TARGET rigid::ceres)
+  list(APPEND RIGID_BENCH_SOURCES bench_ceres.cpp)
+endif()
+
 add_executable(rigid_bench ${RIGID_BENCH_SOURCES})
 target_link_libraries(rigid_bench PRIVATE rigid::rigid rigid_warnings benchmark::benchmark_main)
+if(TARGET rigid::ceres)
+  target_link_libraries(rigid_bench PRIVATE rigid::ceres)
+endif()
 if(RIGID_BENCH_NATIVE)
   target_compile_options(rigid_bench PRIVATE -march=native)
   # GCC 12's AVX-512 intrinsics self-initialise their undefined vectors (__m512 __Y = __Y),
