@@ -10,6 +10,7 @@
 // floor in drake/common/autodiff_overloads.h; there, include that header instead.
 #pragma once
 
+#include <Eigen/Core>  // unsupported/Eigen/AutoDiff needs it first
 #include <cmath>
 #include <unsupported/Eigen/AutoDiff>
 
