@@ -100,6 +100,10 @@ file(
   RELATIVE "${PROJECT_SOURCE_DIR}/include"
   "${PROJECT_SOURCE_DIR}/include/rigid/*.hpp")
 list(FILTER _rigid_public_headers EXCLUDE REGEX "/detail/")
+# rigid/ceres.hpp needs Ceres: checked (with rigid::ceres) only when Ceres is found.
+if(NOT TARGET rigid::ceres)
+  list(FILTER _rigid_public_headers EXCLUDE REGEX "^rigid/ceres\\.hpp$")
+endif()
 set(_rigid_header_check_sources)
 foreach(_header IN LISTS _rigid_public_headers)
   # rigid/batch/so3.hpp -> header_check/batch_so3.cpp (unique per header).
@@ -111,6 +115,9 @@ foreach(_header IN LISTS _rigid_public_headers)
 endforeach()
 add_library(rigid_header_check OBJECT ${_rigid_header_check_sources})
 target_link_libraries(rigid_header_check PRIVATE rigid::rigid rigid_warnings)
+if(TARGET rigid::ceres)
+  target_link_libraries(rigid_header_check PRIVATE rigid::ceres)
+endif()
 
 # ---------------------------------------------------------------------------------------------
 # rigid with -fno-exceptions: the try_ factories on good and bad input, and the documented
