@@ -14,6 +14,10 @@ int main() {
                            nullptr, r.data());
   problem.SetManifold(r.data(), new rigid::ceres::SO3Manifold);
   ceres::Solver::Options options;
+  // Converge to rounding (the defaults stop at a relative cost change of 1e-6).
+  options.function_tolerance = 1e-15;
+  options.gradient_tolerance = 1e-15;
+  options.parameter_tolerance = 1e-15;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   const double err = r.minus(prior).norm();
