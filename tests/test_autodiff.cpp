@@ -332,8 +332,10 @@ TEST(AutodiffDerivatives, EulerNearTheLockMatchesAnalyticAndCentralDifferences) 
       const auto ej = E::from_so3(rigid::SO3<Jet3>(r.cast<Jet3>() * rigid::SO3<Jet3>::exp(dj)));
       const rigid::Vector3<Jet3> v(ej[0], ej[1], ej[2]);
       const Eigen::Matrix3d jj = jacobian<3, 3>(v);
+      // Both sides are computed in double through angles whose conditioning is 1/gap: a few
+      // tens of eps times 1/gap apart.
       const double a = rel(jj, j);
-      EXPECT_LT(a, 1e-12) << Ed::name() << " gap " << gap;
+      EXPECT_LT(a, 64 * rigid_test::eps<double>() / gap) << Ed::name() << " gap " << gap;
       using Er = rigid::Euler<Ref, E::axis0, E::axis1, E::axis2>;
       const rigid::SO3<Ref> rr = r.cast<Ref>();
       const auto f = [&](const Eigen::Matrix<Ref, 3, 1>& d) {

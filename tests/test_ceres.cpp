@@ -58,7 +58,10 @@ void so3_invariants() {
     const Vector delta = rigid_test::random_vec<double, 3>(rng, 0.5);
     const SO3d yr = SO3d::random(rng);
     const Vector xv = x.coeffs();
-    const Vector y = yr.coeffs();
+    // Minus is SO3's (angle <= pi), so Plus(x, Minus(y, x)) returns the representative of y
+    // in x's hemisphere; Ceres compares ambient vectors, so y is given as that one.
+    Vector y = yr.coeffs();
+    if (y.dot(xv) < 0) y = -y;
     EXPECT_THAT_MANIFOLD_INVARIANTS_HOLD(manifold, xv, delta, y, kTolerance);
   }
 }
@@ -71,7 +74,8 @@ void se3_invariants() {
     const Vector delta = rigid_test::random_vec<double, 6>(rng, 0.5);
     const SE3d yr = SE3d::random(rng, 2.0);
     const Vector xv = x.coeffs();
-    const Vector y = yr.coeffs();
+    Vector y = yr.coeffs();  // the quaternion in x's hemisphere, as for SO3
+    if (y.head<4>().dot(xv.head<4>()) < 0) y.head<4>() *= -1;
     EXPECT_THAT_MANIFOLD_INVARIANTS_HOLD(manifold, xv, delta, y, kTolerance);
   }
 }

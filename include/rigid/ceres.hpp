@@ -69,7 +69,8 @@ void write_row_major(const Eigen::MatrixBase<M>& m, double* out) noexcept {
 /// SO3 as a ceres::Manifold: ambient (qx, qy, qz, qw), the storage of rigid::SO3d; tangent w.
 /// Right = true: Plus(q, w) = q exp(w), Minus(p, q) = log(q^-1 p) (rigid's plus and minus);
 /// Right = false: Plus(q, w) = exp(w) q, Minus(p, q) = log(p q^-1) (lplus, lminus).
-/// PlusJacobian (4x3) and MinusJacobian (3x4) are analytic, at tau = 0 and y = x.
+/// PlusJacobian (4x3) and MinusJacobian (3x4) are analytic, at tau = 0 and y = x. Minus is
+/// SO3's (angle in [0, pi]), so Plus(x, Minus(y, x)) is y or -y, the same rotation.
 template <bool Right>
 class SO3ManifoldT final : public ::ceres::Manifold {
  public:
@@ -136,7 +137,13 @@ class SE3ManifoldT final : public ::ceres::Manifold {
   }
 
   bool Minus(const double* y, const double* x, double* y_minus_x) const override {
-    const Eigen::Map<const SE3d> ty(y), tx(x);
+    // y's quaternion normalised, so that Minus does not see its norm, as MinusJacobian says
+    // (Ceres checks it by differences in the ambient space, off the unit sphere; the left
+    // minus rotates x's translation by y's quaternion).
+    const Eigen::Vector4d q = Eigen::Map<const Eigen::Vector4d>(y).normalized();
+    const SE3d ty(SO3d::from_quaternion_unchecked(Quaterniond::from_xyzw(q(0), q(1), q(2), q(3))),
+                  Eigen::Map<const Eigen::Vector3d>(y + 4));
+    const Eigen::Map<const SE3d> tx(x);
     Eigen::Map<Vector6<double>> out_map(y_minus_x);
     out_map = Right ? ty.minus(tx) : ty.lminus(tx);
     return true;
