@@ -41,6 +41,14 @@ endfunction()
 
 rigid_add_gtest_executable(rigid_tests unit "" ${RIGID_TEST_SOURCES})
 
+# rigid with real autodiff scalars (ceres::Jet, Eigen::AutoDiffScalar) and rigid/ceres.hpp's
+# manifolds and cost functions: one executable, two translation units (Ceres headers compile
+# slowly), built when Ceres is found.
+if(TARGET rigid::ceres)
+  rigid_add_gtest_executable(rigid_tests_ceres ceres "" test_autodiff.cpp test_ceres.cpp)
+  target_link_libraries(rigid_tests_ceres PRIVATE rigid::ceres GTest::gmock)
+endif()
+
 # The register-level SIMD paths (AVX in batch.hpp, AVX2 + FMA in se3.hpp's Jacobians) compile
 # only when the target has those instructions, which the default x86-64 (SSE2) builds above do
 # not: with RIGID_TEST_NATIVE the tests that reach them run once more, built for this machine.
@@ -87,6 +95,10 @@ if(RIGID_INSTALL)
   else()
     set(_rigid_package_config "${CMAKE_BUILD_TYPE}")
   endif()
+  set(_rigid_package_ceres OFF)
+  if(TARGET rigid_ceres)
+    set(_rigid_package_ceres ON)
+  endif()
   add_test(
     NAME package
     COMMAND
@@ -96,7 +108,7 @@ if(RIGID_INSTALL)
       "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}" "-DBUILD_TYPE=${_rigid_package_config}"
       "-DGENERATOR=${CMAKE_GENERATOR}" "-DGENERATOR_PLATFORM=${CMAKE_GENERATOR_PLATFORM}"
       "-DGENERATOR_TOOLSET=${CMAKE_GENERATOR_TOOLSET}" "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}"
-      "-DEXECUTABLE_SUFFIX=${CMAKE_EXECUTABLE_SUFFIX}" -P
+      "-DEXECUTABLE_SUFFIX=${CMAKE_EXECUTABLE_SUFFIX}" "-DWITH_CERES=${_rigid_package_ceres}" -P
       "${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.cmake")
   set_tests_properties(package PROPERTIES LABELS package TIMEOUT 300)
 endif()
@@ -111,6 +123,10 @@ file(
   RELATIVE "${PROJECT_SOURCE_DIR}/include"
   "${PROJECT_SOURCE_DIR}/include/rigid/*.hpp")
 list(FILTER _rigid_public_headers EXCLUDE REGEX "/detail/")
+# rigid/ceres.hpp needs Ceres: checked (with rigid::ceres) only when Ceres is found.
+if(NOT TARGET rigid::ceres)
+  list(FILTER _rigid_public_headers EXCLUDE REGEX "^rigid/ceres\\.hpp$")
+endif()
 set(_rigid_header_check_sources)
 foreach(_header IN LISTS _rigid_public_headers)
   # rigid/batch/so3.hpp -> header_check/batch_so3.cpp (unique per header).
@@ -122,6 +138,9 @@ foreach(_header IN LISTS _rigid_public_headers)
 endforeach()
 add_library(rigid_header_check OBJECT ${_rigid_header_check_sources})
 target_link_libraries(rigid_header_check PRIVATE rigid::rigid rigid_warnings)
+if(TARGET rigid::ceres)
+  target_link_libraries(rigid_header_check PRIVATE rigid::ceres)
+endif()
 
 # ---------------------------------------------------------------------------------------------
 # rigid with -fno-exceptions: the try_ factories on good and bad input, and the documented

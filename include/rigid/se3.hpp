@@ -172,21 +172,21 @@ class SE3Base {
   /// along v, V/2 + c (W V + V W) + 2 c' (w.v) W^2 (equal to -A Q(-v, -w) A); c' also comes
   /// from the quaternion, so the Jacobian calls no trigonometric function. Finite at 0 and pi.
   Tangent log(OptionalJacobian<T, 6, 6> J = {}) const noexcept {
-    using std::abs;
     const T* d = data();
     const T x = d[0], y = d[1], z = d[2], qw = d[3];
     const T n2 = x * x + y * y + z * z;
-    const T aw = abs(qw);
+    const T sg = detail::canonical_sign(x, y, z, qw);
+    const T aw = sg * qw;  // |qw|, also in its derivative at the half turn (see SO3::log)
     const T c = detail::unit_log_coefficient(n2, aw);  // h / |v_q|
-    const T k = T(2) * detail::canonical_sign(x, y, z, qw) * c;
+    const T k = T(2) * sg * c;
     const Vector3 w(k * x, k * y, k * z);
-    const T cinv = detail::inverse_jacobian_coefficient_from_cot(w.squaredNorm(), c * aw);
+    const T cinv = detail::inverse_jacobian_coefficient_from_cot<T>(w.squaredNorm(), c * aw);
     Vector3 v;
     detail::so3_jacobian_form_apply(w(0), w(1), w(2), d[4], d[5], d[6], T(-0.5), cinv, v(0), v(1),
                                     v(2));
     const Tangent xi = detail::stack(v, w);
     if (J) {
-      const T dc = detail::inverse_jacobian_coefficient_derivative(w.squaredNorm(), c, c * aw);
+      const T dc = detail::inverse_jacobian_coefficient_derivative<T>(w.squaredNorm(), c, c * aw);
       detail::se3_jacobian_blocks(Vector3(xi.template head<3>()), w, T(0.5), cinv, T(0), dc, *J);
     }
     return xi;
@@ -557,7 +557,7 @@ class SE3 : public SE3MutableBase<SE3<T>> {
     if (J) {
       T da, db;
       detail::se3_exp_coefficient_derivatives(t2, a, b, da, db);
-      detail::se3_jacobian_blocks(v, w, -a, b, -da, db, *J);
+      detail::se3_jacobian_blocks<T>(v, w, -a, b, -da, db, *J);
     }
     return SE3(c);
   }

@@ -53,7 +53,7 @@ EIGEN_ALWAYS_INLINE void quat_product(T ax, T ay, T az, T aw, T bx, T by, T bz, 
   const T y = aw * by - ax * bz + ay * bw + az * bx;
   const T z = aw * bz + ax * by - ay * bx + az * bw;
   const T w = aw * bw - ax * bx - ay * by - az * bz;
-  const T k = unit_norm_correction((x * x + y * y) + (z * z + w * w));
+  const T k = unit_norm_correction<T>((x * x + y * y) + (z * z + w * w));
   ox = x * k;
   oy = y * k;
   oz = z * k;

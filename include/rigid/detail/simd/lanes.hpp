@@ -51,7 +51,7 @@ namespace rigid::detail {
 /// lanes alike.
 template <class T>
 struct LaneConstant {
-  static T of(long double v) noexcept { return T(v); }
+  static T of(long double v) noexcept { return constant<T>(v); }
 };
 
 /// c in x's lane type: T(c) for a scalar (long double, an autodiff scalar); the overloads
