@@ -444,8 +444,11 @@ TYPED_TEST(AlgoTest, AlignPointsRecoversNoiselessMotion) {
     EXPECT_NEAR(double(s.scale), 0.25, 32 * double(eps<T>()));
 
     // Weights 1, 2, 3 equal one, two and three copies.
-    const rigid::Matrix3X<T> p = rigid::Matrix3X<double>::Random(3, 3).cast<T>();
-    const rigid::Matrix3X<T> q = rigid::Matrix3X<double>::Random(3, 3).cast<T>();
+    // Well-spread points and a perturbed image (singular values far apart: a well-posed fit).
+    rigid::Matrix3X<T> p(3, 3), noise(3, 3);
+    p << T(2), T(0), T(-1), T(0), T(3), T(1), T(1), T(-1), T(4);
+    noise << T(0.05), T(-0.03), T(0.02), T(-0.01), T(0.04), T(0.03), T(0.02), T(0.01), T(-0.05);
+    const rigid::Matrix3X<T> q = apply_ld(pose, T(0.5), p) + noise;
     rigid::Matrix3X<T> pd(3, 6), qd(3, 6);
     pd << p.col(0), p.col(1), p.col(1), p.col(2), p.col(2), p.col(2);
     qd << q.col(0), q.col(1), q.col(1), q.col(2), q.col(2), q.col(2);
