@@ -200,13 +200,17 @@ class SO3Base {
   Plain operator*(const SO3Base<Other>& o) const noexcept {
     const auto& a = coeffs();
     const auto& b = o.coeffs();
-    // Written out on the (x, y, z, w) coefficients, and the norm as scalar sums: through
-    // Quaternion temporaries or Eigen's squaredNorm (a horizontal vector reduction) GCC emits
-    // slower code.
-    T x, y, z, w;
-    detail::quat_product(T(a[0]), T(a[1]), T(a[2]), T(a[3]), T(b[0]), T(b[1]), T(b[2]), T(b[3]), x,
-                         y, z, w);
-    return Plain::from_quaternion_unchecked(Quaternion<T>::from_xyzw(x, y, z, w));
+    // The product of detail::quat_product, written out here on the (x, y, z, w) coefficients
+    // (GCC 12 vectorises a loop over this form and not over the call), and the norm as
+    // scalar sums: through Quaternion temporaries or Eigen's squaredNorm (a horizontal vector
+    // reduction) GCC emits slower code.
+    const T x = a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1];
+    const T y = a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0];
+    const T z = a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3];
+    const T w = a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2];
+    const T k =
+        detail::unit_norm_correction((x * x + y * y) + (z * z + w * w));  // tree: shorter chain
+    return Plain::from_quaternion_unchecked(Quaternion<T>::from_xyzw(x * k, y * k, z * k, w * k));
   }
 
   /// Rotates a vector (or point): R p, via the quaternion (15 multiplications).
