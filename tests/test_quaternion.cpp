@@ -201,4 +201,33 @@ TYPED_TEST(QuaternionTest, PrintsLabelledComponents) {
   EXPECT_EQ(os.str(), "Quaternion(w: 1, x: 2, y: 3, z: 4)");
 }
 
+TYPED_TEST(QuaternionTest, CanonicalPicksOneRepresentativeOfEveryHalfTurn) {
+  using T = TypeParam;
+  using Q = rigid::Quaternion<T>;
+  using V4 = rigid::Vector4<T>;
+  // At w = 0 (a half turn) q and -q both have w >= 0; the rule of SciPy's
+  // as_quat(canonical=True) makes the first non-zero of x, y, z positive.
+  const V4 cases[] = {V4(0, 1, 0, 0),
+                      V4(0, 0, 1, 0),
+                      V4(0, 0, 0, 1),
+                      V4(0, T(0.6), T(-0.8), 0),
+                      V4(0, 0, T(0.6), T(-0.8)),
+                      V4(0, T(1e-30), 0, -1)};
+  for (const V4& wxyz : cases) {
+    const Q q = Q::from_wxyz(wxyz(0), wxyz(1), wxyz(2), wxyz(3));
+    for (const Q& p : {q, Q(-q), Q::from_wxyz(-T(0), -wxyz(1), -wxyz(2), -wxyz(3))}) {
+      EXPECT_EQ(p.canonical().wxyz(), wxyz) << p;
+      // The same representative as SO3's log and axis_angle use.
+      const auto r = rigid::SO3<T>::from_quaternion_unchecked(p);
+      EXPECT_LE(
+          rigid_test::max_abs_diff(r.log(), (rigid::pi<T>() * wxyz.template tail<3>()).eval()),
+          8 * eps<T>())
+          << p;
+    }
+  }
+  // w != 0 keeps deciding alone, also with a negative first vector component.
+  EXPECT_EQ(Q::from_wxyz(T(-1e-30), -1, 0, 0).canonical().wxyz(), V4(T(1e-30), 1, 0, 0));
+  EXPECT_EQ(Q::from_wxyz(T(1e-30), -1, 0, 0).canonical().wxyz(), V4(T(1e-30), -1, 0, 0));
+}
+
 }  // namespace

@@ -145,8 +145,12 @@ class Quaternion {
     return Quaternion(c * x(), c * y(), c * z(), log(n));
   }
 
-  /// The representative of +-q with w >= 0 (q and -q are the same rotation).
-  Quaternion canonical() const noexcept { return w() < T(0) ? -*this : *this; }
+  /// The one representative of +-q (q and -q are the same rotation): w > 0, and at w = 0 the
+  /// first non-zero of x, y, z positive (detail::canonical_sign, the rule of log() and
+  /// axis_angle(), and of SciPy's as_quat(canonical=True)).
+  Quaternion canonical() const noexcept {
+    return detail::canonical_sign(x(), y(), z(), w()) < T(0) ? -*this : *this;
+  }
 
   /// Rotates v by the unit quaternion q: v' = q v q* (active rotation). Precondition: |q| = 1
   /// (a non-unit q scales by |q|^2). Uses v + 2w (u x v) + 2 u x (u x v), 15 multiplications.
