@@ -656,3 +656,48 @@ TYPED_TEST(SO3Test, ExtremeMagnitudes) {
   EXPECT_EQ(aa.angle, T(2) * sub);
   EXPECT_EQ(tiny.log(), V3<T>(0, 0, T(-2) * sub));
 }
+
+// from_two_vectors at the angles pi - d, d from 1e-1 to 1e-16 and exactly antiparallel: the
+// rotation carries a onto b to a few ulp and is minimal (its axis is perpendicular to both,
+// its angle is the angle between them), measured in long double on the rounded inputs.
+TYPED_TEST(SO3Test, FromTwoVectorsNearAntiparallel) {
+  using T = TypeParam;
+  using R = rigid::SO3<T>;
+  auto g = rigid_test::make_rng(31);
+  std::uniform_real_distribution<double> scale(0.25, 4.0);
+  Ref worst_map = 0, worst_axis = 0, worst_angle = 0;
+  std::vector<Ref> ds;
+  for (int k = 1; k <= 16; ++k) ds.push_back(std::pow(Ref(10), Ref(-k)));
+  ds.push_back(0);
+  for (const Ref d : ds) {
+    for (int n = 0; n < 20; ++n) {
+      const V3<Ref> ar = rigid_test::random_unit<Ref>(g);
+      // u: a unit vector perpendicular to a; b = a rotated about u by pi - d.
+      const V3<Ref> u = ar.cross(rigid_test::random_unit<Ref>(g)).normalized();
+      const Ref th = rigid::pi<Ref>() - d;
+      const V3<Ref> br = std::cos(th) * ar + std::sin(th) * u.cross(ar);
+      const V3<T> a = (Ref(scale(g)) * ar).template cast<T>();
+      const V3<T> b = d == 0 ? V3<T>(-a) : V3<T>((Ref(scale(g)) * br).template cast<T>());
+      const R r = R::from_two_vectors(a, b);
+      const V3<Ref> ah = a.template cast<Ref>().normalized(),
+                    bh = b.template cast<Ref>().normalized();
+      const rigid::SO3<Ref> rr =
+          rigid::SO3<Ref>::from_quaternion_unchecked(rigid::Quaternion<Ref>::from_xyzw(
+              Ref(r.coeffs()[0]), Ref(r.coeffs()[1]), Ref(r.coeffs()[2]), Ref(r.coeffs()[3])));
+      const Ref map_err = (rr * ah - bh).norm();
+      const auto aa = rr.axis_angle();
+      const Ref axis_err = std::max(std::abs(aa.axis.dot(ah)), std::abs(aa.axis.dot(bh)));
+      const Ref angle_err = std::abs(aa.angle - std::atan2(ah.cross(bh).norm(), ah.dot(bh)));
+      worst_map = std::max(worst_map, map_err);
+      worst_axis = std::max(worst_axis, axis_err);
+      worst_angle = std::max(worst_angle, angle_err);
+      EXPECT_LE(map_err, 8 * eps<T>())
+          << "d = " << double(d) << ", a = " << a.transpose() << ", b = " << b.transpose();
+      EXPECT_LE(axis_err, 4 * eps<T>()) << "d = " << double(d);
+      EXPECT_LE(angle_err, 4 * eps<T>()) << "d = " << double(d);
+    }
+  }
+  this->RecordProperty("worst_map_err_in_eps", std::to_string(double(worst_map / eps<T>())));
+  this->RecordProperty("worst_axis_err_in_eps", std::to_string(double(worst_axis / eps<T>())));
+  this->RecordProperty("worst_angle_err_in_eps", std::to_string(double(worst_angle / eps<T>())));
+}

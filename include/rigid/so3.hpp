@@ -723,13 +723,19 @@ class SO3 : public SO3MutableBase<SO3<T>> {
   static SO3 rot_z(T t) noexcept { return elementary(2, t); }
 
   /// The minimal rotation (about a x b, by the angle between them) carrying the direction
-  /// of a onto the direction of b. For antiparallel a, b it is the half turn about the axis
-  /// perpendicular to a nearest to the coordinate axis a is least aligned with. Throws
-  /// std::invalid_argument for a zero or non-finite vector.
+  /// of a onto the direction of b. With a, b the unit vectors: the axis n is a x b with its
+  /// component along a - b removed (so a.n = b.n and the rotation about n takes a exactly to
+  /// b, however much a x b cancels near antiparallel), and the angle is that of
+  /// (a.b - (a.n)(b.n), n.(a x b)) in the plane perpendicular to n, halved without a
+  /// trigonometric call and without cancellation: R a within a few ulp of b at every angle,
+  /// pi - d for tiny d included. For exactly antiparallel a, b (a x b vanishes) it is the half
+  /// turn about the axis perpendicular to a nearest to the coordinate axis a is least aligned
+  /// with. Throws std::invalid_argument for a zero or non-finite vector.
   template <class DA, class DB>
   static SO3 from_two_vectors(const Eigen::MatrixBase<DA>& a, const Eigen::MatrixBase<DB>& b) {
     using std::abs;
     using std::isfinite;
+    using std::sqrt;
     const T na = detail::stable_norm3(T(a(0)), T(a(1)), T(a(2)));
     const T nb = detail::stable_norm3(T(b(0)), T(b(1)), T(b(2)));
     if (!isfinite(na) || !isfinite(nb) || !(na > T(0)) || !(nb > T(0)))
@@ -739,12 +745,25 @@ class SO3 : public SO3MutableBase<SO3<T>> {
           "finite vectors");
     const Vector3 ua = a / na;
     const Vector3 ub = b / nb;
-    // q ~ (1 + ua.ub, ua x ub): the half-way rotation; it degenerates only when antiparallel.
-    const T w = T(1) + ua.dot(ub);
-    if (w > T(8) * epsilon<T>()) {
-      const Vector3 c = ua.cross(ub);
-      return from_quaternion(Quaternion<T>::from_wxyz(w, c(0), c(1), c(2)));
+    const Vector3 c = ua.cross(ub);
+    // a - b is exact where it is small or where a, b are near antiparallel (Sterbenz), and
+    // the exact axis is perpendicular to it: its component along a - b is rounding.
+    const Vector3 m = ua - ub;
+    const T m2 = m.squaredNorm();
+    const Vector3 cp = m2 > T(0) ? Vector3(c - (c.dot(m) / m2) * m) : c;
+    const T ncp = detail::stable_norm3(cp(0), cp(1), cp(2));
+    if (ncp > T(0)) {
+      const Vector3 n = cp / ncp;
+      // (sin, cos) of the angle in the plane perpendicular to n, times rho; the half angle's
+      // (cos, sin) is proportional to (rho + cos, sin) or (sin, rho - cos), whichever does not
+      // cancel.
+      const T sn = n.dot(c), cs = ua.dot(ub) - ua.dot(n) * ub.dot(n);
+      const T rho = sqrt(sn * sn + cs * cs);
+      const T hw = cs >= T(0) ? T(rho + cs) : sn, hv = cs >= T(0) ? sn : T(rho - cs);
+      const T k = T(1) / sqrt(hw * hw + hv * hv);
+      return SO3(Vector4<T>(k * hv * n(0), k * hv * n(1), k * hv * n(2), k * hw));
     }
+    if (ua.dot(ub) > T(0)) return SO3();
     int i = 0;
     if (abs(ua(1)) < abs(ua(i))) i = 1;
     if (abs(ua(2)) < abs(ua(i))) i = 2;
