@@ -1137,4 +1137,43 @@ TYPED_TEST(EulerTest, Trig3Atan2IsAccurate) {
   }
 }
 
+// Small angles through the quaternion path keep their relative precision: all three angles of
+// one magnitude m (m times +-[1, 2)), the quaternion of the angles (long double) rounded to T;
+// each returned angle within a few ulp of itself. Proper sequences at the lock (tiny be)
+// return al + ga and ga = 0. The rounding of the input quaternion moves the angles by about
+// 1 ulp, the extraction by about 2.
+TYPED_TEST(EulerTest, SmallAnglesKeepTheirRelativePrecisionThroughTheQuaternion) {
+  using T = TypeParam;
+  const std::vector<double> mags =
+      std::is_same_v<T, float> ? std::vector<double>{1e-36, 1e-20, 1e-12, 2e-10, 1e-6, 1e-4}
+                               : std::vector<double>{1e-300, 1e-20, 1e-12, 2e-10, 1e-6, 1e-4};
+  for_each_sequence<T>([&mags](auto tag) {
+    using E = decltype(tag);
+    SCOPED_TRACE(E::name());
+    std::mt19937 gen(29);
+    std::uniform_real_distribution<double> u(1.0, 2.0);
+    const LD tol = LD(8) * LD(std::numeric_limits<T>::epsilon());
+    auto rel = [](LD y, LD r) { return std::abs(y - r) / std::abs(r); };
+    for (const double m : mags) {
+      for (int n = 0; n < 20; ++n) {
+        LD a[3];
+        for (LD& x : a) x = LD(m) * LD(u(gen)) * (u(gen) < 1.5 ? -1 : 1);
+        if (E::is_proper) a[1] = std::abs(a[1]);  // the principal be of a proper sequence
+        const V4L r = reference_quaternion<E>(a[0], a[1], a[2]);
+        const auto q = rigid::Quaternion<T>::from_wxyz(T(r[0]), T(r[1]), T(r[2]), T(r[3]));
+        for (const E& e : {E::from_quaternion(q), E::from_so3(rigid::SO3<T>::from_quaternion(q))}) {
+          EXPECT_LE(rel(e[1], a[1]), tol) << "m = " << m << ": " << e;
+          if (E::is_proper && e.is_gimbal_locked()) {
+            EXPECT_LE(rel(e[0], a[0] + a[2]), tol) << "m = " << m << ": " << e;
+            EXPECT_EQ(e[2], T(0));
+          } else {
+            EXPECT_LE(rel(e[0], a[0]), tol) << "m = " << m << ": " << e;
+            EXPECT_LE(rel(e[2], a[2]), tol) << "m = " << m << ": " << e;
+          }
+        }
+      }
+    }
+  });
+}
+
 }  // namespace

@@ -1461,11 +1461,9 @@ void from_quaternion(In<scalar_t<E>, 4> q, Out<scalar_t<E>, 3> out) {
           int m, Eigen::Index i0) {
         alignas(64) T s2a[2][kBlock], sa[2][kBlock];
         for (int j = 0; j < kBlock; ++j) {
-          const T w = c[3][j];
-          const T v0 = c[Axes::i][j], v1 = c[Axes::j][j];
           const T v2 = rigid::detail::signed_by<Axes::parity>(T(c[Axes::k][j]));
-          const T qw = E::is_proper ? w : T(w - v1), qx = E::is_proper ? v0 : T(v0 - v2);
-          const T qy = E::is_proper ? v1 : T(v1 + w), qz = E::is_proper ? v2 : T(v2 + v0);
+          T qw, qx, qy, qz;
+          E::method_quaternion(c[3][j], c[Axes::i][j], c[Axes::j][j], v2, qw, qx, qy, qz);
           s2a[0][j] = qw * qw + qx * qx;
           s2a[1][j] = qy * qy + qz * qz;
         }
@@ -1476,16 +1474,15 @@ void from_quaternion(In<scalar_t<E>, 4> q, Out<scalar_t<E>, 3> out) {
           const V w = db::ld<V>(c[3], j);
           const V v0 = db::ld<V>(c[Axes::i], j), v1 = db::ld<V>(c[Axes::j], j);
           const V v2 = rigid::detail::signed_by<Axes::parity>(db::ld<V>(c[Axes::k], j));
-          const V qw = E::is_proper ? w : V(w - v1), qx = E::is_proper ? v0 : V(v0 - v2);
-          const V qy = E::is_proper ? v1 : V(v1 + w), qz = E::is_proper ? v2 : V(v2 + v0);
+          V qw, qx, qy, qz;
+          E::method_quaternion(w, v0, v1, v2, qw, qx, qy, qz);
           const V n_wx = db::ld<V>(sa[0], j), n_yz = db::ld<V>(sa[1], j);
-          const V a0 = db::narrow<V>(db::atan2_trig3(db::widen(n_yz), db::widen(n_wx)));
-          const V h = db::narrow<V>(db::atan2_trig3(db::widen(qx), db::widen(qw)));
-          const V d = db::narrow<V>(db::atan2_trig3(db::widen(qz), db::widen(qy)));
-          const V b = T(2) * a0;
-          const V be = E::is_proper ? b : V(b - pi<T>() / T(2));
-          const V al = h + d;
-          const V ga = E::is_proper ? V(h - d) : rigid::detail::signed_by<-Axes::parity>(V(h - d));
+          V y[3], x[3], a[3];
+          E::quaternion_angle_args(w, v0, v1, v2, qw, qx, qy, qz, n_wx, n_yz, y, x);
+          for (int r = 0; r < 3; ++r)
+            a[r] = db::narrow<V>(db::atan2_trig3(db::widen(y[r]), db::widen(x[r])));
+          V al, be, ga;
+          E::angles_from_atan2(a, al, be, ga);
           db::st(o[0], j, db::wrap_once_select(al));
           db::st(o[1], j, be);
           db::st(o[2], j, db::wrap_once_select(ga));

@@ -401,7 +401,9 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   /// sequence (and, for Tait-Bryan, multiplied by the quarter turn q_y(pi/2), which turns
   /// x-y-z into x-y-x with be + pi/2 and third angle -e ga); then be = 2 atan2(hypot(qy, qz),
   /// hypot(qw, qx)), and with h = atan2(qx, qw), d = atan2(qz, qy) the first angle is h + d and
-  /// the third h - d. The sums and differences of components that
+  /// the third h - d, each evaluated as one atan2 in the form that does not cancel (see
+  /// `quaternion_angle_args`): small angles keep their relative precision (a middle angle of
+  /// 1e-300 comes back to a few ulp of itself). The sums and differences of components that
   /// form the permuted quaternion are exact where they cancel (Sterbenz), so the angles
   /// reproduce the rotation to a few ulp up to the lock; the lock itself (be within
   /// lock_tolerance()) gives ga = 0. Throws std::invalid_argument for a zero or non-finite q.
@@ -492,6 +494,68 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
       m[2][0] = sa * sc - casb * cc;
       m[2][1] = sa * cc + casb * sc;
       m[2][2] = ca * cb;
+    }
+  }
+
+  /// The quaternion of the quaternion method (see from_quaternion) from the components
+  /// (w, v0, v1, v2) = (w, q_A0, q_A1, e q_k) of q in the reference sequence's axes: those
+  /// (proper) or q q_y(pi/2) times sqrt 2 (Tait-Bryan), whose sums cancel only where they are
+  /// exact. Shared by from_quaternion and batch::from_quaternion; V is T or a SIMD vector of
+  /// lanes of it.
+  template <class V>
+  static void method_quaternion(V w, V v0, V v1, V v2, V& qw, V& qx, V& qy, V& qz) noexcept {
+    if constexpr (is_proper) {
+      qw = w, qx = v0, qy = v1, qz = v2;
+    } else {
+      qw = w - v1, qx = v0 - v2, qy = v1 + w, qz = v2 + v0;
+    }
+  }
+
+  /// The atan2 arguments (y[r], x[r]) of the three angles of the quaternion method, from the
+  /// components (w, v0, v1, v2), the method quaternion (qw, qx, qy, qz) and n_wx = hypot(qw,
+  /// qx), n_yz = hypot(qy, qz); `angles_from_atan2` turns their atan2 into (al, be, ga).
+  /// - Middle: proper be / 2 = atan2(n_yz, n_wx); Tait-Bryan be = atan2(2 (w v1 + v0 v2),
+  ///   n_wx n_yz), the sine and cosine of be times |q|^2 directly (not 2 atan2(n_yz, n_wx) -
+  ///   pi/2, which cancels for small be), so a small be keeps its relative precision.
+  /// - First and reference third angle: h + d and h - d (h = atan2(qx, qw), d = atan2(qz, qy))
+  ///   as one atan2 each, of the products (qw + i qx)(qy +- i qz): cosines qw qy -+ qx qz and
+  ///   sines qx qy +- qw qz. For Tait-Bryan the sines also equal 2 (w v0 - v1 v2) and
+  ///   2 (v0 v1 - w v2), which do not cancel for small angles (where the method's products
+  ///   do) but do near the lock (where the method's do not): each sine takes the form whose
+  ///   terms are smaller, so small outer angles keep their relative precision too.
+  template <class V>
+  static void quaternion_angle_args(V w, V v0, V v1, V v2, V qw, V qx, V qy, V qz, V n_wx, V n_yz,
+                                    V (&y)[3], V (&x)[3]) noexcept {
+    const auto mag = [](V u) { return u < -u ? V(-u) : u; };
+    const V xy = qx * qy, wz = qw * qz;
+    y[1] = xy + wz;
+    y[2] = xy - wz;
+    x[1] = qw * qy - qx * qz;
+    x[2] = qw * qy + qx * qz;
+    if constexpr (is_proper) {
+      y[0] = n_yz;
+      x[0] = n_wx;
+    } else {
+      const V wv0 = w * v0, v1v2 = v1 * v2, v0v1 = v0 * v1, wv2 = w * v2;
+      const V m = mag(xy) + mag(wz);
+      y[0] = T(2) * (w * v1 + v0 * v2);
+      x[0] = n_wx * n_yz;
+      y[1] = T(2) * (mag(wv0) + mag(v1v2)) < m ? V(T(2) * (wv0 - v1v2)) : y[1];
+      y[2] = T(2) * (mag(v0v1) + mag(wv2)) < m ? V(T(2) * (v0v1 - wv2)) : y[2];
+    }
+  }
+
+  /// The angles (al, be, ga), before wrapping al and ga into (-pi, pi], from a[r] = atan2(y[r],
+  /// x[r]) of `quaternion_angle_args`.
+  template <class V>
+  static void angles_from_atan2(const V (&a)[3], V& al, V& be, V& ga) noexcept {
+    al = a[1];
+    if constexpr (is_proper) {
+      be = T(2) * a[0];
+      ga = a[2];
+    } else {
+      be = a[0];
+      ga = detail::signed_by<-par_>(a[2]);
     }
   }
 
@@ -791,36 +855,34 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
 
   /// The quaternion method for a quaternion whose norm squared is safely representable.
   static Euler from_unit_quaternion(const Quaternion<T>& q) noexcept {
+    using std::atan2;
     using std::sqrt;
     const auto& c = q.xyzw();
     const T w = q.w();
     const T v0 = c[i_], v1 = c[j_], v2 = detail::signed_by<par_>(T(c[k_]));
-    // An x-y-x quaternion (cos(be'/2) (cos h, sin h), sin(be'/2) (cos d, sin d)) with
-    // h = (al + ga')/2, d = (al - ga')/2; for Tait-Bryan q q_y(pi/2) (times sqrt 2), where
-    // be' = be + pi/2 and ga' = -e ga.
     T qw, qx, qy, qz;
-    if constexpr (is_proper) {
-      qw = w, qx = v0, qy = v1, qz = v2;
-    } else {
-      qw = w - v1, qx = v0 - v2, qy = v1 + w, qz = v2 + v0;
-    }
-    const T n_wx = sqrt(qw * qw + qx * qx);
-    const T n_yz = sqrt(qy * qy + qz * qz);
-    const T y[3] = {n_yz, qx, qz};
-    const T x[3] = {n_wx, qw, qy};
-    T a[3];
-    detail::atan2_3(y, x, a);
-    const T b = T(2) * a[0];
-    const T h = a[1];
-    const T d = a[2];
-    const T be = is_proper ? b : T(b - pi<T>() / T(2));
-    T al = h + d;
-    T ga = is_proper ? T(h - d) : detail::signed_by<-par_>(T(h - d));
+    method_quaternion(w, v0, v1, v2, qw, qx, qy, qz);
+    T n_wx = sqrt(qw * qw + qx * qx);
+    T n_yz = sqrt(qy * qy + qz * qz);
     // lock_distance ~ 2 n_yz / n_wx near be' = 0 and 2 n_wx / n_yz near be' = pi: only
-    // within 4 tolerances of the lock is the exact test (on the returned be) needed.
+    // within 4 tolerances of the lock is the exact test (on the returned be) needed. There
+    // the squares of the small pair may underflow (a proper be of 1e-300): its norm by
+    // scaling instead.
     const T near = T(2) * lock_tolerance();
-    if ((n_yz <= near * n_wx || n_wx <= near * n_yz) && lock_measure(be) <= lock_tolerance()) {
-      al = T(2) * (n_yz <= n_wx ? h : d);
+    const bool near_lock = n_yz <= near * n_wx || n_wx <= near * n_yz;
+    if (near_lock) {
+      n_wx = detail::stable_norm3(qw, qx, T(0));
+      n_yz = detail::stable_norm3(qy, qz, T(0));
+    }
+    T y[3], x[3], a[3];
+    quaternion_angle_args(w, v0, v1, v2, qw, qx, qy, qz, n_wx, n_yz, y, x);
+    detail::atan2_3(y, x, a);
+    T al, be, ga;
+    angles_from_atan2(a, al, be, ga);
+    // At the lock the free angle is 2 atan2(qx, qw) or 2 atan2(qz, qy), whichever pair is
+    // not ~0.
+    if (near_lock && lock_measure(be) <= lock_tolerance()) {
+      al = T(2) * (n_yz <= n_wx ? atan2(qx, qw) : atan2(qz, qy));
       ga = T(0);
     }
     return Euler(detail::wrap_angle_once(al), be, detail::wrap_angle_once(ga), Unchecked{});

@@ -1146,6 +1146,109 @@ void euler_rows(Table& tab, Rng& g) {
       [&](const Quat& q) { return fmt_quat(q) + " " + seq; });
 }
 
+// Small Euler angles, measured relatively: quaternion -> angles must return a small angle to a
+// few ulp of itself (the absolute measure of the rows above cannot see a lost digit of a 1e-12
+// angle). All three angles are of one magnitude, |a| log-uniform in [m, 2 m) with random signs
+// (where they differ by orders of magnitude the rounded quaternion does not carry the smaller
+// ones); the input is their quaternion rounded to T, the reference the exact angles of that
+// rounded quaternion by closed forms on its matrix in R. Error per angle: |y - r| / (eps |r|).
+// Proper sequences are at the lock for tiny be: there the returned first angle is measured
+// against al + ga of the reference, and ga must be 0.
+template <class T>
+std::vector<double> small_angle_magnitudes() {
+  if (std::is_same_v<T, float>) return {1e-36, 1e-20, 1e-8, 1e-4};
+  return {1e-300, 1e-20, 1e-8, 1e-4};
+}
+
+// The principal angles (al, be, ga) of the rotation matrix m (row-major) for the sequence
+// A0-A1-A2, by the textbook closed forms: Tait-Bryan be = atan2(e R_ik, hypot(R_ii, R_ij)),
+// ga = atan2(-e R_ij, R_ii), al = atan2(-e R_jk, R_kk); proper be = atan2(hypot(R_ij, R_ik),
+// R_ii), ga = atan2(R_ij, e R_ik), al = atan2(R_ji, -e R_ki). Proper sequences also give
+// al + ga = atan2(e (R_kj - R_jk), R_jj + R_kk) as a fourth entry (0 for Tait-Bryan): the
+// angle that stays determined at the lock, where al and ga are each of size pi.
+template <int A0, int A1, int A2>
+std::array<R, 4> ref_euler_angles(const M3& m) {
+  using boost::multiprecision::atan2;
+  using boost::multiprecision::sqrt;
+  constexpr int i = A0, j = A1, k = 3 - A0 - A1;
+  const R e = (j == (i + 1) % 3) ? R(1) : R(-1);
+  auto at = [&](int r, int c) { return m[size_t(3 * r + c)]; };
+  if (A0 == A2) {
+    return {atan2(at(j, i), -e * at(k, i)), atan2(sqrt(sq(at(i, j)) + sq(at(i, k))), at(i, i)),
+            atan2(at(i, j), e * at(i, k)), atan2(e * (at(k, j) - at(j, k)), at(j, j) + at(k, k))};
+  }
+  return {atan2(-e * at(j, k), at(k, k)), atan2(e * at(i, k), sqrt(sq(at(i, i)) + sq(at(i, j)))),
+          atan2(-e * at(i, j), at(i, i)), R(0)};
+}
+
+double rel_ulp(double eps, const R& y, const R& r) {
+  using boost::multiprecision::abs;
+  if (r == 0) return y == 0 ? 0 : kInf;
+  const double e = static_cast<double>(abs(y - r) / (abs(r) * R(eps)));
+  return std::isnan(e) ? kInf : e;
+}
+
+// Relative errors (middle, outer) of the angles a returned for the quaternion q.
+template <class E>
+std::array<double, 2> small_angle_errors(const rigid::Vector3<typename E::Scalar>& a,
+                                         const rigid::Quaternion<typename E::Scalar>& q) {
+  using T = typename E::Scalar;
+  const double eps = double(std::numeric_limits<T>::epsilon());
+  const auto r = ref_euler_angles<E::axis0, E::axis1, E::axis2>(matrix_of(to_r(q)));
+  const double mid = rel_ulp(eps, R(a[1]), r[1]);
+  const E e(a);
+  if (E::is_proper && e.is_gimbal_locked())
+    return {mid, a[2] == T(0) ? rel_ulp(eps, R(a[0]), r[3]) : kInf};
+  return {mid, std::max(rel_ulp(eps, R(a[0]), r[0]), rel_ulp(eps, R(a[2]), r[2]))};
+}
+
+template <class T, int A0, int A1, int A2>
+void euler_small_angle_rows(Table& tab, Rng& g) {
+  using E = rigid::Euler<T, A0, A1, A2>;
+  using Quat = rigid::Quaternion<T>;
+  const char* s = scalar_name<T>();
+  const std::string seq = E::name();
+  const int n = 32;
+  for (double m : small_angle_magnitudes<T>()) {
+    const std::string region = "|angles| in [" + fmt(m) + ", " + fmt(2 * m) + ")";
+    auto gen = [m](Rng& r) {
+      std::array<R, 3> a;
+      for (auto& x : a) x = R(log_uniform(r, m, 2 * m) * (uniform(r, 0, 1) < 0.5 ? -1 : 1));
+      return to_t<T>(qmul(qmul(elem_quat(A0, a[0]), elem_quat(A1, a[1])), elem_quat(A2, a[2])));
+    };
+    auto desc = [seq](const Quat& q) { return fmt_quat(q) + " " + seq; };
+    const std::string v = tab.verbose ? " " + seq : "";
+    for (int part = 0; part < 2; ++part) {
+      const std::string what = part == 0 ? "middle" : "outer";
+      tab.measure(
+          "Euler q->angles " + what + ", rel" + v, s, region, n, g, gen,
+          [&](const Quat& q) {
+            const auto e = small_angle_errors<E>(E::from_quaternion(q).angles(), q);
+            const auto f =
+                small_angle_errors<E>(E::from_so3(rigid::SO3<T>::from_quaternion(q)).angles(), q);
+            return std::max(e[size_t(part)], f[size_t(part)]);
+          },
+          desc);
+#if RIGID_ACCURACY_HAVE_BATCH
+      tab.measure_batch(
+          "batch Euler q->angles " + what + ", rel" + v, s, region, n, g, gen,
+          [&](const std::vector<Quat>& in) {
+            using Mat = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+            Mat q(4, Eigen::Index(in.size())), a(3, Eigen::Index(in.size()));
+            for (size_t i = 0; i < in.size(); ++i) q.col(Eigen::Index(i)) = in[i].xyzw();
+            rigid::batch::from_quaternion<E>(q, a);
+            std::vector<double> e;
+            for (size_t i = 0; i < in.size(); ++i)
+              e.push_back(small_angle_errors<E>(rigid::Vector3<T>(a.col(Eigen::Index(i))),
+                                                in[i])[size_t(part)]);
+            return e;
+          },
+          desc);
+#endif
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Reference self-check: rigid's precision-independent templates (closed forms without fixed-
 // degree series or long double constants) instantiated with R itself, against the
@@ -1257,6 +1360,20 @@ void all_euler_rows(Table& tab, Rng& g) {
   euler_rows<T, 1, 2, 1>(tab, g);
   euler_rows<T, 2, 0, 2>(tab, g);
   euler_rows<T, 2, 1, 2>(tab, g);
+  // Their own generator: the rows above and below draw the same inputs with or without them.
+  Rng gs(20261222);
+  euler_small_angle_rows<T, 0, 1, 2>(tab, gs);
+  euler_small_angle_rows<T, 0, 2, 1>(tab, gs);
+  euler_small_angle_rows<T, 1, 0, 2>(tab, gs);
+  euler_small_angle_rows<T, 1, 2, 0>(tab, gs);
+  euler_small_angle_rows<T, 2, 0, 1>(tab, gs);
+  euler_small_angle_rows<T, 2, 1, 0>(tab, gs);
+  euler_small_angle_rows<T, 0, 1, 0>(tab, gs);
+  euler_small_angle_rows<T, 0, 2, 0>(tab, gs);
+  euler_small_angle_rows<T, 1, 0, 1>(tab, gs);
+  euler_small_angle_rows<T, 1, 2, 1>(tab, gs);
+  euler_small_angle_rows<T, 2, 0, 2>(tab, gs);
+  euler_small_angle_rows<T, 2, 1, 2>(tab, gs);
   if (!tab.verbose) merge_rows(tab, first);
 }
 
