@@ -30,13 +30,16 @@ struct EulerEntry {
   const char* name;  // intrinsic, upper case
   rigid::SO3d (*to_so3)(const Eigen::Vector3d& angles);
   Eigen::Vector3d (*from_so3)(const rigid::SO3d& r);
+  /// The angles of the reversed (extrinsic) sequence, SciPy's principal solution for it.
+  Eigen::Vector3d (*from_so3_extrinsic)(const rigid::SO3d& r);
 };
 
 template <int A0, int A1, int A2>
 EulerEntry euler_entry() {
   using E = rigid::Euler<double, A0, A1, A2>;
   return {E::name(), [](const Eigen::Vector3d& a) { return E(a[0], a[1], a[2]).to_so3(); },
-          [](const rigid::SO3d& r) { return Eigen::Vector3d(E::from_so3(r).angles()); }};
+          [](const rigid::SO3d& r) { return Eigen::Vector3d(E::from_so3(r).angles()); },
+          [](const rigid::SO3d& r) { return Eigen::Vector3d(E::from_so3(r).to_extrinsic()); }};
 }
 
 /// The twelve intrinsic sequences.
@@ -258,9 +261,8 @@ inline void from_pose_raw(const Rep& r, const rigid::SE3d& t, const Options& o,
       push3(rot.log(), a);
       return;
     case Kind::euler: {
-      Eigen::Vector3d ang = euler_table()[std::size_t(r.euler_index)].from_so3(rot);
-      if (r.extrinsic) ang.reverseInPlace();
-      push3(ang, a);
+      const EulerEntry& e = euler_table()[std::size_t(r.euler_index)];
+      push3(r.extrinsic ? e.from_so3_extrinsic(rot) : e.from_so3(rot), a);
       return;
     }
     case Kind::pose_matrix: {

@@ -1176,4 +1176,71 @@ TYPED_TEST(EulerTest, SmallAnglesKeepTheirRelativePrecisionThroughTheQuaternion)
   });
 }
 
+// Extrinsic (lower-case) sequences against SciPy 1.10 at and near gimbal lock
+// (tests/data/euler_scipy_extrinsic.csv, made by tests/data/make_scipy_vectors.py): at the lock
+// SciPy zeroes the last angle of the sequence as written and to_extrinsic() must too. From
+// SciPy's matrix, its quaternion and its input angles. Tolerances: 16 eps for the rebuilt
+// rotation, the middle angle at the lock and the free angle there; near it the outer angles are
+// determined to eps / lock_distance only (both libraries round the same rotation differently), so
+// 16 eps / lock_distance there.
+TEST(EulerScipy, ExtrinsicSequencesMatchScipyAtAndNearTheLock) {
+  const std::string path = std::string(RIGID_TEST_DATA_DIR) + "/euler_scipy_extrinsic.csv";
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << path;
+  std::string line;
+  std::getline(in, line);  // header
+  int rows = 0, locked_rows = 0;
+  const double eps = std::numeric_limits<double>::epsilon();
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::stringstream ss(line);
+    std::string seq, tok;
+    std::getline(ss, seq, ',');
+    std::vector<double> v;
+    while (std::getline(ss, tok, ',')) v.push_back(std::stod(tok));
+    ASSERT_EQ(v.size(), 20u) << line;
+    const bool at_lock = v[19] != 0;
+    const rigid::Vector3<double> p(v[16], v[17], v[18]);
+    Eigen::Matrix3d m;
+    m << v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11];
+    const auto q = rigid::Quaterniond::from_wxyz(v[12], v[13], v[14], v[15]);
+    bool matched = false;
+    for_each_sequence<double>([&](auto tag) {
+      using E = decltype(tag);
+      if (seq != E::extrinsic_name()) return;
+      matched = true;
+      SCOPED_TRACE(seq + ": " + line);
+      const E from_inputs = E::from_extrinsic(v[0], v[1], v[2]);
+      for (const E& e :
+           {E::from_matrix(m), E::from_quaternion(q), E::from_so3(from_inputs.to_so3())}) {
+        const rigid::Vector3<double> x = e.to_extrinsic();
+        EXPECT_EQ(e.is_gimbal_locked(), at_lock) << e;
+        // SciPy 1.10's middle angle near the lock is only good to ~sqrt(eps) (2.1e-8 measured):
+        // ours within that of SciPy's, and at the lock within 16 eps of the input angle.
+        EXPECT_NEAR(x[1], p[1], 4 * std::sqrt(eps));
+        if (at_lock) {
+          EXPECT_NEAR(x[1], v[1], 16 * eps);
+        }
+        // The extrinsic angles reproduce the rotation.
+        const auto back = E::from_extrinsic(x[0], x[1], x[2]).to_so3();
+        EXPECT_LE(max_abs(back.matrix() - from_inputs.matrix()), 16 * eps);
+        if (at_lock) {
+          EXPECT_EQ(p[2], 0.0);
+          EXPECT_EQ(x[2], 0.0);
+          EXPECT_NEAR(angle_difference(x[0], p[0]), 0.0, 16 * eps);
+        } else {
+          const double tol = 16 * eps / double(e.lock_distance());
+          EXPECT_NEAR(angle_difference(x[0], p[0]), 0.0, tol);
+          EXPECT_NEAR(angle_difference(x[2], p[2]), 0.0, tol);
+        }
+      }
+    });
+    EXPECT_TRUE(matched) << seq;
+    ++rows;
+    locked_rows += at_lock;
+  }
+  EXPECT_EQ(rows, 204);
+  EXPECT_EQ(locked_rows, 96);
+}
+
 }  // namespace

@@ -130,6 +130,13 @@ check(max(abs(a - b) for a, b in zip(got, (0, -1, 0, 1, 0, 0, 0, 0, 1))) < 1e-15
 got = convert("quat-wxyz", "euler:ZXY", q_euler("ZXY", (0.1, pi / 2, 0.3)))
 check(abs(got[0] - 0.4) < 1e-9 and abs(got[1] - pi / 2) < 1e-9 and got[2] == 0,
       "gimbal-locked ZXY %s" % got)
+# Extrinsic at lock, SciPy's rule: the last angle of the sequence as written is 0. xyz at
+# (45, 90, 35) degrees: Rz(35) Ry(90) Rx(45) = Rz(0) Ry(90) Rx(10), so (10, 90, 0).
+got = convert("euler:xyz", "euler:xyz", (45, 90, 35), ["--degrees"])
+check(abs(got[0] - 10) < 1e-9 and abs(got[1] - 90) < 1e-9 and got[2] == 0,
+      "gimbal-locked extrinsic xyz %s" % got)
+got = convert("quat-wxyz", "euler:zxz", q_euler("zxz", (0.25, 0.0, 0.5)))
+check(abs(got[0] - 0.75) < 1e-9 and got[1] == 0 and got[2] == 0, "locked extrinsic zxz %s" % got)
 # Axis-angle at 0 reports (1, 0, 0); at pi the first non-zero axis component is positive.
 check(convert("quat-wxyz", "axis-angle", (1, 0, 0, 0)) == [1, 0, 0, 0], "axis at angle 0")
 got = convert("quat-wxyz", "axis-angle", (0, 0, -1, 0))

@@ -320,8 +320,20 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   static Euler from_extrinsic(T e0, T e1, T e2) { return Euler(e2, e1, e0); }
 
   /// The angles of the equivalent extrinsic sequence `extrinsic_name()`, in its order:
-  /// (ga, be, al), the stored angles reversed (see `from_extrinsic`).
-  Vector3 to_extrinsic() const noexcept { return Vector3(angles_[2], angles_[1], angles_[0]); }
+  /// (ga, be, al), the stored angles reversed (see `from_extrinsic`). At gimbal lock
+  /// (`is_gimbal_locked()`) the extrinsic principal solution follows SciPy's as_euler for
+  /// lower-case sequences: the last angle of the extrinsic sequence is 0 and the free angle is
+  /// the first, i.e. (ga', be, 0) with ga' the intrinsic third angle that gives the same
+  /// rotation with al = 0 (Tait-Bryan ga + e s al, s = sign be; proper ga + s al, s = sign
+  /// cos be; wrapped into (-pi, pi]). Example: EulerZYX (35, 90, 45) degrees, the extrinsic
+  /// x-y-z (45, 90, 35), gives (10, 90, 0).
+  Vector3 to_extrinsic() const noexcept {
+    if (!is_gimbal_locked()) return Vector3(angles_[2], angles_[1], angles_[0]);
+    using std::cos;
+    const T s = (is_proper ? cos(angles_[1]) : angles_[1]) >= T(0) ? T(1) : T(-1);
+    const T k = is_proper ? s : T(par_ * s);
+    return Vector3(detail::wrap_angle(T(angles_[2] + k * angles_[0])), angles_[1], T(0));
+  }
 
   /// The principal angles of a rotation matrix R (R_ab: body to reference). Validates as
   /// SO3::from_matrix (detail::check_rotation_matrix): throws std::invalid_argument unless
