@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "dual.hpp"
@@ -700,4 +703,69 @@ TYPED_TEST(SO3Test, FromTwoVectorsNearAntiparallel) {
   this->RecordProperty("worst_map_err_in_eps", std::to_string(double(worst_map / eps<T>())));
   this->RecordProperty("worst_axis_err_in_eps", std::to_string(double(worst_axis / eps<T>())));
   this->RecordProperty("worst_angle_err_in_eps", std::to_string(double(worst_angle / eps<T>())));
+}
+
+// Modified Rodrigues parameters and powers against SciPy 1.10 (tests/data/so3_scipy.csv, made
+// by tests/data/make_scipy_vectors.py): as_mrp (the set with |p| <= 1) and r**t as
+// from_rotvec(t * as_rotvec()). Integer powers are also the repeated product, and
+// is_approx_angle measures the angle between the rotations.
+TYPED_TEST(SO3Test, MrpPowAndAngleToleranceMatchScipy) {
+  using T = TypeParam;
+  using R = rigid::SO3<T>;
+  std::ifstream in(std::string(RIGID_TEST_DATA_DIR) + "/so3_scipy.csv");
+  ASSERT_TRUE(in);
+  std::string line;
+  std::getline(in, line);  // header
+  int mrp_rows = 0, pow_rows = 0;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::stringstream ss(line);
+    std::string kind, tok;
+    std::getline(ss, kind, ',');
+    std::vector<double> v;
+    while (std::getline(ss, tok, ',')) v.push_back(std::stod(tok));
+    ASSERT_EQ(v.size(), 9u) << line;
+    SCOPED_TRACE(line);
+    const R r =
+        R::from_quaternion(rigid::Quaternion<T>::from_xyzw(T(v[0]), T(v[1]), T(v[2]), T(v[3])));
+    if (kind == "mrp") {
+      ++mrp_rows;
+      const V3<T> p = V3<T>(T(v[5]), T(v[6]), T(v[7]));
+      EXPECT_LE(rigid_test::max_abs_diff(r.mrp(), p), 4 * eps<T>());
+      EXPECT_LE(r.mrp().norm(), T(1) + 2 * eps<T>());
+      EXPECT_TRUE(R::from_mrp(p).is_approx(r, 4 * eps<T>()));
+      // The shadow set -p / |p|^2 is the same rotation.
+      if (p.norm() > T(1e-3)) {
+        EXPECT_TRUE(R::from_mrp(V3<T>(-p / p.squaredNorm())).is_approx(r, 8 * eps<T>()));
+      }
+    } else {
+      ++pow_rows;
+      const T t = T(v[4]);
+      const R expected =
+          R::from_quaternion(rigid::Quaternion<T>::from_xyzw(T(v[5]), T(v[6]), T(v[7]), T(v[8])));
+      EXPECT_LE(distance(r.pow(t), expected), 8 * (1 + std::abs(t)) * eps<T>());
+    }
+  }
+  EXPECT_EQ(mrp_rows, 19);
+  EXPECT_GT(pow_rows, 100);
+  // Integer powers: the repeated product to rounding; R^0 the identity, R^-1 the inverse.
+  auto g = rigid_test::make_rng(32);
+  for (int n = 0; n < 20; ++n) {
+    const R r = R::exp(rigid_test::random_vec<T, 3>(g, 1.0));
+    R prod;
+    for (int k = 1; k <= 5; ++k) {
+      prod = prod * r;
+      EXPECT_LE(distance(r.pow(T(k)), prod), T(8 * k) * eps<T>()) << k;
+      EXPECT_LE(distance(r.pow(T(-k)), prod.inverse()), T(8 * k) * eps<T>()) << k;
+    }
+    EXPECT_LE(distance(r.pow(T(0)), R()), 0);
+    // is_approx_angle: the angle between the rotations against the tolerance.
+    const V3<T> u = rigid_test::random_unit<T>(g);
+    const R near = r * R::from_axis_angle(u, T(1e-3));
+    EXPECT_TRUE(r.is_approx_angle(near, T(1.01e-3)));
+    EXPECT_FALSE(r.is_approx_angle(near, T(0.99e-3)));
+    EXPECT_TRUE(r.is_approx_angle(r, 4 * eps<T>()));  // r^-1 r is the identity to rounding
+  }
+  rigid_test::expect_throws_with<std::invalid_argument>(
+      [] { R::from_mrp(V3<T>(std::numeric_limits<T>::infinity(), 0, 0)); }, "not finite");
 }

@@ -493,6 +493,31 @@ class SO3Base {
     return SO3<U>::from_quaternion_unchecked(quaternion().template cast<U>());
   }
 
+  /// True when the rotations differ by an angle of at most angle_tol (radians): the angle of
+  /// this^-1 o, |log(this^-1 o)| = distance(this, o), in [0, pi]. A tolerance in the units of
+  /// the application, unlike is_approx's quaternion chord (about half that angle).
+  template <class Other>
+  bool is_approx_angle(const SO3Base<Other>& o, T angle_tol) const noexcept {
+    return (inverse() * o).angle() <= angle_tol;
+  }
+
+  /// The modified Rodrigues parameters p = tan(theta/4) u = v / (1 + w) of the canonical
+  /// quaternion (w >= 0; at w = 0 its first non-zero component positive, detail::canonical_sign),
+  /// so |p| <= 1: of the two MRP sets of a rotation (p and its shadow -p/|p|^2) the one of
+  /// SciPy's as_mrp. |p| = 1 exactly at a half turn. No cancellation: 1 + |w| >= 1.
+  Vector3 mrp() const noexcept {
+    const auto& c = coeffs();
+    const T sg = canonical_sign();
+    const T k = sg / (T(1) + sg * c[3]);
+    return Vector3(k * c[0], k * c[1], k * c[2]);
+  }
+
+  /// The power R^t = exp(t log R) (t real: fractional and negative powers along the one-
+  /// parameter subgroup of log's axis; R^-1 is the inverse, R^0.5 the half rotation). At
+  /// integer t it is the repeated product R...R (or of R^-1) to rounding, as SciPy's r**t. At
+  /// exactly a half turn the axis is log's choice.
+  Plain pow(T t) const noexcept { return Plain::exp(t * log()); }
+
   /// True when the two rotations' quaternions agree up to sign within tol (max norm of
   /// q1 - q2 or q1 + q2), i.e. the rotations differ by an angle of about 2 tol or less.
   template <class Other>
@@ -769,6 +794,24 @@ class SO3 : public SO3MutableBase<SO3<T>> {
     if (abs(ua(2)) < abs(ua(i))) i = 2;
     const Vector3 perp = ua.cross(Vector3::Unit(i)).normalized();
     return SO3(Vector4<T>(perp(0), perp(1), perp(2), T(0)));
+  }
+
+  /// From modified Rodrigues parameters p = tan(theta/4) u: q = (1 - |p|^2, 2 p) / (1 + |p|^2).
+  /// Any finite p (|p| > 1 is the shadow set of the same rotation; |p| = 1 a half turn). Throws
+  /// std::invalid_argument for a non-finite p.
+  template <class D>
+  static SO3 from_mrp(const Eigen::MatrixBase<D>& p) {
+    static_assert(D::RowsAtCompileTime == 3 && D::ColsAtCompileTime == 1,
+                  "from_mrp takes a 3-vector");
+    using std::isfinite;
+    const Vector3 v(T(p(0)), T(p(1)), T(p(2)));
+    const T n2 = v.squaredNorm();
+    if (!isfinite(n2))
+      RIGID_THROW(std::invalid_argument,
+                  "rigid::SO3::from_mrp: the parameters are not finite (or |p|^2 overflows); "
+                  "expected a finite 3-vector p = tan(theta/4) u");
+    const T k = T(1) / (T(1) + n2);
+    return SO3(Vector4<T>(T(2) * k * v(0), T(2) * k * v(1), T(2) * k * v(2), (T(1) - n2) * k));
   }
 
   /// A rotation drawn uniformly (Haar measure) with the caller's generator, by Shoemake's

@@ -10,6 +10,9 @@ Run with Debian's python3 and SciPy 1.10 (python3-scipy): /usr/bin/python3 make_
 - euler_scipy_extrinsic.csv: the 12 extrinsic (lower-case) sequences at and near gimbal lock,
   where SciPy's principal solution zeroes the last angle of the sequence as written; inputs
   from a fixed seed.
+- so3_scipy.csv: modified Rodrigues parameters (as_mrp: the set with norm <= 1) and powers
+  r**t, which SciPy 1.10 does not have yet: computed as its later __pow__ defines them,
+  from_rotvec(t * as_rotvec()). Inputs: random rotations, angles near and at pi, small angles.
 
 Floats are written as Python's repr (the shortest string that reads back to the same double).
 """
@@ -85,6 +88,28 @@ def write_extrinsic():
         csv.writer(f, lineterminator="\n").writerows(out)
 
 
+def write_so3():
+    rng = np.random.default_rng(20261223)
+    rots = list(Rotation.random(12, random_state=7))
+    for k in [1, 4, 8, 12]:  # angle pi - 10^-k about a random axis
+        u = rng.normal(size=3)
+        rots.append(Rotation.from_rotvec((np.pi - 10.0 ** -k) * u / np.linalg.norm(u)))
+    rots += [Rotation.from_quat([0.0, 0.6, -0.8, 0.0]), Rotation.from_quat([0.0, 0.0, 0.0, 1.0]),
+             Rotation.from_rotvec([1e-9, -2e-9, 3e-9])]
+    out = [["kind", "qx", "qy", "qz", "qw", "t", "o0", "o1", "o2", "o3"]]
+    for r in rots:
+        q = canonical(r.as_quat())
+        out.append(["mrp"] + [fmt(v) for v in q] + ["0"] + [fmt(v) for v in r.as_mrp()] + ["0"])
+        for t in [0.5, -0.5, 0.3, 1.7, -2.25, 2.0, 3.0, -1.0]:
+            if abs(r.magnitude() - np.pi) < 1e-6:
+                continue  # at and near pi the axis of log (and the power) is ill-conditioned
+            p = canonical(Rotation.from_rotvec(t * r.as_rotvec()).as_quat())
+            out.append(["pow"] + [fmt(v) for v in q] + [fmt(t)] + [fmt(v) for v in p])
+    with open(os.path.join(HERE, "so3_scipy.csv"), "w", newline="") as f:
+        csv.writer(f, lineterminator="\n").writerows(out)
+
+
 if __name__ == "__main__":
     write_intrinsic()
     write_extrinsic()
+    write_so3()
