@@ -22,6 +22,8 @@ constexpr const char* conventions = R"(Conventions (those of rigid, see docs/con
     angle in [0, pi]; at angle 0 the axis is (1, 0, 0), at pi the first non-zero component
     of the axis is positive.
   rotvec: angle times unit axis, |rotvec| in [0, pi] on output.
+  mrp: modified Rodrigues parameters tan(angle/4) times unit axis; any finite input (the
+    shadow set |p| > 1 too), output the set with |p| <= 1 (SciPy's as_mrp).
   euler:SEQ (SciPy's rule): upper case is intrinsic (moving axes), R = R_A(a) R_B(b) R_C(c)
     for euler:ABC, angles in sequence order; lower case is extrinsic (fixed axes, applied
     left to right): euler:xyz equals euler:ZYX with the angles reversed. Output is the

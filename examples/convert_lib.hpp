@@ -14,7 +14,17 @@
 
 namespace rigid_convert {
 
-enum class Kind { quat_wxyz, quat_xyzw, matrix, axis_angle, rotvec, euler, pose_matrix, twist };
+enum class Kind {
+  quat_wxyz,
+  quat_xyzw,
+  matrix,
+  axis_angle,
+  rotvec,
+  mrp,
+  euler,
+  pose_matrix,
+  twist
+};
 
 /// A representation: its kind and, for Euler angles, the intrinsic sequence (index into
 /// euler_table()) and whether the user wrote it extrinsic (lower case, SciPy's rule).
@@ -74,6 +84,8 @@ inline Rep parse_rep(const std::string& s) {
     r.kind = Kind::axis_angle;
   else if (s == "rotvec")
     r.kind = Kind::rotvec;
+  else if (s == "mrp")
+    r.kind = Kind::mrp;
   else if (s == "pose-matrix")
     r.kind = Kind::pose_matrix;
   else if (s == "twist")
@@ -101,9 +113,10 @@ inline Rep parse_rep(const std::string& s) {
     r.kind = Kind::euler;
     r.extrinsic = lower;
   } else {
-    throw InputError("unknown representation '" + s +
-                     "': expected quat-wxyz, quat-xyzw, matrix, axis-angle, rotvec, euler:SEQ, "
-                     "pose-matrix or twist");
+    throw InputError(
+        "unknown representation '" + s +
+        "': expected quat-wxyz, quat-xyzw, matrix, axis-angle, rotvec, mrp, euler:SEQ, "
+        "pose-matrix or twist");
   }
   return r;
 }
@@ -118,6 +131,7 @@ inline std::string expected_count(const Rep& r) {
     case Kind::matrix:
       return "9";
     case Kind::rotvec:
+    case Kind::mrp:
     case Kind::euler:
       return "3";
     case Kind::pose_matrix:
@@ -188,6 +202,8 @@ inline rigid::SE3d to_pose_raw(const Rep& r, const std::vector<double>& v, const
     }
     case Kind::rotvec:
       return rigid::SE3d(rigid::SO3d::exp(Eigen::Vector3d(v[0], v[1], v[2]) * a), zero);
+    case Kind::mrp:
+      return rigid::SE3d(rigid::SO3d::from_mrp(Eigen::Vector3d(v[0], v[1], v[2])), zero);
     case Kind::euler: {
       Eigen::Vector3d ang(v[0] * a, v[1] * a, v[2] * a);
       if (r.extrinsic) ang.reverseInPlace();
@@ -259,6 +275,9 @@ inline void from_pose_raw(const Rep& r, const rigid::SE3d& t, const Options& o,
     }
     case Kind::rotvec:
       push3(rot.log(), a);
+      return;
+    case Kind::mrp:
+      push3(rot.mrp(), 1.0);
       return;
     case Kind::euler: {
       const EulerEntry& e = euler_table()[std::size_t(r.euler_index)];

@@ -84,7 +84,7 @@ rotations = [
 ]
 rotations = [tuple(x / math.sqrt(sum(y * y for y in q)) for x in q) for q in rotations]
 
-reps = ["quat-wxyz", "quat-xyzw", "matrix", "axis-angle", "rotvec", "pose-matrix", "twist"]
+reps = ["quat-wxyz", "quat-xyzw", "matrix", "axis-angle", "rotvec", "mrp", "pose-matrix", "twist"]
 reps += ["euler:" + s for s in ("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY",
                                 "YZY", "ZXZ", "ZYZ")]
 reps += ["euler:zxy", "euler:xyz", "euler:zyz"]
@@ -137,6 +137,14 @@ check(abs(got[0] - 10) < 1e-9 and abs(got[1] - 90) < 1e-9 and got[2] == 0,
       "gimbal-locked extrinsic xyz %s" % got)
 got = convert("quat-wxyz", "euler:zxz", q_euler("zxz", (0.25, 0.0, 0.5)))
 check(abs(got[0] - 0.75) < 1e-9 and got[1] == 0 and got[2] == 0, "locked extrinsic zxz %s" % got)
+# MRP of Rot(z, 90 deg): tan(pi/8) (0, 0, 1); a half turn about -x has |p| = 1, first
+# non-zero component positive; the shadow set (|p| > 1) is accepted on input.
+got = convert("axis-angle", "mrp", (0, 0, 1, 90), ["--degrees"])
+check(max(abs(a - b) for a, b in zip(got, (0, 0, math.tan(pi / 8)))) < 1e-15, "mrp z90 %s" % got)
+got = convert("quat-wxyz", "mrp", (0, -1, 0, 0))
+check(got == [1, 0, 0], "mrp of a half turn %s" % got)
+got = convert("mrp", "mrp", (0, 0, -1 / math.tan(pi / 8)))
+check(max(abs(a - b) for a, b in zip(got, (0, 0, math.tan(pi / 8)))) < 1e-15, "mrp shadow %s" % got)
 # Axis-angle at 0 reports (1, 0, 0); at pi the first non-zero axis component is positive.
 check(convert("quat-wxyz", "axis-angle", (1, 0, 0, 0)) == [1, 0, 0, 0], "axis at angle 0")
 got = convert("quat-wxyz", "axis-angle", (0, 0, -1, 0))
