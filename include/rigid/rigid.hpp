@@ -8,4 +8,5 @@
 #include "rigid/quaternion.hpp"
 #include "rigid/rigid_body.hpp"
 #include "rigid/se3.hpp"
+#include "rigid/slerp.hpp"
 #include "rigid/so3.hpp"

@@ -10,6 +10,8 @@ Run with Debian's python3 and SciPy 1.10 (python3-scipy): /usr/bin/python3 make_
 - euler_scipy_extrinsic.csv: the 12 extrinsic (lower-case) sequences at and near gimbal lock,
   where SciPy's principal solution zeroes the last angle of the sequence as written; inputs
   from a fixed seed.
+- slerp_scipy.csv: keyframes ("key" rows: time and rotation) and SciPy's
+  Slerp(times, rotations)(t) at times inside them ("eval" rows), the keyframe times included.
 - so3_scipy.csv: modified Rodrigues parameters (as_mrp: the set with norm <= 1) and powers
   r**t, which SciPy 1.10 does not have yet: computed as its later __pow__ defines them,
   from_rotvec(t * as_rotvec()). Inputs: random rotations, angles near and at pi, small angles.
@@ -109,7 +111,24 @@ def write_so3():
         csv.writer(f, lineterminator="\n").writerows(out)
 
 
+def write_slerp():
+    from scipy.spatial.transform import Slerp
+
+    times = np.array([-1.0, 0.5, 0.75, 2.0, 3.5])
+    keys = Rotation.random(len(times), random_state=11)
+    rng = np.random.default_rng(20261224)
+    ts = np.sort(np.concatenate([times, rng.uniform(times[0], times[-1], 40)]))
+    out = [["kind", "t", "qx", "qy", "qz", "qw"]]
+    for t, r in zip(times, keys):
+        out.append(["key", fmt(t)] + [fmt(v) for v in canonical(r.as_quat())])
+    for t, r in zip(ts, Slerp(times, keys)(ts)):
+        out.append(["eval", fmt(t)] + [fmt(v) for v in canonical(r.as_quat())])
+    with open(os.path.join(HERE, "slerp_scipy.csv"), "w", newline="") as f:
+        csv.writer(f, lineterminator="\n").writerows(out)
+
+
 if __name__ == "__main__":
     write_intrinsic()
     write_extrinsic()
     write_so3()
+    write_slerp()
