@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "test_util.hpp"
+
 #ifndef RIGID_TEST_DATA_DIR
 #define RIGID_TEST_DATA_DIR "tests/data"
 #endif
@@ -1184,21 +1186,14 @@ TYPED_TEST(EulerTest, SmallAnglesKeepTheirRelativePrecisionThroughTheQuaternion)
 // determined to eps / lock_distance only (both libraries round the same rotation differently), so
 // 16 eps / lock_distance there.
 TEST(EulerScipy, ExtrinsicSequencesMatchScipyAtAndNearTheLock) {
-  const std::string path = std::string(RIGID_TEST_DATA_DIR) + "/euler_scipy_extrinsic.csv";
-  std::ifstream in(path);
-  ASSERT_TRUE(in) << path;
-  std::string line;
-  std::getline(in, line);  // header
+  const auto csv =
+      rigid_test::read_csv(std::string(RIGID_TEST_DATA_DIR) + "/euler_scipy_extrinsic.csv");
   int rows = 0, locked_rows = 0;
   const double eps = std::numeric_limits<double>::epsilon();
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::stringstream ss(line);
-    std::string seq, tok;
-    std::getline(ss, seq, ',');
-    std::vector<double> v;
-    while (std::getline(ss, tok, ',')) v.push_back(std::stod(tok));
-    ASSERT_EQ(v.size(), 20u) << line;
+  for (const auto& row : csv) {
+    const std::string& seq = row.key;
+    const auto& v = row.values;
+    ASSERT_EQ(v.size(), 20u) << seq;
     const bool at_lock = v[19] != 0;
     const rigid::Vector3<double> p(v[16], v[17], v[18]);
     Eigen::Matrix3d m;
@@ -1209,7 +1204,8 @@ TEST(EulerScipy, ExtrinsicSequencesMatchScipyAtAndNearTheLock) {
       using E = decltype(tag);
       if (seq != E::extrinsic_name()) return;
       matched = true;
-      SCOPED_TRACE(seq + ": " + line);
+      SCOPED_TRACE(seq + " (" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " +
+                   std::to_string(v[2]) + ")");
       const E from_inputs = E::from_extrinsic(v[0], v[1], v[2]);
       for (const E& e :
            {E::from_matrix(m), E::from_quaternion(q), E::from_so3(from_inputs.to_so3())}) {

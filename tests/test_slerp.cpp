@@ -3,9 +3,7 @@
 // tests/data/make_scipy_vectors.py), and the validation of its keyframes and times.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,23 +20,15 @@ namespace {
 using SO3d = rigid::SO3<double>;
 
 TEST(Slerp, MatchesScipyKeyframeSlerp) {
-  std::ifstream in(std::string(RIGID_TEST_DATA_DIR) + "/slerp_scipy.csv");
-  ASSERT_TRUE(in);
-  std::string line;
-  std::getline(in, line);  // header
+  const auto rows = rigid_test::read_csv(std::string(RIGID_TEST_DATA_DIR) + "/slerp_scipy.csv");
   std::vector<double> times, ts;
   std::vector<SO3d> keys, expected;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::stringstream ss(line);
-    std::string kind, tok;
-    std::getline(ss, kind, ',');
-    std::vector<double> v;
-    while (std::getline(ss, tok, ',')) v.push_back(std::stod(tok));
-    ASSERT_EQ(v.size(), 5u) << line;
+  for (const auto& row : rows) {
+    const auto& v = row.values;
+    ASSERT_EQ(v.size(), 5u) << row.key;
     const SO3d r = SO3d::from_quaternion(rigid::Quaterniond::from_xyzw(v[1], v[2], v[3], v[4]));
-    (kind == "key" ? times : ts).push_back(v[0]);
-    (kind == "key" ? keys : expected).push_back(r);
+    (row.key == "key" ? times : ts).push_back(v[0]);
+    (row.key == "key" ? keys : expected).push_back(r);
   }
   ASSERT_EQ(times.size(), 5u);
   ASSERT_EQ(ts.size(), 45u);

@@ -712,20 +712,14 @@ TYPED_TEST(SO3Test, FromTwoVectorsNearAntiparallel) {
 TYPED_TEST(SO3Test, MrpPowAndAngleToleranceMatchScipy) {
   using T = TypeParam;
   using R = rigid::SO3<T>;
-  std::ifstream in(std::string(RIGID_TEST_DATA_DIR) + "/so3_scipy.csv");
-  ASSERT_TRUE(in);
-  std::string line;
-  std::getline(in, line);  // header
+  const auto rows = rigid_test::read_csv(std::string(RIGID_TEST_DATA_DIR) + "/so3_scipy.csv");
+  ASSERT_FALSE(rows.empty());
   int mrp_rows = 0, pow_rows = 0;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::stringstream ss(line);
-    std::string kind, tok;
-    std::getline(ss, kind, ',');
-    std::vector<double> v;
-    while (std::getline(ss, tok, ',')) v.push_back(std::stod(tok));
-    ASSERT_EQ(v.size(), 9u) << line;
-    SCOPED_TRACE(line);
+  for (const auto& row : rows) {
+    const std::string& kind = row.key;
+    const auto& v = row.values;
+    ASSERT_EQ(v.size(), 9u) << kind;
+    SCOPED_TRACE(kind + " at row " + std::to_string(mrp_rows + pow_rows + 1));
     const R r =
         R::from_quaternion(rigid::Quaternion<T>::from_xyzw(T(v[0]), T(v[1]), T(v[2]), T(v[3])));
     if (kind == "mrp") {

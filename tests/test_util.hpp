@@ -8,9 +8,12 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rigid_test {
@@ -122,6 +125,31 @@ std::string expect_throws_with(F&& f, const std::string& needle) {
   }
   ADD_FAILURE() << "did not throw; expected a message containing '" << needle << "'";
   return {};
+}
+
+/// One row of a reference-data CSV: its first field as text, the others as numbers.
+struct CsvRow {
+  std::string key;
+  std::vector<double> values;
+};
+
+/// The rows of a reference-data CSV after its header line (empty lines skipped); no rows when
+/// the file cannot be read.
+inline std::vector<CsvRow> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<CsvRow> rows;
+  std::string line;
+  if (!std::getline(in, line)) return rows;  // header
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::stringstream ss(line);
+    CsvRow row;
+    std::string tok;
+    std::getline(ss, row.key, ',');
+    while (std::getline(ss, tok, ',')) row.values.push_back(std::stod(tok));
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 }  // namespace rigid_test
