@@ -14,7 +14,17 @@
 
 namespace rigid_convert {
 
-enum class Kind { quat_wxyz, quat_xyzw, matrix, axis_angle, rotvec, euler, pose_matrix, twist };
+enum class Kind {
+  quat_wxyz,
+  quat_xyzw,
+  matrix,
+  axis_angle,
+  rotvec,
+  mrp,
+  euler,
+  pose_matrix,
+  twist
+};
 
 /// A representation: its kind and, for Euler angles, the intrinsic sequence (index into
 /// euler_table()) and whether the user wrote it extrinsic (lower case, SciPy's rule).
@@ -30,13 +40,16 @@ struct EulerEntry {
   const char* name;  // intrinsic, upper case
   rigid::SO3d (*to_so3)(const Eigen::Vector3d& angles);
   Eigen::Vector3d (*from_so3)(const rigid::SO3d& r);
+  /// The angles of the reversed (extrinsic) sequence, SciPy's principal solution for it.
+  Eigen::Vector3d (*from_so3_extrinsic)(const rigid::SO3d& r);
 };
 
 template <int A0, int A1, int A2>
 EulerEntry euler_entry() {
   using E = rigid::Euler<double, A0, A1, A2>;
   return {E::name(), [](const Eigen::Vector3d& a) { return E(a[0], a[1], a[2]).to_so3(); },
-          [](const rigid::SO3d& r) { return Eigen::Vector3d(E::from_so3(r).angles()); }};
+          [](const rigid::SO3d& r) { return Eigen::Vector3d(E::from_so3(r).angles()); },
+          [](const rigid::SO3d& r) { return Eigen::Vector3d(E::from_so3(r).to_extrinsic()); }};
 }
 
 /// The twelve intrinsic sequences.
@@ -71,6 +84,8 @@ inline Rep parse_rep(const std::string& s) {
     r.kind = Kind::axis_angle;
   else if (s == "rotvec")
     r.kind = Kind::rotvec;
+  else if (s == "mrp")
+    r.kind = Kind::mrp;
   else if (s == "pose-matrix")
     r.kind = Kind::pose_matrix;
   else if (s == "twist")
@@ -98,9 +113,10 @@ inline Rep parse_rep(const std::string& s) {
     r.kind = Kind::euler;
     r.extrinsic = lower;
   } else {
-    throw InputError("unknown representation '" + s +
-                     "': expected quat-wxyz, quat-xyzw, matrix, axis-angle, rotvec, euler:SEQ, "
-                     "pose-matrix or twist");
+    throw InputError(
+        "unknown representation '" + s +
+        "': expected quat-wxyz, quat-xyzw, matrix, axis-angle, rotvec, mrp, euler:SEQ, "
+        "pose-matrix or twist");
   }
   return r;
 }
@@ -115,6 +131,7 @@ inline std::string expected_count(const Rep& r) {
     case Kind::matrix:
       return "9";
     case Kind::rotvec:
+    case Kind::mrp:
     case Kind::euler:
       return "3";
     case Kind::pose_matrix:
@@ -185,6 +202,8 @@ inline rigid::SE3d to_pose_raw(const Rep& r, const std::vector<double>& v, const
     }
     case Kind::rotvec:
       return rigid::SE3d(rigid::SO3d::exp(Eigen::Vector3d(v[0], v[1], v[2]) * a), zero);
+    case Kind::mrp:
+      return rigid::SE3d(rigid::SO3d::from_mrp(Eigen::Vector3d(v[0], v[1], v[2])), zero);
     case Kind::euler: {
       Eigen::Vector3d ang(v[0] * a, v[1] * a, v[2] * a);
       if (r.extrinsic) ang.reverseInPlace();
@@ -257,10 +276,12 @@ inline void from_pose_raw(const Rep& r, const rigid::SE3d& t, const Options& o,
     case Kind::rotvec:
       push3(rot.log(), a);
       return;
+    case Kind::mrp:
+      push3(rot.mrp(), 1.0);
+      return;
     case Kind::euler: {
-      Eigen::Vector3d ang = euler_table()[std::size_t(r.euler_index)].from_so3(rot);
-      if (r.extrinsic) ang.reverseInPlace();
-      push3(ang, a);
+      const EulerEntry& e = euler_table()[std::size_t(r.euler_index)];
+      push3(r.extrinsic ? e.from_so3_extrinsic(rot) : e.from_so3(rot), a);
       return;
     }
     case Kind::pose_matrix: {

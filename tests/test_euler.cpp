@@ -1239,4 +1239,104 @@ TYPED_TEST(EulerTest, Trig3Atan2IsAccurate) {
   }
 }
 
+// Small angles through the quaternion path keep their relative precision: all three angles of
+// one magnitude m (m times +-[1, 2)), the quaternion of the angles (long double) rounded to T;
+// each returned angle within a few ulp of itself. Proper sequences at the lock (tiny be)
+// return al + ga and ga = 0. The rounding of the input quaternion moves the angles by about
+// 1 ulp, the extraction by about 2.
+TYPED_TEST(EulerTest, SmallAnglesKeepTheirRelativePrecisionThroughTheQuaternion) {
+  using T = TypeParam;
+  const std::vector<double> mags =
+      std::is_same_v<T, float> ? std::vector<double>{1e-36, 1e-20, 1e-12, 2e-10, 1e-6, 1e-4}
+                               : std::vector<double>{1e-300, 1e-20, 1e-12, 2e-10, 1e-6, 1e-4};
+  for_each_sequence<T>([&mags](auto tag) {
+    using E = decltype(tag);
+    SCOPED_TRACE(E::name());
+    std::mt19937 gen(29);
+    std::uniform_real_distribution<double> u(1.0, 2.0);
+    const LD tol = LD(8) * LD(std::numeric_limits<T>::epsilon());
+    auto rel = [](LD y, LD r) { return std::abs(y - r) / std::abs(r); };
+    for (const double m : mags) {
+      for (int n = 0; n < 20; ++n) {
+        LD a[3];
+        for (LD& x : a) x = LD(m) * LD(u(gen)) * (u(gen) < 1.5 ? -1 : 1);
+        if (E::is_proper) a[1] = std::abs(a[1]);  // the principal be of a proper sequence
+        const V4L r = reference_quaternion<E>(a[0], a[1], a[2]);
+        const auto q = rigid::Quaternion<T>::from_wxyz(T(r[0]), T(r[1]), T(r[2]), T(r[3]));
+        for (const E& e : {E::from_quaternion(q), E::from_so3(rigid::SO3<T>::from_quaternion(q))}) {
+          EXPECT_LE(rel(e[1], a[1]), tol) << "m = " << m << ": " << e;
+          if (E::is_proper && e.is_gimbal_locked()) {
+            EXPECT_LE(rel(e[0], a[0] + a[2]), tol) << "m = " << m << ": " << e;
+            EXPECT_EQ(e[2], T(0));
+          } else {
+            EXPECT_LE(rel(e[0], a[0]), tol) << "m = " << m << ": " << e;
+            EXPECT_LE(rel(e[2], a[2]), tol) << "m = " << m << ": " << e;
+          }
+        }
+      }
+    }
+  });
+}
+
+// Extrinsic (lower-case) sequences against SciPy 1.10 at and near gimbal lock
+// (tests/data/euler_scipy_extrinsic.csv, made by tests/data/make_scipy_vectors.py): at the lock
+// SciPy zeroes the last angle of the sequence as written and to_extrinsic() must too. From
+// SciPy's matrix, its quaternion and its input angles. Tolerances: 16 eps for the rebuilt
+// rotation, the middle angle at the lock and the free angle there; near it the outer angles are
+// determined to eps / lock_distance only (both libraries round the same rotation differently), so
+// 16 eps / lock_distance there.
+TEST(EulerScipy, ExtrinsicSequencesMatchScipyAtAndNearTheLock) {
+  const auto csv =
+      rigid_test::read_csv(std::string(RIGID_TEST_DATA_DIR) + "/euler_scipy_extrinsic.csv");
+  int rows = 0, locked_rows = 0;
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (const auto& row : csv) {
+    const std::string& seq = row.key;
+    const auto& v = row.values;
+    ASSERT_EQ(v.size(), 20u) << seq;
+    const bool at_lock = v[19] != 0;
+    const rigid::Vector3<double> p(v[16], v[17], v[18]);
+    Eigen::Matrix3d m;
+    m << v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11];
+    const auto q = rigid::Quaterniond::from_wxyz(v[12], v[13], v[14], v[15]);
+    bool matched = false;
+    for_each_sequence<double>([&](auto tag) {
+      using E = decltype(tag);
+      if (seq != E::extrinsic_name()) return;
+      matched = true;
+      SCOPED_TRACE(seq + " (" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " +
+                   std::to_string(v[2]) + ")");
+      const E from_inputs = E::from_extrinsic(v[0], v[1], v[2]);
+      for (const E& e :
+           {E::from_matrix(m), E::from_quaternion(q), E::from_so3(from_inputs.to_so3())}) {
+        const rigid::Vector3<double> x = e.to_extrinsic();
+        EXPECT_EQ(e.is_gimbal_locked(), at_lock) << e;
+        // SciPy 1.10's middle angle near the lock is only good to ~sqrt(eps) (2.1e-8 measured):
+        // ours within that of SciPy's, and at the lock within 16 eps of the input angle.
+        EXPECT_NEAR(x[1], p[1], 4 * std::sqrt(eps));
+        if (at_lock) {
+          EXPECT_NEAR(x[1], v[1], 16 * eps);
+        }
+        // The extrinsic angles reproduce the rotation.
+        const auto back = E::from_extrinsic(x[0], x[1], x[2]).to_so3();
+        EXPECT_LE(max_abs(back.matrix() - from_inputs.matrix()), 16 * eps);
+        if (at_lock) {
+          EXPECT_EQ(p[2], 0.0);
+          EXPECT_EQ(x[2], 0.0);
+          EXPECT_NEAR(angle_difference(x[0], p[0]), 0.0, 16 * eps);
+        } else {
+          const double tol = 16 * eps / double(e.lock_distance());
+          EXPECT_NEAR(angle_difference(x[0], p[0]), 0.0, tol);
+          EXPECT_NEAR(angle_difference(x[2], p[2]), 0.0, tol);
+        }
+      }
+    });
+    EXPECT_TRUE(matched) << seq;
+    ++rows;
+    locked_rows += at_lock;
+  }
+  EXPECT_EQ(rows, 204);
+  EXPECT_EQ(locked_rows, 96);
+}
+
 }  // namespace

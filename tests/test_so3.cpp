@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "dual.hpp"
@@ -655,4 +658,108 @@ TYPED_TEST(SO3Test, ExtremeMagnitudes) {
   EXPECT_EQ(aa.axis, V3<T>(0, 0, -1));
   EXPECT_EQ(aa.angle, T(2) * sub);
   EXPECT_EQ(tiny.log(), V3<T>(0, 0, T(-2) * sub));
+}
+
+// from_two_vectors at the angles pi - d, d from 1e-1 to 1e-16 and exactly antiparallel: the
+// rotation carries a onto b to a few ulp and is minimal (its axis is perpendicular to both,
+// its angle is the angle between them), measured in long double on the rounded inputs.
+TYPED_TEST(SO3Test, FromTwoVectorsNearAntiparallel) {
+  using T = TypeParam;
+  using R = rigid::SO3<T>;
+  auto g = rigid_test::make_rng(31);
+  std::uniform_real_distribution<double> scale(0.25, 4.0);
+  Ref worst_map = 0, worst_axis = 0, worst_angle = 0;
+  std::vector<Ref> ds;
+  for (int k = 1; k <= 16; ++k) ds.push_back(std::pow(Ref(10), Ref(-k)));
+  ds.push_back(0);
+  for (const Ref d : ds) {
+    for (int n = 0; n < 20; ++n) {
+      const V3<Ref> ar = rigid_test::random_unit<Ref>(g);
+      // u: a unit vector perpendicular to a; b = a rotated about u by pi - d.
+      const V3<Ref> u = ar.cross(rigid_test::random_unit<Ref>(g)).normalized();
+      const Ref th = rigid::pi<Ref>() - d;
+      const V3<Ref> br = std::cos(th) * ar + std::sin(th) * u.cross(ar);
+      const V3<T> a = (Ref(scale(g)) * ar).template cast<T>();
+      const V3<T> b = d == 0 ? V3<T>(-a) : V3<T>((Ref(scale(g)) * br).template cast<T>());
+      const R r = R::from_two_vectors(a, b);
+      const V3<Ref> ah = a.template cast<Ref>().normalized(),
+                    bh = b.template cast<Ref>().normalized();
+      const rigid::SO3<Ref> rr =
+          rigid::SO3<Ref>::from_quaternion_unchecked(rigid::Quaternion<Ref>::from_xyzw(
+              Ref(r.coeffs()[0]), Ref(r.coeffs()[1]), Ref(r.coeffs()[2]), Ref(r.coeffs()[3])));
+      const Ref map_err = (rr * ah - bh).norm();
+      const auto aa = rr.axis_angle();
+      const Ref axis_err = std::max(std::abs(aa.axis.dot(ah)), std::abs(aa.axis.dot(bh)));
+      const Ref angle_err = std::abs(aa.angle - std::atan2(ah.cross(bh).norm(), ah.dot(bh)));
+      worst_map = std::max(worst_map, map_err);
+      worst_axis = std::max(worst_axis, axis_err);
+      worst_angle = std::max(worst_angle, angle_err);
+      EXPECT_LE(map_err, 8 * eps<T>())
+          << "d = " << double(d) << ", a = " << a.transpose() << ", b = " << b.transpose();
+      EXPECT_LE(axis_err, 4 * eps<T>()) << "d = " << double(d);
+      EXPECT_LE(angle_err, 4 * eps<T>()) << "d = " << double(d);
+    }
+  }
+  this->RecordProperty("worst_map_err_in_eps", std::to_string(double(worst_map / eps<T>())));
+  this->RecordProperty("worst_axis_err_in_eps", std::to_string(double(worst_axis / eps<T>())));
+  this->RecordProperty("worst_angle_err_in_eps", std::to_string(double(worst_angle / eps<T>())));
+}
+
+// Modified Rodrigues parameters and powers against SciPy 1.10 (tests/data/so3_scipy.csv, made
+// by tests/data/make_scipy_vectors.py): as_mrp (the set with |p| <= 1) and r**t as
+// from_rotvec(t * as_rotvec()). Integer powers are also the repeated product, and
+// is_approx_angle measures the angle between the rotations.
+TYPED_TEST(SO3Test, MrpPowAndAngleToleranceMatchScipy) {
+  using T = TypeParam;
+  using R = rigid::SO3<T>;
+  const auto rows = rigid_test::read_csv(std::string(RIGID_TEST_DATA_DIR) + "/so3_scipy.csv");
+  ASSERT_FALSE(rows.empty());
+  int mrp_rows = 0, pow_rows = 0;
+  for (const auto& row : rows) {
+    const std::string& kind = row.key;
+    const auto& v = row.values;
+    ASSERT_EQ(v.size(), 9u) << kind;
+    SCOPED_TRACE(kind + " at row " + std::to_string(mrp_rows + pow_rows + 1));
+    const R r =
+        R::from_quaternion(rigid::Quaternion<T>::from_xyzw(T(v[0]), T(v[1]), T(v[2]), T(v[3])));
+    if (kind == "mrp") {
+      ++mrp_rows;
+      const V3<T> p = V3<T>(T(v[5]), T(v[6]), T(v[7]));
+      EXPECT_LE(rigid_test::max_abs_diff(r.mrp(), p), 4 * eps<T>());
+      EXPECT_LE(r.mrp().norm(), T(1) + 2 * eps<T>());
+      EXPECT_TRUE(R::from_mrp(p).is_approx(r, 4 * eps<T>()));
+      // The shadow set -p / |p|^2 is the same rotation.
+      if (p.norm() > T(1e-3)) {
+        EXPECT_TRUE(R::from_mrp(V3<T>(-p / p.squaredNorm())).is_approx(r, 8 * eps<T>()));
+      }
+    } else {
+      ++pow_rows;
+      const T t = T(v[4]);
+      const R expected =
+          R::from_quaternion(rigid::Quaternion<T>::from_xyzw(T(v[5]), T(v[6]), T(v[7]), T(v[8])));
+      EXPECT_LE(distance(r.pow(t), expected), 8 * (1 + std::abs(t)) * eps<T>());
+    }
+  }
+  EXPECT_EQ(mrp_rows, 19);
+  EXPECT_GT(pow_rows, 100);
+  // Integer powers: the repeated product to rounding; R^0 the identity, R^-1 the inverse.
+  auto g = rigid_test::make_rng(32);
+  for (int n = 0; n < 20; ++n) {
+    const R r = R::exp(rigid_test::random_vec<T, 3>(g, 1.0));
+    R prod;
+    for (int k = 1; k <= 5; ++k) {
+      prod = prod * r;
+      EXPECT_LE(distance(r.pow(T(k)), prod), T(8 * k) * eps<T>()) << k;
+      EXPECT_LE(distance(r.pow(T(-k)), prod.inverse()), T(8 * k) * eps<T>()) << k;
+    }
+    EXPECT_LE(distance(r.pow(T(0)), R()), 0);
+    // is_approx_angle: the angle between the rotations against the tolerance.
+    const V3<T> u = rigid_test::random_unit<T>(g);
+    const R near = r * R::from_axis_angle(u, T(1e-3));
+    EXPECT_TRUE(r.is_approx_angle(near, T(1.01e-3)));
+    EXPECT_FALSE(r.is_approx_angle(near, T(0.99e-3)));
+    EXPECT_TRUE(r.is_approx_angle(r, 4 * eps<T>()));  // r^-1 r is the identity to rounding
+  }
+  rigid_test::expect_throws_with<std::invalid_argument>(
+      [] { R::from_mrp(V3<T>(std::numeric_limits<T>::infinity(), 0, 0)); }, "not finite");
 }

@@ -8,10 +8,13 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rigid_test {
@@ -162,6 +165,31 @@ Eigen::Matrix<Ref, 4, 4> pose_matrix_ref(const G& g) {
   m.topLeftCorner<3, 3>() += 2 * q(3) * u + 2 * u * u;
   m.topRightCorner<3, 1>() = Eigen::Matrix<Ref, 3, 1>(Ref(d[4]), Ref(d[5]), Ref(d[6]));
   return m;
+}
+
+/// One row of a reference-data CSV: its first field as text, the others as numbers.
+struct CsvRow {
+  std::string key;
+  std::vector<double> values;
+};
+
+/// The rows of a reference-data CSV after its header line (empty lines skipped); no rows when
+/// the file cannot be read.
+inline std::vector<CsvRow> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<CsvRow> rows;
+  std::string line;
+  if (!std::getline(in, line)) return rows;  // header
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::stringstream ss(line);
+    CsvRow row;
+    std::string tok;
+    std::getline(ss, row.key, ',');
+    while (std::getline(ss, tok, ',')) row.values.push_back(std::stod(tok));
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 }  // namespace rigid_test

@@ -243,8 +243,20 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   static Euler from_extrinsic(T e0, T e1, T e2) { return Euler(e2, e1, e0); }
 
   /// The angles of the equivalent extrinsic sequence `extrinsic_name()`, in its order:
-  /// (ga, be, al), the stored angles reversed (see `from_extrinsic`).
-  Vector3 to_extrinsic() const noexcept { return Vector3(angles_[2], angles_[1], angles_[0]); }
+  /// (ga, be, al), the stored angles reversed (see `from_extrinsic`). At gimbal lock
+  /// (`is_gimbal_locked()`) the extrinsic principal solution follows SciPy's as_euler for
+  /// lower-case sequences: the last angle of the extrinsic sequence is 0 and the free angle is
+  /// the first, i.e. (ga', be, 0) with ga' the intrinsic third angle that gives the same
+  /// rotation with al = 0 (Tait-Bryan ga + e s al, s = sign be; proper ga + s al, s = sign
+  /// cos be; wrapped into (-pi, pi]). Example: EulerZYX (35, 90, 45) degrees, the extrinsic
+  /// x-y-z (45, 90, 35), gives (10, 90, 0).
+  Vector3 to_extrinsic() const noexcept {
+    if (!is_gimbal_locked()) return Vector3(angles_[2], angles_[1], angles_[0]);
+    using std::cos;
+    const T s = (is_proper ? cos(angles_[1]) : angles_[1]) >= T(0) ? T(1) : T(-1);
+    const T k = is_proper ? s : T(par_ * s);
+    return Vector3(detail::wrap_angle(T(angles_[2] + k * angles_[0])), angles_[1], T(0));
+  }
 
   /// The principal angles of a rotation matrix R (R_ab: body to reference). Validates as
   /// SO3::from_matrix (detail::check_rotation_matrix): throws std::invalid_argument unless
@@ -325,7 +337,9 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   /// sequence (and, for Tait-Bryan, multiplied by the quarter turn q_y(pi/2), which turns
   /// x-y-z into x-y-x with be + pi/2 and third angle -e ga); then be = 2 atan2(hypot(qy, qz),
   /// hypot(qw, qx)), and with h = atan2(qx, qw), d = atan2(qz, qy) the first angle is h + d and
-  /// the third h - d. The sums and differences of components that
+  /// the third h - d, each evaluated as one atan2 in the form that does not cancel (see
+  /// `detail::euler_quaternion_angle_args`): small angles keep their relative precision (a middle angle of
+  /// 1e-300 comes back to a few ulp of itself). The sums and differences of components that
   /// form the permuted quaternion are exact where they cancel (Sterbenz), so the angles
   /// reproduce the rotation to a few ulp up to the lock; the lock itself (be within
   /// lock_tolerance()) gives ga = 0. Throws std::invalid_argument for a zero or non-finite q.
@@ -670,26 +684,34 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
 
   /// The quaternion method for a quaternion whose norm squared is safely representable.
   static Euler from_unit_quaternion(const Quaternion<T>& q) noexcept {
+    using std::atan2;
     using std::sqrt;
     const auto& c = q.xyzw();
+    const T w = q.w(), vi = c[i_], vj = c[j_], vk = c[k_];
     T qw, qx, qy, qz;
-    detail::euler_reference_quaternion<is_proper, par_>(T(q.w()), T(c[i_]), T(c[j_]), T(c[k_]), qw,
-                                                        qx, qy, qz);
-    const T n_wx = sqrt(qw * qw + qx * qx);
-    const T n_yz = sqrt(qy * qy + qz * qz);
-    const T y[3] = {n_yz, qx, qz};
-    const T x[3] = {n_wx, qw, qy};
-    T a[3];
-    detail::atan2_3(y, x, a);
-    const T h = a[1];
-    const T d = a[2];
-    T al, be, ga;
-    detail::euler_angles_from_reference<is_proper, par_>(a[0], h, d, al, be, ga);
+    detail::euler_reference_quaternion<is_proper, par_>(w, vi, vj, vk, qw, qx, qy, qz);
+    T n_wx = sqrt(qw * qw + qx * qx);
+    T n_yz = sqrt(qy * qy + qz * qz);
     // lock_distance ~ 2 n_yz / n_wx near be' = 0 and 2 n_wx / n_yz near be' = pi: only
-    // within 4 tolerances of the lock is the exact test (on the returned be) needed.
+    // within 4 tolerances of the lock is the exact test (on the returned be) needed. There
+    // the squares of the small pair may underflow (a proper be of 1e-300): its norm by
+    // scaling instead.
     const T near = T(2) * lock_tolerance();
-    if ((n_yz <= near * n_wx || n_wx <= near * n_yz) && lock_measure(be) <= lock_tolerance()) {
-      al = T(2) * (n_yz <= n_wx ? h : d);
+    const bool near_lock = n_yz <= near * n_wx || n_wx <= near * n_yz;
+    if (near_lock) {
+      n_wx = detail::stable_norm3(qw, qx, T(0));
+      n_yz = detail::stable_norm3(qy, qz, T(0));
+    }
+    T y[3], x[3], a[3];
+    detail::euler_quaternion_angle_args<is_proper, par_>(w, vi, vj, vk, qw, qx, qy, qz, n_wx, n_yz,
+                                                         y, x);
+    detail::atan2_3(y, x, a);
+    T al, be, ga;
+    detail::euler_angles_from_atan2<is_proper, par_>(a, al, be, ga);
+    // At the lock the free angle is 2 atan2(qx, qw) or 2 atan2(qz, qy), whichever pair is
+    // not ~0.
+    if (near_lock && lock_measure(be) <= lock_tolerance()) {
+      al = T(2) * (n_yz <= n_wx ? atan2(qx, qw) : atan2(qz, qy));
       ga = T(0);
     }
     return Euler(detail::wrap_angle_once(al), be, detail::wrap_angle_once(ga), Unchecked{});

@@ -348,6 +348,31 @@ class SO3Base {
     return SO3<U>::from_quaternion_unchecked(quaternion().template cast<U>());
   }
 
+  /// True when the rotations differ by an angle of at most angle_tol (radians): the angle of
+  /// this^-1 o, |log(this^-1 o)| = distance(this, o), in [0, pi]. A tolerance in the units of
+  /// the application, unlike is_approx's quaternion chord (about half that angle).
+  template <class Other>
+  bool is_approx_angle(const SO3Base<Other>& o, T angle_tol) const noexcept {
+    return (inverse() * o).angle() <= angle_tol;
+  }
+
+  /// The modified Rodrigues parameters p = tan(theta/4) u = v / (1 + w) of the canonical
+  /// quaternion (w >= 0; at w = 0 its first non-zero component positive, detail::canonical_sign),
+  /// so |p| <= 1: of the two MRP sets of a rotation (p and its shadow -p/|p|^2) the one of
+  /// SciPy's as_mrp. |p| = 1 exactly at a half turn. No cancellation: 1 + |w| >= 1.
+  Vector3 mrp() const noexcept {
+    const auto& c = coeffs();
+    const T sg = canonical_sign();
+    const T k = sg / (T(1) + sg * c[3]);
+    return Vector3(k * c[0], k * c[1], k * c[2]);
+  }
+
+  /// The power R^t = exp(t log R) (t real: fractional and negative powers along the one-
+  /// parameter subgroup of log's axis; R^-1 is the inverse, R^0.5 the half rotation). At
+  /// integer t it is the repeated product R...R (or of R^-1) to rounding, as SciPy's r**t. At
+  /// exactly a half turn the axis is log's choice.
+  Plain pow(T t) const noexcept { return Plain::exp(t * log()); }
+
   /// True when the two rotations' quaternions agree up to sign within tol (max norm of
   /// q1 - q2 or q1 + q2), i.e. the rotations differ by an angle of about 2 tol or less.
   template <class Other>
@@ -577,14 +602,20 @@ class SO3 : public SO3MutableBase<SO3<T>> {
   static SO3 rot_z(T t) noexcept { return elementary(2, t); }
 
   /// The minimal rotation (about a x b, by the angle between them) carrying the direction
-  /// of a onto the direction of b. For antiparallel a, b it is the half turn about the axis
-  /// perpendicular to a nearest to the coordinate axis a is least aligned with. Throws
-  /// std::invalid_argument for a zero or non-finite vector.
+  /// of a onto the direction of b. With a, b the unit vectors: the axis n is a x b with its
+  /// component along a - b removed (so a.n = b.n and the rotation about n takes a exactly to
+  /// b, however much a x b cancels near antiparallel), and the angle is that of
+  /// (a.b - (a.n)(b.n), n.(a x b)) in the plane perpendicular to n, halved without a
+  /// trigonometric call and without cancellation: R a within a few ulp of b at every angle,
+  /// pi - d for tiny d included. For exactly antiparallel a, b (a x b vanishes) it is the half
+  /// turn about the axis perpendicular to a nearest to the coordinate axis a is least aligned
+  /// with. Throws std::invalid_argument for a zero or non-finite vector.
   template <class DerivedA, class DerivedB>
   static SO3 from_two_vectors(const Eigen::MatrixBase<DerivedA>& a,
                               const Eigen::MatrixBase<DerivedB>& b) {
     using std::abs;
     using std::isfinite;
+    using std::sqrt;
     const T na = detail::stable_norm3(T(a(0)), T(a(1)), T(a(2)));
     const T nb = detail::stable_norm3(T(b(0)), T(b(1)), T(b(2)));
     if (!isfinite(na) || !isfinite(nb) || !(na > T(0)) || !(nb > T(0)))
@@ -594,17 +625,48 @@ class SO3 : public SO3MutableBase<SO3<T>> {
           "finite vectors");
     const Vector3 ua = a / na;
     const Vector3 ub = b / nb;
-    // q ~ (1 + ua.ub, ua x ub): the half-way rotation; it degenerates only when antiparallel.
-    const T w = T(1) + ua.dot(ub);
-    if (w > T(8) * epsilon<T>()) {
-      const Vector3 c = ua.cross(ub);
-      return from_quaternion(Quaternion<T>::from_wxyz(w, c(0), c(1), c(2)));
+    const Vector3 c = ua.cross(ub);
+    // a - b is exact where it is small or where a, b are near antiparallel (Sterbenz), and
+    // the exact axis is perpendicular to it: its component along a - b is rounding.
+    const Vector3 m = ua - ub;
+    const T m2 = m.squaredNorm();
+    const Vector3 cp = m2 > T(0) ? Vector3(c - (c.dot(m) / m2) * m) : c;
+    const T ncp = detail::stable_norm3(cp(0), cp(1), cp(2));
+    if (ncp > T(0)) {
+      const Vector3 n = cp / ncp;
+      // (sin, cos) of the angle in the plane perpendicular to n, times rho; the half angle's
+      // (cos, sin) is proportional to (rho + cos, sin) or (sin, rho - cos), whichever does not
+      // cancel.
+      const T sn = n.dot(c), cs = ua.dot(ub) - ua.dot(n) * ub.dot(n);
+      const T rho = sqrt(sn * sn + cs * cs);
+      const T hw = cs >= T(0) ? T(rho + cs) : sn, hv = cs >= T(0) ? sn : T(rho - cs);
+      const T k = T(1) / sqrt(hw * hw + hv * hv);
+      return SO3(Vector4<T>(k * hv * n(0), k * hv * n(1), k * hv * n(2), k * hw));
     }
+    if (ua.dot(ub) > T(0)) return SO3();
     int i = 0;
     if (abs(ua(1)) < abs(ua(i))) i = 1;
     if (abs(ua(2)) < abs(ua(i))) i = 2;
     const Vector3 perp = ua.cross(Vector3::Unit(i)).normalized();
     return SO3(Vector4<T>(perp(0), perp(1), perp(2), T(0)));
+  }
+
+  /// From modified Rodrigues parameters p = tan(theta/4) u: q = (1 - |p|^2, 2 p) / (1 + |p|^2).
+  /// Any finite p (|p| > 1 is the shadow set of the same rotation; |p| = 1 a half turn). Throws
+  /// std::invalid_argument for a non-finite p.
+  template <class OtherDerived>
+  static SO3 from_mrp(const Eigen::MatrixBase<OtherDerived>& p) {
+    static_assert(OtherDerived::RowsAtCompileTime == 3 && OtherDerived::ColsAtCompileTime == 1,
+                  "from_mrp takes a 3-vector");
+    using std::isfinite;
+    const Vector3 v(T(p(0)), T(p(1)), T(p(2)));
+    const T n2 = v.squaredNorm();
+    if (!isfinite(n2))
+      RIGID_THROW(std::invalid_argument,
+                  "rigid::SO3::from_mrp: the parameters are not finite (or |p|^2 overflows); "
+                  "expected a finite 3-vector p = tan(theta/4) u");
+    const T k = T(1) / (T(1) + n2);
+    return SO3(Vector4<T>(T(2) * k * v(0), T(2) * k * v(1), T(2) * k * v(2), (T(1) - n2) * k));
   }
 
   /// A rotation drawn uniformly (Haar measure) with the caller's generator, by Shoemake's

@@ -117,19 +117,20 @@ void from_quaternion(In<scalar_t<E>, 4> q, Out<scalar_t<E>, 3> out) {
         detail::sqrt_lanes(s2a[1], sa[1]);
         detail::for_lanes<T>([&](int j, auto lanes) RIGID_DETAIL_LANES_INLINE {
           using V = decltype(lanes);
+          const V w = detail::ld<V>(c[3], j), vi = detail::ld<V>(c[Axes::i], j);
+          const V vj = detail::ld<V>(c[Axes::j], j), vk = detail::ld<V>(c[Axes::k], j);
           V qw, qx, qy, qz;
-          detail::euler_reference_quaternion<E::is_proper, Axes::parity>(
-              detail::ld<V>(c[3], j), detail::ld<V>(c[Axes::i], j), detail::ld<V>(c[Axes::j], j),
-              detail::ld<V>(c[Axes::k], j), qw, qx, qy, qz);
+          detail::euler_reference_quaternion<E::is_proper, Axes::parity>(w, vi, vj, vk, qw, qx, qy,
+                                                                         qz);
           const V n_wx = detail::ld<V>(sa[0], j), n_yz = detail::ld<V>(sa[1], j);
-          const V a0 = detail::narrow<V>(
-              detail::poly_atan2_horner(detail::widen(n_yz), detail::widen(n_wx)));
-          const V h =
-              detail::narrow<V>(detail::poly_atan2_horner(detail::widen(qx), detail::widen(qw)));
-          const V d =
-              detail::narrow<V>(detail::poly_atan2_horner(detail::widen(qz), detail::widen(qy)));
+          V y[3], x[3], a[3];
+          detail::euler_quaternion_angle_args<E::is_proper, Axes::parity>(w, vi, vj, vk, qw, qx, qy,
+                                                                          qz, n_wx, n_yz, y, x);
+          for (int r = 0; r < 3; ++r)
+            a[r] = detail::narrow<V>(
+                detail::poly_atan2_horner(detail::widen(y[r]), detail::widen(x[r])));
           V al, be, ga;
-          detail::euler_angles_from_reference<E::is_proper, Axes::parity>(a0, h, d, al, be, ga);
+          detail::euler_angles_from_atan2<E::is_proper, Axes::parity>(a, al, be, ga);
           detail::st(o[0], j, detail::wrap_angle_once(al));
           detail::st(o[1], j, be);
           detail::st(o[2], j, detail::wrap_angle_once(ga));

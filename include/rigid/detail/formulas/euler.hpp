@@ -168,22 +168,58 @@ EIGEN_ALWAYS_INLINE void euler_reference_quaternion(V w, V vi, V vj, V vk, V& qw
   }
 }
 
-/// The angles from the arctangents of the reference quaternion (euler_reference_quaternion):
-/// a0 = atan2(hypot(qy, qz), hypot(qw, qx)) = be'/2, h = atan2(qx, qw), d = atan2(qz, qy);
-/// be = 2 a0 (Tait-Bryan: minus pi/2), al = h + d, ga = h - d (Tait-Bryan: times -e). Not
+/// The atan2 arguments (y[r], x[r]) of the three angles of the quaternion method, from the
+/// components (w, vi, vj, vk) of q on the sequence's axes, the reference quaternion (qw, qx,
+/// qy, qz) of euler_reference_quaternion and n_wx = hypot(qw, qx), n_yz = hypot(qy, qz);
+/// euler_angles_from_atan2 turns their atan2 into (al, be, ga).
+/// - Middle: Proper be / 2 = atan2(n_yz, n_wx); Tait-Bryan be = atan2(2 (w vj + vi v2),
+///   n_wx n_yz) (v2 = e vk), the sine and cosine of be times |q|^2 directly rather than
+///   2 atan2(n_yz, n_wx) - pi/2, which cancels for small be: a small be keeps its relative
+///   precision.
+/// - First and reference third angle: h + d and h - d (h = atan2(qx, qw), d = atan2(qz, qy))
+///   as one atan2 each, of the products (qw + i qx)(qy +- i qz): cosines qw qy -+ qx qz and
+///   sines qx qy +- qw qz. For Tait-Bryan the sines also equal 2 (w vi - vj v2) and
+///   2 (vi vj - w v2), which do not cancel for small angles (where the products do) but do
+///   near the lock (where the products do not): each sine takes the form whose terms are
+///   smaller, so small outer angles keep their relative precision too.
+/// Euler::from_quaternion and the batch kernels; V is a scalar or a lane type.
+template <bool Proper, int Parity, class V>
+EIGEN_ALWAYS_INLINE void euler_quaternion_angle_args(V w, V vi, V vj, V vk, V qw, V qx, V qy,
+                                                     V qz, V n_wx, V n_yz, V (&y)[3],
+                                                     V (&x)[3]) noexcept {
+  using S = lane_scalar_t<V>;
+  const V xy = qx * qy, wz = qw * qz;
+  y[1] = xy + wz;
+  y[2] = xy - wz;
+  x[1] = qw * qy - qx * qz;
+  x[2] = qw * qy + qx * qz;
+  if constexpr (Proper) {
+    y[0] = n_yz;
+    x[0] = n_wx;
+  } else {
+    const V v2 = signed_by<Parity>(vk);
+    const V wv0 = w * vi, v1v2 = vj * v2, v0v1 = vi * vj, wv2 = w * v2;
+    const V m = lane_abs(xy) + lane_abs(wz);
+    y[0] = S(2) * (w * vj + vi * v2);
+    x[0] = n_wx * n_yz;
+    y[1] = S(2) * (lane_abs(wv0) + lane_abs(v1v2)) < m ? V(S(2) * (wv0 - v1v2)) : y[1];
+    y[2] = S(2) * (lane_abs(v0v1) + lane_abs(wv2)) < m ? V(S(2) * (v0v1 - wv2)) : y[2];
+  }
+}
+
+/// The angles (al, be, ga) from a[r] = atan2(y[r], x[r]) of euler_quaternion_angle_args: not
 /// wrapped, and without the gimbal-lock convention (the callers apply both).
 template <bool Proper, int Parity, class V>
-EIGEN_ALWAYS_INLINE void euler_angles_from_reference(V a0, V h, V d, V& al, V& be, V& ga) noexcept {
+EIGEN_ALWAYS_INLINE void euler_angles_from_atan2(const V (&a)[3], V& al, V& be, V& ga) noexcept {
   using S = lane_scalar_t<V>;
-  const V b = S(2) * a0;
+  al = a[1];
   if constexpr (Proper) {
-    be = b;
-    ga = h - d;
+    be = S(2) * a[0];
+    ga = a[2];
   } else {
-    be = b - pi<S>() / S(2);
-    ga = signed_by<-Parity>(V(h - d));
+    be = a[0];
+    ga = signed_by<-Parity>(a[2]);
   }
-  al = h + d;
 }
 
 }  // namespace rigid::detail
