@@ -210,7 +210,7 @@ class SO3Base {
     const T z = a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3];
     const T w = a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2];
     const T k =
-        detail::unit_norm_correction((x * x + y * y) + (z * z + w * w));  // tree: shorter chain
+        detail::unit_norm_correction<T>((x * x + y * y) + (z * z + w * w));  // tree: shorter chain
     return Plain::from_quaternion_unchecked(Quaternion<T>::from_xyzw(x * k, y * k, z * k, w * k));
   }
 
