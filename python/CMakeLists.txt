@@ -1,9 +1,11 @@
-# The `rigid` Python package: the extension rigid/_core (two translation units: the Euler
-# kernels' 24 instantiations build in parallel with the rest) and the pure-Python modules,
-# assembled in ${CMAKE_CURRENT_BINARY_DIR} so that PYTHONPATH=<build>/python imports it.
+# The `rigid` Python package: the extension rigid/_core (three translation units: the Euler
+# kernels' 24 instantiations and the algorithms build in parallel with the rest) and the
+# pure-Python modules, assembled in ${CMAKE_CURRENT_BINARY_DIR} so that
+# PYTHONPATH=<build>/python imports it.
 
 # NO_EXTRAS: no LTO, whose serial link step costs more build time than it gains here.
-pybind11_add_module(rigid_python_core MODULE NO_EXTRAS src/module.cpp src/euler.cpp)
+pybind11_add_module(rigid_python_core MODULE NO_EXTRAS src/module.cpp src/euler.cpp
+                    src/algorithms.cpp)
 set_target_properties(
   rigid_python_core
   PROPERTIES OUTPUT_NAME _core
@@ -28,9 +30,10 @@ target_compile_options(
   PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall;-Wextra;-Wpedantic>
           $<$<AND:$<BOOL:${RIGID_WARNINGS_AS_ERRORS}>,$<CXX_COMPILER_ID:GNU,Clang>>:-Werror>)
 
-set(RIGID_PYTHON_SOURCES rigid/__init__.py rigid/_rotation.py rigid/_transform.py rigid/so3.py
-                         rigid/se3.py rigid/euler.py rigid/__init__.pyi rigid/so3.pyi
-                         rigid/se3.pyi rigid/euler.pyi rigid/py.typed)
+set(RIGID_PYTHON_SOURCES
+    rigid/__init__.py rigid/_rotation.py rigid/_slerp.py rigid/_transform.py rigid/so3.py
+    rigid/se3.py rigid/euler.py rigid/__init__.pyi rigid/so3.pyi rigid/se3.pyi rigid/euler.pyi
+    rigid/py.typed)
 set(_rigid_py_copies)
 foreach(f IN LISTS RIGID_PYTHON_SOURCES)
   add_custom_command(

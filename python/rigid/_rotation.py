@@ -13,9 +13,6 @@ from . import _core
 
 Rotation = _core.Rotation
 
-_PI = np.pi
-
-
 def _parse_seq(seq, exact):
     """(upper-case intrinsic sequence, extrinsic?) for a SciPy sequence string."""
     if not isinstance(seq, str):
@@ -74,36 +71,16 @@ def _from_euler(cls, seq, angles, degrees=False):
     return Rotation._from_raw(q, single)
 
 
-def _intrinsic_angles(self, seq):
-    s, extrinsic = _parse_seq(seq, exact=True)
-    if extrinsic:
-        s = s[::-1]
-    return s, extrinsic, _core._euler_from_quat(s, self._quat)
-
-
 def _as_euler(self, seq, degrees=False):
     """The principal Euler angles (SciPy's as_euler and ranges: first and third in
     (-pi, pi], the middle in [-pi/2, pi/2] or [0, pi] for proper sequences). At gimbal lock
     the last angle of the sequence as written is 0, as SciPy; see gimbal_locked for the mask
     (no warning). The lock is the middle angle within 4 ulp of it: a rotation 1e-9 from the
     lock is a regular case whose angles reproduce it to a few ulp."""
-    s, extrinsic, a = _intrinsic_angles(self, seq)
-    if extrinsic:
-        locked = _core._euler_locked(s, a)
-        if locked.any():
-            # rigid's lock solution (al, be, 0) of the intrinsic s = ABC is R_A(al) R_B(be) =
-            # R_B(be) R_C(sg al): SciPy's extrinsic solution puts the free angle last in the
-            # intrinsic order, first in the extrinsic, i.e. (0, be, sg al).
-            i, j = "XYZ".index(s[0]), "XYZ".index(s[1])
-            be = a[locked, 1]
-            if s[0] == s[2]:
-                sg = np.where(np.cos(be) >= 0, 1.0, -1.0)
-            else:
-                sg = (1.0 if j == (i + 1) % 3 else -1.0) * np.where(be >= 0, 1.0, -1.0)
-            g = (sg * a[locked, 0]).astype(a.dtype)
-            a[locked, 2] = np.where(g <= -_PI, g + 2 * _PI, g)
-            a[locked, 0] = 0
-        a = np.ascontiguousarray(a[:, ::-1])
+    s, extrinsic = _parse_seq(seq, exact=True)
+    # An extrinsic sequence is the reversed intrinsic one; rigid's Euler::to_extrinsic gives
+    # its angles in the order written, with the free angle first at the lock.
+    a = _core._euler_from_quat(s[::-1] if extrinsic else s, self._quat, extrinsic)
     if degrees:
         a = np.rad2deg(a)
     return a[0] if self.single else a
@@ -113,8 +90,10 @@ def _gimbal_locked(self, seq):
     """True where the rotation is at gimbal lock for seq (the middle angle within 4 ulp of
     +-pi/2, or of 0 or pi for proper sequences): the boolean mask that replaces SciPy's
     warning. A bool for a single rotation."""
-    s, _, a = _intrinsic_angles(self, seq)
-    m = _core._euler_locked(s, a)
+    s, extrinsic = _parse_seq(seq, exact=True)
+    if extrinsic:
+        s = s[::-1]
+    m = _core._euler_locked(s, _core._euler_from_quat(s, self._quat))
     return bool(m[0]) if self.single else m
 
 
@@ -152,6 +131,61 @@ def _approx_equal(self, other, atol=None, degrees=False):
     return (other * self.inv()).magnitude() < atol
 
 
+def _mean(self, weights=None):
+    """The chordal L2 mean (SciPy's Rotation.mean): the rotation R minimising
+    sum w_i |R - R_i|_F^2, the eigenvector of the largest eigenvalue of sum w_i q_i q_i^T
+    (Markley et al. 2007), a single rotation with w >= 0. weights: None (all equal) or (N,),
+    finite and non-negative, not all zero. ValueError for bad weights, and where the mean is not
+    unique (the largest eigenvalue double: rotations spread symmetrically)."""
+    return Rotation._from_raw(_core._mean(self._quat, weights), True)
+
+
+def _align_vectors(cls, a, b, weights=None, return_sensitivity=False):
+    """The rotation R minimising sum w_i |a_i - R b_i|^2 (SciPy's align_vectors: R maps the
+    b vectors onto the a vectors), a and b (N, 3) or (3,). Returns (R, rssd) with
+    rssd = sqrt(sum w_i |a_i - R b_i|^2), and the 3x3 sensitivity matrix third with
+    return_sensitivity=True (infinite where R is not unique). One vector pair (or all parallel)
+    gives the smallest rotation carrying b onto a. ValueError for mismatched or bad shapes,
+    non-finite vectors, bad weights, or no non-zero weighted vector."""
+    q, rssd, sensitivity = _core._align_vectors(a, b, weights)
+    r = Rotation._from_raw(q, True)
+    return (r, rssd, sensitivity) if return_sensitivity else (r, rssd)
+
+
+def _from_mrp(cls, mrp):
+    """From (3,) or (N, 3) modified Rodrigues parameters p = tan(theta/4) u:
+    q = (2 p, 1 - |p|^2) / (1 + |p|^2). Any finite p (|p| > 1 is the shadow set of the same
+    rotation). ValueError for a non-finite entry."""
+    q, single = _core._from_mrp(mrp)
+    return Rotation._from_raw(q, single)
+
+
+def _as_mrp(self):
+    """The modified Rodrigues parameters p = v / (1 + w) of the quaternion with w >= 0, so
+    |p| <= 1 (SciPy's choice of the two sets p and -p / |p|^2); |p| = 1 at a half turn."""
+    p = _core._as_mrp(self._quat)
+    return p[0] if self.single else p
+
+
+def _pow(self, n, modulus=None):
+    """R**n = exp(n log R) for a real n (SciPy's Rotation.__pow__): fractional and negative
+    powers along the axis of log R (its choice at exactly a half turn); n = 0, 1, -1 are the
+    identity, a copy and the inverse exactly."""
+    if modulus is not None:
+        raise NotImplementedError("rigid.Rotation.__pow__: modulus is not supported")
+    n = float(n)
+    if n == 0:
+        q = np.zeros_like(self._quat)
+        q[:, 3] = 1
+    elif n == 1:
+        q = self._quat.copy()
+    elif n == -1:
+        return self.inv()
+    else:
+        q = _core._pow(self._quat, n)
+    return Rotation._from_raw(q, self.single)
+
+
 def _getitem(self, idx):
     if self.single:
         raise TypeError("Single rotation is not subscriptable")
@@ -187,6 +221,11 @@ Rotation.gimbal_locked = _gimbal_locked
 Rotation.random = classmethod(_random)
 Rotation.concatenate = classmethod(_concatenate)
 Rotation.approx_equal = _approx_equal
+Rotation.mean = _mean
+Rotation.align_vectors = classmethod(_align_vectors)
+Rotation.from_mrp = classmethod(_from_mrp)
+Rotation.as_mrp = _as_mrp
+Rotation.__pow__ = _pow
 Rotation.__getitem__ = _getitem
 Rotation.__iter__ = _iter
 Rotation.__bool__ = lambda self: True

@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <initializer_list>
+#include <rigid/so3.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -128,7 +130,29 @@ auto by_dtype(py::handle obj, F&& f) {
   return f(double{});
 }
 
+/// The rotation of one stored quaternion (x, y, z, w), already unit.
+template <class T>
+rigid::SO3<T> one(const T* p) {
+  return rigid::SO3<T>::from_quaternion_unchecked(
+      rigid::Quaternion<T>::from_xyzw(p[0], p[1], p[2], p[3]));
+}
+
+/// Rethrows rigid's std::invalid_argument / std::domain_error as ValueError under `who`.
+template <class F>
+auto translated(const char* who, F&& f) {
+  try {
+    return f();
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(std::string(who) + ": " + e.what());
+  } catch (const std::domain_error& e) {
+    throw py::value_error(std::string(who) + ": " + e.what());
+  }
+}
+
 /// The Python-side entry points of the Euler translation unit (euler.cpp).
 void bind_euler(py::module_& core);
+/// Those of the algorithms translation unit (algorithms.cpp): mean, align_vectors, MRPs,
+/// powers, Slerp.
+void bind_algorithms(py::module_& core);
 
 }  // namespace rigid_python

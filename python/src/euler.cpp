@@ -1,5 +1,5 @@
-// The Euler-angle kernels for the 12 intrinsic sequences (the extrinsic ones are the reversed
-// intrinsic sequence with the angles reversed, resolved in rigid/_rotation.py), in float and
+// The Euler-angle kernels for the 12 intrinsic sequences (an extrinsic sequence is the reversed
+// intrinsic one with the angles reversed: Euler::from_extrinsic / to_extrinsic), in float and
 // double: a translation unit of its own, since the 12 x 2 instantiations dominate the build.
 #include <rigid/batch.hpp>
 #include <rigid/euler.hpp>
@@ -45,14 +45,19 @@ py::object to_quat(const std::string& seq, py::handle angles) {
   return std::move(out);
 }
 
-/// (N, 4) unit quaternions -> (N, 3) principal angles (ga = 0 at the lock).
+/// (N, 4) unit quaternions -> (N, 3) principal angles of the intrinsic `seq` (ga = 0 at the
+/// lock), or with `extrinsic` those of its extrinsic equivalent (the reversed sequence) in that
+/// sequence's order, Euler::to_extrinsic (its last angle 0 at the lock, as SciPy).
 template <class T>
-py::object from_quat(const std::string& seq, py::handle q) {
+py::object from_quat(const std::string& seq, py::handle q, bool extrinsic) {
   const auto b = batch_of<T>(q, {4}, "rigid.Rotation.as_euler", "quaternions", -1);
   auto out = empty<T>(b.shape({3}));
   with_sequence<T>(seq, [&](auto e) {
     using E = decltype(e);
-    rigid::batch::from_quaternion<E>(cols<4>(b.data(), b.n), cols<3>(out.mutable_data(), b.n));
+    auto o = cols<3>(out.mutable_data(), b.n);
+    rigid::batch::from_quaternion<E>(cols<4>(b.data(), b.n), o);
+    if (extrinsic)
+      for (Index i = 0; i < b.n; ++i) o.col(i) = E(o.col(i)).to_extrinsic();
   });
   return std::move(out);
 }
@@ -101,10 +106,12 @@ void bind_euler(py::module_& core) {
       "(seq, angles): intrinsic upper-case seq, (..., 3) angles -> (..., 4) quaternions");
   core.def(
       "_euler_from_quat",
-      [](const std::string& seq, py::handle q) {
-        return by_dtype(q, [&](auto t) { return from_quat<decltype(t)>(seq, q); });
+      [](const std::string& seq, py::handle q, bool extrinsic) {
+        return by_dtype(q, [&](auto t) { return from_quat<decltype(t)>(seq, q, extrinsic); });
       },
-      "(seq, quat): (..., 4) unit quaternions -> (..., 3) principal angles");
+      py::arg("seq"), py::arg("quat"), py::arg("extrinsic") = false,
+      "(seq, quat, extrinsic=False): (..., 4) unit quaternions -> (..., 3) principal angles of\n"
+      "the intrinsic seq, or with extrinsic those of the reversed lower-case sequence");
   core.def(
       "_euler_locked",
       [](const std::string& seq, py::handle a) {

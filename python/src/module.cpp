@@ -46,24 +46,6 @@ std::vector<py::ssize_t> shape_of(bool single, Index n, std::initializer_list<py
   return s;
 }
 
-/// The rotation of one stored quaternion (already unit).
-template <class T>
-SO3<T> one(const T* p) {
-  return SO3<T>::from_quaternion_unchecked(rigid::Quaternion<T>::from_xyzw(p[0], p[1], p[2], p[3]));
-}
-
-/// Rethrows rigid's std::invalid_argument / std::domain_error as ValueError under `who`.
-template <class F>
-auto translated(const char* who, F&& f) {
-  try {
-    return f();
-  } catch (const std::invalid_argument& e) {
-    throw py::value_error(std::string(who) + ": " + e.what());
-  } catch (const std::domain_error& e) {
-    throw py::value_error(std::string(who) + ": " + e.what());
-  }
-}
-
 // ---------------------------------------------------------------------------------------------
 // SO3 over batches
 // ---------------------------------------------------------------------------------------------
@@ -619,4 +601,5 @@ PYBIND11_MODULE(_core, m) {
   auto se3 = m.def_submodule("se3", "SE3 maps over batches of twists and poses");
   bind_se3(se3);
   bind_euler(m);
+  bind_algorithms(m);
 }
