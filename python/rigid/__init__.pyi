@@ -1,5 +1,6 @@
-"""Type stubs of the rigid Python package (rigid.Rotation, rigid.RigidTransform, rigid.so3,
-rigid.se3, rigid.euler). float32 arrays are computed in float; everything else in double."""
+"""Type stubs of the rigid Python package (rigid.Rotation, rigid.Slerp, rigid.RigidTransform,
+rigid.so3, rigid.se3, rigid.euler). float32 arrays are computed in float; everything else in
+double."""
 
 from typing import Iterator, Optional, Sequence, Tuple, Union
 
@@ -80,11 +81,47 @@ class Rotation:
     def approx_equal(self, other: "Rotation", atol: Optional[float] = None,
                      degrees: bool = False) -> npt.NDArray[np.bool_]:
         """|angle(other * self^-1)| < atol (default 1e-8 rad; 1e-6 for float32)."""
+    def mean(self, weights: Optional[ArrayLike] = None) -> "Rotation":
+        """The chordal L2 mean (SciPy's mean): R minimising sum w_i |R - R_i|_F^2, the top
+        eigenvector of sum w_i q_i q_i^T, a single rotation with w >= 0. weights None or (N,),
+        finite, non-negative, not all zero; ValueError for bad weights and where the mean is
+        not unique (the top eigenvalue double)."""
+    @classmethod
+    def align_vectors(cls, a: ArrayLike, b: ArrayLike, weights: Optional[ArrayLike] = None,
+                      return_sensitivity: bool = False
+                      ) -> Union[Tuple["Rotation", float], Tuple["Rotation", float, Array]]:
+        """R minimising sum w_i |a_i - R b_i|^2 for (N, 3) or (3,) a, b (SciPy's
+        align_vectors): (R, rssd) or (R, rssd, sensitivity), rssd = sqrt(sum w_i |a_i - R
+        b_i|^2). One pair (or all parallel): the smallest rotation carrying b onto a, with an
+        infinite sensitivity. ValueError for bad shapes, non-finite vectors, bad weights or no
+        non-zero weighted vector."""
+    @classmethod
+    def from_mrp(cls, mrp: ArrayLike) -> "Rotation":
+        """From (3,) or (N, 3) modified Rodrigues parameters p = tan(theta/4) u, any finite p
+        (|p| > 1: the shadow set of the same rotation). ValueError for a non-finite entry."""
+    def as_mrp(self) -> Array:
+        """Modified Rodrigues parameters with |p| <= 1 (SciPy's set): p = v / (1 + w), w >= 0."""
+    def __pow__(self, n: float, modulus: None = None) -> "Rotation":
+        """R**n = exp(n log R) for real n (SciPy >= 1.11); n = 0, 1, -1 exactly the identity,
+        a copy, the inverse."""
     def __mul__(self, other: "Rotation") -> "Rotation":
         """Composition: self * other applies other first."""
     def __len__(self) -> int: ...
     def __getitem__(self, idx: object) -> "Rotation": ...
     def __iter__(self) -> Iterator["Rotation"]: ...
+
+class Slerp:
+    """Keyframe slerp (SciPy's Slerp): rotations at strictly increasing times (at least two);
+    between t_i <= t <= t_{i+1}: R_i exp(u log(R_i^-1 R_{i+1})), u = (t - t_i) / (t_{i+1} -
+    t_i). ValueError for a count mismatch, fewer than two keyframes, non-finite or
+    non-increasing times; TypeError unless rotations is a Rotation."""
+
+    times: Array
+    rotations: Rotation
+    def __init__(self, times: ArrayLike, rotations: Rotation) -> None: ...
+    def __call__(self, times: ArrayLike) -> Rotation:
+        """The rotations at a scalar time (a single rotation) or (M,) times, each within
+        [times[0], times[-1]] (ValueError outside)."""
 
 class RigidTransform:
     """A batch of rigid transforms p -> R p + t, (N, 7) in rigid's layout (qx, qy, qz, qw,

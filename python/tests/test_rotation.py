@@ -299,14 +299,15 @@ def test_quaternions_of_extreme_norm_are_normalised():
         assert np.abs(R.from_quat(q).as_quat() - q / np.linalg.norm(q / s) / s).max() <= 4 * EPS
 
 
-def test_float32_euler_at_the_lock():
+@pytest.mark.parametrize("seq", ["ZXY", "yxz", "xyz"])
+def test_float32_euler_at_the_lock(seq):
     ang = np.array([[0.4, np.pi / 2, 0.3], [0.4, -np.pi / 2, -0.3]], np.float32)
-    r = R.from_euler("ZXY", ang)
-    assert r.gimbal_locked("ZXY").all()
-    e = r.as_euler("ZXY")
+    r = R.from_euler(seq, ang)
+    assert r.gimbal_locked(seq).all()
+    e = r.as_euler(seq)
     assert e.dtype == np.float32 and np.all(e[:, 2] == 0)
     eps32 = float(np.finfo(np.float32).eps)
-    assert np.abs(R.from_euler("ZXY", e).as_matrix() - r.as_matrix()).max() <= 8 * eps32
+    assert np.abs(R.from_euler(seq, e).as_matrix() - r.as_matrix()).max() <= 8 * eps32
 
 
 def test_approx_equal_and_concatenate_match_scipy(rng):
