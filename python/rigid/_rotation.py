@@ -13,6 +13,7 @@ from . import _core
 
 Rotation = _core.Rotation
 
+
 def _parse_seq(seq, exact):
     """(upper-case intrinsic sequence, extrinsic?) for a SciPy sequence string."""
     if not isinstance(seq, str):
