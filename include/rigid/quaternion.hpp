@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "rigid/common.hpp"
+#include "rigid/detail/formulas/quaternion.hpp"
 #include "rigid/detail/math.hpp"
 
 namespace rigid {

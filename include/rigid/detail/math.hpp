@@ -298,7 +298,7 @@ void se3_exp_coefficients(T t2, T& cos_half, T& sinc_half, T& a, T& b) {
   using std::sqrt;
   const T t = sqrt(t2);
   const T h = t / T(2);  // = sqrt(t2 / 4): scaling by 4 commutes with the rounded sqrt
-  se3_exp_coefficients_from_sincos(t2, t, sin(h), cos(h), cos_half, sinc_half, a, b);
+  se3_exp_coefficients_from_sincos<T>(t2, t, sin(h), cos(h), cos_half, sinc_half, a, b);
 }
 
 /// o = v + alpha (w x v) + beta w x (w x v), i.e. (I + alpha hat(w) + beta hat(w)^2) v: the

@@ -197,13 +197,15 @@ EIGEN_ALWAYS_INLINE void euler_quaternion_angle_args(V w, V vi, V vj, V vk, V qw
     y[0] = n_yz;
     x[0] = n_wx;
   } else {
+    // |u| as a select, for scalars (autodiff ones included) and lanes alike.
+    const auto mag = [](V u) { return u < -u ? V(-u) : u; };
     const V v2 = signed_by<Parity>(vk);
     const V wv0 = w * vi, v1v2 = vj * v2, v0v1 = vi * vj, wv2 = w * v2;
-    const V m = lane_abs(xy) + lane_abs(wz);
+    const V m = mag(xy) + mag(wz);
     y[0] = S(2) * (w * vj + vi * v2);
     x[0] = n_wx * n_yz;
-    y[1] = S(2) * (lane_abs(wv0) + lane_abs(v1v2)) < m ? V(S(2) * (wv0 - v1v2)) : y[1];
-    y[2] = S(2) * (lane_abs(v0v1) + lane_abs(wv2)) < m ? V(S(2) * (v0v1 - wv2)) : y[2];
+    y[1] = S(2) * (mag(wv0) + mag(v1v2)) < m ? V(S(2) * (wv0 - v1v2)) : y[1];
+    y[2] = S(2) * (mag(v0v1) + mag(wv2)) < m ? V(S(2) * (v0v1 - wv2)) : y[2];
   }
 }
 
