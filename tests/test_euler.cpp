@@ -1,4 +1,4 @@
-// Tests of rigid::Euler (include/rigid/euler.hpp) and its kernels (rigid/detail/trig3.hpp).
+// Tests of rigid::Euler (include/rigid/euler.hpp) and its kernels (rigid/detail/simd/trig.hpp).
 //
 // Expected values come from mathematics (elementary rotations and Hamilton products in long
 // double, the lecture notes' closed forms, finite differences in long double) or from SciPy
@@ -1166,7 +1166,7 @@ TEST(EulerMisc, NamesPrintingAndCast) {
 }
 
 // ----------------------------------------------------------------------------------------
-// The three-at-once kernels of rigid/detail/trig3.hpp.
+// The three-at-once kernels of rigid/detail/simd/trig.hpp.
 // ----------------------------------------------------------------------------------------
 
 /// |v - ref| in units of the ulp of ref rounded to T.

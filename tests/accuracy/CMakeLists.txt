@@ -1,4 +1,4 @@
-# The accuracy table of issue 9: every kernel against a 113-bit reference
+# The accuracy table: every kernel against a 113-bit reference
 # (Boost.Multiprecision, header-only), printed as a table; fails when a row exceeds its bound.
 find_package(Boost 1.71 REQUIRED)
 

@@ -1,4 +1,4 @@
-// rigid — the accuracy table (issue 9): every kernel, swept over its domain with dense
+// rigid — the accuracy table: every kernel, swept over its domain with dense
 // sampling near the hard places, measured in ulp against a 113-bit reference
 // (boost::multiprecision::cpp_bin_float_quad).
 //
