@@ -338,9 +338,9 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   /// x-y-z into x-y-x with be + pi/2 and third angle -e ga); then be = 2 atan2(hypot(qy, qz),
   /// hypot(qw, qx)), and with h = atan2(qx, qw), d = atan2(qz, qy) the first angle is h + d and
   /// the third h - d, each evaluated as one atan2 in the form that does not cancel (see
-  /// `detail::euler_quaternion_angle_args`): small angles keep their relative precision (a middle angle of
-  /// 1e-300 comes back to a few ulp of itself). The sums and differences of components that
-  /// form the permuted quaternion are exact where they cancel (Sterbenz), so the angles
+  /// `detail::euler_quaternion_angle_args`): small angles keep their relative precision (a middle
+  /// angle of 1e-300 comes back to a few ulp of itself). The sums and differences of components
+  /// that form the permuted quaternion are exact where they cancel (Sterbenz), so the angles
   /// reproduce the rotation to a few ulp up to the lock; the lock itself (be within
   /// lock_tolerance()) gives ga = 0. Throws std::invalid_argument for a zero or non-finite q.
   static Euler from_quaternion(const Quaternion<T>& q) {

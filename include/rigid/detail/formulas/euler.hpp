@@ -184,8 +184,8 @@ EIGEN_ALWAYS_INLINE void euler_reference_quaternion(V w, V vi, V vj, V vk, V& qw
 ///   smaller, so small outer angles keep their relative precision too.
 /// Euler::from_quaternion and the batch kernels; V is a scalar or a lane type.
 template <bool Proper, int Parity, class V>
-EIGEN_ALWAYS_INLINE void euler_quaternion_angle_args(V w, V vi, V vj, V vk, V qw, V qx, V qy,
-                                                     V qz, V n_wx, V n_yz, V (&y)[3],
+EIGEN_ALWAYS_INLINE void euler_quaternion_angle_args(V w, V vi, V vj, V vk, V qw, V qx, V qy, V qz,
+                                                     V n_wx, V n_yz, V (&y)[3],
                                                      V (&x)[3]) noexcept {
   using S = lane_scalar_t<V>;
   const V xy = qx * qy, wz = qw * qz;
