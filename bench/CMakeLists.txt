@@ -38,6 +38,9 @@ if(RIGID_BENCH_NATIVE)
   # (GCC bug 105593, fixed in GCC 13). An explicit -Wno- wins over -Wall in either order.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     target_compile_options(rigid_bench PRIVATE -Wno-maybe-uninitialized)
+    # The same GCC 12 AVX-512 packet loads, inside Eigen::umeyama (the alignment baseline):
+    # a 512-bit load of a 3-vector that the packet path never executes (-Warray-bounds).
+    set_source_files_properties(bench_algorithms.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
   endif()
 endif()
 
