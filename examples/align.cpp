@@ -33,29 +33,16 @@ std::vector<Stamped> read_tum(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw InputError(file + ": cannot open");
   std::vector<Stamped> out;
-  std::vector<std::string_view> f;
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    line = line.substr(0, line.find('#'));
-    rigid_convert::split_fields(line, f);
-    if (f.empty()) continue;
-    try {
-      if (f.size() != 8)
-        throw InputError("expected 8 numbers 'timestamp tx ty tz qx qy qz qw', got " +
-                         std::to_string(f.size()) + " fields");
-      double v[8];
-      for (int k = 0; k < 8; ++k)
-        v[k] = rigid_convert::parse_number(f[static_cast<std::size_t>(k)]);
-      const auto r =
-          SO3d::try_from_quaternion(rigid::Quaterniond::from_xyzw(v[4], v[5], v[6], v[7]));
-      if (!r) throw InputError("the quaternion (qx qy qz qw) is zero");
-      out.push_back({v[0], SE3d(*r, Vec3(v[1], v[2], v[3]))});
-    } catch (const InputError& e) {
-      throw InputError(file + ": line " + std::to_string(line_no) + ": " + e.what());
-    }
-  }
+  rigid_convert::for_each_record(in, file, [&](const std::vector<std::string_view>& f) {
+    if (f.size() != 8)
+      throw InputError("expected 8 numbers 'timestamp tx ty tz qx qy qz qw', got " +
+                       std::to_string(f.size()) + " fields");
+    double v[8];
+    for (int k = 0; k < 8; ++k) v[k] = rigid_convert::parse_number(f[static_cast<std::size_t>(k)]);
+    const auto r = SO3d::try_from_quaternion(rigid::Quaterniond::from_xyzw(v[4], v[5], v[6], v[7]));
+    if (!r) throw InputError("the quaternion (qx qy qz qw) is zero");
+    out.push_back({v[0], SE3d(*r, Vec3(v[1], v[2], v[3]))});
+  });
   if (out.empty()) throw InputError(file + ": no poses");
   std::stable_sort(out.begin(), out.end(),
                    [](const Stamped& a, const Stamped& b) { return a.t < b.t; });

@@ -102,30 +102,19 @@ int main(int argc, char** argv) {
     }
     if (!file.empty()) {
       std::ifstream in(file);
-      std::string line;
-      int line_no = 0;
-      while (std::getline(in, line)) {
-        ++line_no;
-        line = line.substr(0, line.find('#'));
-        rigid_convert::split_fields(line, f);
-        if (f.empty()) continue;
-        try {
-          if (f[0] == "home") {
-            const auto v = numbers(f, 1);
-            if (v.size() != 3 && v.size() != 6)
-              throw rigid_convert::InputError("'home' takes 3 or 6 numbers");
-            home_t.assign(v.begin(), v.begin() + 3);
-            if (v.size() == 6) home_zxy.assign(v.begin() + 3, v.end());
-          } else if (f[0] == "q") {
-            if (q.empty()) q = numbers(f, 1);  // the command line wins
-          } else {
-            joints.push_back(parse_joint(f));
-          }
-        } catch (const rigid_convert::InputError& e) {
-          throw rigid_convert::InputError(file + ": line " + std::to_string(line_no) + ": " +
-                                          e.what());
+      rigid_convert::for_each_record(in, file, [&](const std::vector<std::string_view>& fields) {
+        if (fields[0] == "home") {
+          const auto v = numbers(fields, 1);
+          if (v.size() != 3 && v.size() != 6)
+            throw rigid_convert::InputError("'home' takes 3 or 6 numbers");
+          home_t.assign(v.begin(), v.begin() + 3);
+          if (v.size() == 6) home_zxy.assign(v.begin() + 3, v.end());
+        } else if (fields[0] == "q") {
+          if (q.empty()) q = numbers(fields, 1);  // the command line wins
+        } else {
+          joints.push_back(parse_joint(fields));
         }
-      }
+      });
     }
     const bool default_chain = joints.empty();
     if (default_chain) {

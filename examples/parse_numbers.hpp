@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <istream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -26,6 +27,27 @@ inline void split_fields(std::string_view line, std::vector<std::string_view>& o
     const std::size_t b = i;
     while (i < line.size() && !sep(line[i])) ++i;
     if (i > b) out.push_back(line.substr(b, i - b));
+  }
+}
+
+/// Calls record(fields) for each line of `in` that has fields after its `#` comment is cut
+/// (split as split_fields). An InputError thrown by record is rethrown prefixed with
+/// "<name>: line <n>: ", so every tool that reads a file names the bad line the same way.
+template <class Record>
+void for_each_record(std::istream& in, const std::string& name, Record&& record) {
+  std::vector<std::string_view> f;
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    line = line.substr(0, line.find('#'));
+    split_fields(line, f);
+    if (f.empty()) continue;
+    try {
+      record(f);
+    } catch (const InputError& e) {
+      throw InputError(name + ": line " + std::to_string(line_no) + ": " + e.what());
+    }
   }
 }
 
