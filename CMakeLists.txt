@@ -31,6 +31,8 @@ option(RIGID_TEST_NATIVE
        "Also build the tests of the SIMD code paths with -march=native (rigid_tests_native)" OFF)
 option(RIGID_WARNINGS_AS_ERRORS "Add -Werror to the warnings of rigid's own targets" ON)
 option(RIGID_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (Clang only)" OFF)
+option(RIGID_BUILD_DOCS "Build the API reference with Doxygen (target docs; needs doxygen and doxygen-awesome-css)"
+       OFF)
 # The Python module (python/): on by default for the top-level build when pybind11 and a
 # Python 3 with NumPy are found. The interpreter is searched for as Debian's /usr/bin/python3
 # first: an interpreter earlier on PATH (pyenv, a venv) may lack NumPy. Sanitizer builds skip
@@ -102,6 +104,10 @@ endif()
 
 if(RIGID_BUILD_FUZZERS)
   add_subdirectory(fuzz)
+endif()
+
+if(RIGID_BUILD_DOCS)
+  add_subdirectory(docs)
 endif()
 
 if(RIGID_BUILD_PYTHON)

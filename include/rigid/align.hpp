@@ -1,6 +1,7 @@
-// rigid — alignment: the rigid motion (Kabsch) or similarity (Umeyama) that best maps one
-// point set onto another, and the rotation that best maps one set of vectors onto another
-// (Wahba's problem, with SciPy's Rotation.align_vectors semantics).
+/// @file
+/// rigid — alignment: the rigid motion (Kabsch) or similarity (Umeyama) that best maps one
+/// point set onto another, and the rotation that best maps one set of vectors onto another
+/// (Wahba's problem, with SciPy's Rotation.align_vectors semantics).
 #pragma once
 
 #include <Eigen/Core>
@@ -16,6 +17,9 @@
 #include "rigid/so3.hpp"
 
 namespace rigid {
+
+/// @addtogroup algorithms
+/// @{
 
 /// A 3 x N array of points or vectors, one per column.
 template <class T>
@@ -46,6 +50,7 @@ struct AlignPointsResult {
 /// distance and sensitivity matrix, and how well R is determined.
 template <class T>
 struct AlignVectorsResult {
+  /// R with a_i ~ R b_i (maps b's frame into a's).
   SO3<T> rotation;
   /// sqrt(sum w_i |a_i - R b_i|^2), from the residuals themselves.
   T rssd = T(0);
@@ -364,5 +369,7 @@ std::optional<AlignVectorsResult<typename DA::Scalar>> try_align_vectors(
   if (!detail::check_alignment(a.cols(), b.cols(), weights).empty()) return std::nullopt;
   return detail::align_vectors<T>(a, b, weights);
 }
+
+/// @}
 
 }  // namespace rigid

@@ -1,4 +1,5 @@
-// rigid — the functions that Eigen::AutoDiffScalar lacks and rigid calls.
+/// @file
+/// rigid — the functions that Eigen::AutoDiffScalar lacks and rigid calls.
 //
 // rigid's templates take any scalar whose functions are found by argument-dependent lookup
 // (ceres::Jet, float, double, ...). Eigen's forward-mode AutoDiffScalar (unsupported/Eigen/
@@ -15,6 +16,9 @@
 #include <unsupported/Eigen/AutoDiff>
 
 namespace Eigen {
+
+/// @addtogroup ceres
+/// @{
 
 /// True when the value of x is finite (the derivatives are not looked at).
 template <class DerType>
@@ -55,5 +59,7 @@ AutoDiffScalar<typename internal::remove_all<DerType>::type::PlainObject> floor(
   using Plain = typename internal::remove_all<DerType>::type::PlainObject;
   return AutoDiffScalar<Plain>(floor(x.value()), Plain::Zero(x.derivatives().size()));
 }
+
+/// @}
 
 }  // namespace Eigen

@@ -1,7 +1,8 @@
-// rigid — averages of rotations and rigid motions: the chordal L2 mean of rotations (the
-// quaternion eigenvector method of Markley, Cheng, Crassidis & Oshman, "Averaging
-// Quaternions", JGCD 2007, which SciPy's Rotation.mean computes) and the geodesic (Karcher)
-// mean on SO3 and the bi-invariant mean on SE3, by Newton's method on the barycentre equation.
+/// @file
+/// rigid — averages of rotations and rigid motions: the chordal L2 mean of rotations (the
+/// quaternion eigenvector method of Markley, Cheng, Crassidis & Oshman, "Averaging
+/// Quaternions", JGCD 2007, which SciPy's Rotation.mean computes) and the geodesic (Karcher)
+/// mean on SO3 and the bi-invariant mean on SE3, by Newton's method on the barycentre equation.
 #pragma once
 
 #include <Eigen/Core>
@@ -19,6 +20,9 @@
 
 namespace rigid {
 
+/// @addtogroup algorithms
+/// @{
+
 /// Options of karcher_mean.
 template <class T>
 struct KarcherOptions {
@@ -34,8 +38,11 @@ struct KarcherOptions {
 /// the last one.
 template <class G>
 struct KarcherResult {
+  /// The mean: the fixed point of the barycentre equation sum_i log(mean^-1 X_i) = 0.
   G mean;
+  /// The number of Newton steps taken.
   int iterations = 0;
+  /// The norm of the last step (radians; SE3: of the whole twist, metres and radians).
   typename G::Scalar last_step = 0;
 };
 
@@ -350,5 +357,7 @@ std::optional<KarcherResult<SO3<typename D::Scalar>>> try_karcher_mean(
     return std::nullopt;
   return r;
 }
+
+/// @}
 
 }  // namespace rigid

@@ -1,4 +1,5 @@
-// rigid::batch — the SO3, SE3 and Euler-angle kernels over arrays of N elements.
+/// @file
+/// rigid::batch — the SO3, SE3 and Euler-angle kernels over arrays of N elements.
 //
 // Every kernel takes its arrays as Eigen::Ref of a K x N column-major matrix, one element per
 // column: K = 4 for rotations (the unit quaternion x, y, z, w: the memory of SO3<T>, see

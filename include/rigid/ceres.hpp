@@ -1,18 +1,19 @@
-// rigid — Ceres Solver integration: SO3 and SE3 manifolds (ceres::Manifold) with analytic
-// Jacobians, and the common residuals as autodiff functors and as analytic cost functions.
-//
-// Not included by rigid/rigid.hpp: it needs Ceres (>= 2.1, the ceres::Manifold API). Link
-// `rigid::ceres` (find_package(rigid COMPONENTS ceres)), which brings Ceres::ceres.
-//
-// Layouts (the memory of rigid's types, so a parameter block is viewed in place with
-// Eigen::Map<SO3d> / Eigen::Map<SE3d>):
-//   SO3: ambient 4 = (qx, qy, qz, qw), a unit Hamilton quaternion; tangent 3 = w.
-//   SE3: ambient 7 = (qx, qy, qz, qw, tx, ty, tz); tangent 6 = (v, w), linear part first.
-// Perturbation: SO3Manifold, SE3Manifold are right-perturbation manifolds,
-//   Plus(X, tau) = X exp(tau), Minus(Y, X) = log(X^-1 Y);
-// SO3LeftManifold, SE3LeftManifold the left ones,
-//   Plus(X, tau) = exp(tau) X, Minus(Y, X) = log(Y X^-1).
-// See docs/ceres.md for the mapping to Ceres's, Sophus's and manif's manifolds.
+/// @file
+/// rigid — Ceres Solver integration: SO3 and SE3 manifolds (ceres::Manifold) with analytic
+/// Jacobians, and the common residuals as autodiff functors and as analytic cost functions.
+///
+/// Not included by rigid/rigid.hpp: it needs Ceres (>= 2.1, the ceres::Manifold API). Link
+/// `rigid::ceres` (find_package(rigid COMPONENTS ceres)), which brings Ceres::ceres.
+///
+/// Layouts (the memory of rigid's types, so a parameter block is viewed in place with
+/// Eigen::Map<SO3d> / Eigen::Map<SE3d>):
+///   SO3: ambient 4 = (qx, qy, qz, qw), a unit Hamilton quaternion; tangent 3 = w.
+///   SE3: ambient 7 = (qx, qy, qz, qw, tx, ty, tz); tangent 6 = (v, w), linear part first.
+/// Perturbation: SO3Manifold, SE3Manifold are right-perturbation manifolds,
+///   Plus(X, tau) = X exp(tau), Minus(Y, X) = log(X^-1 Y);
+/// SO3LeftManifold, SE3LeftManifold the left ones,
+///   Plus(X, tau) = exp(tau) X, Minus(Y, X) = log(Y X^-1).
+/// See docs/ceres.md for the mapping to Ceres's, Sophus's and manif's manifolds.
 #pragma once
 
 #include <ceres/cost_function.h>
@@ -25,6 +26,9 @@
 #include "rigid/so3.hpp"
 
 namespace rigid::ceres {
+
+/// @addtogroup ceres
+/// @{
 
 namespace detail {
 
@@ -74,9 +78,12 @@ void write_row_major(const Eigen::MatrixBase<M>& m, double* out) noexcept {
 template <bool Right>
 class SO3ManifoldT final : public ::ceres::Manifold {
  public:
+  /// 4: the quaternion (qx, qy, qz, qw).
   int AmbientSize() const override { return 4; }
+  /// 3: the rotation vector w (radians).
   int TangentSize() const override { return 3; }
 
+  /// x_plus_delta = x exp(delta) (Right) or exp(delta) x; always succeeds.
   bool Plus(const double* x, const double* delta, double* x_plus_delta) const override {
     const Eigen::Map<const SO3d> r(x);
     const Eigen::Map<const Eigen::Vector3d> d(delta);
@@ -85,11 +92,13 @@ class SO3ManifoldT final : public ::ceres::Manifold {
     return true;
   }
 
+  /// d Plus(x, delta) / d delta at delta = 0: 4x3, row-major (Ceres's layout).
   bool PlusJacobian(const double* x, double* jacobian) const override {
     detail::write_row_major(detail::quaternion_plus_jacobian<Right>(x), jacobian);
     return true;
   }
 
+  /// y_minus_x = log(x^-1 y) (Right) or log(y x^-1), angle in [0, pi]; always succeeds.
   bool Minus(const double* y, const double* x, double* y_minus_x) const override {
     const Eigen::Map<const SO3d> ry(y), rx(x);
     Eigen::Map<Eigen::Vector3d> out_map(y_minus_x);
@@ -97,6 +106,7 @@ class SO3ManifoldT final : public ::ceres::Manifold {
     return true;
   }
 
+  /// d Minus(y, x) / d y at y = x: 3x4, row-major.
   bool MinusJacobian(const double* x, double* jacobian) const override {
     detail::write_row_major(detail::quaternion_minus_jacobian<Right>(x), jacobian);
     return true;
@@ -112,9 +122,12 @@ class SO3ManifoldT final : public ::ceres::Manifold {
 template <bool Right>
 class SE3ManifoldT final : public ::ceres::Manifold {
  public:
+  /// 7: (qx, qy, qz, qw, tx, ty, tz).
   int AmbientSize() const override { return 7; }
+  /// 6: the twist (v, w), linear part first.
   int TangentSize() const override { return 6; }
 
+  /// x_plus_delta = x exp(delta) (Right) or exp(delta) x; always succeeds.
   bool Plus(const double* x, const double* delta, double* x_plus_delta) const override {
     const Eigen::Map<const SE3d> t(x);
     const Eigen::Map<const Vector6<double>> d(delta);
@@ -123,6 +136,7 @@ class SE3ManifoldT final : public ::ceres::Manifold {
     return true;
   }
 
+  /// d Plus(x, delta) / d delta at delta = 0: 7x6, row-major (see the class comment).
   bool PlusJacobian(const double* x, double* jacobian) const override {
     Eigen::Matrix<double, 7, 6> j = Eigen::Matrix<double, 7, 6>::Zero();
     j.template block<4, 3>(0, 3) = detail::quaternion_plus_jacobian<Right>(x);
@@ -136,6 +150,8 @@ class SE3ManifoldT final : public ::ceres::Manifold {
     return true;
   }
 
+  /// y_minus_x = log(x^-1 y) (Right) or log(y x^-1), as a twist (v, w); y's quaternion is
+  /// normalised first. Always succeeds.
   bool Minus(const double* y, const double* x, double* y_minus_x) const override {
     // y's quaternion normalised, so that Minus does not see its norm, as MinusJacobian says
     // (Ceres checks it by differences in the ambient space, off the unit sphere; the left
@@ -149,6 +165,7 @@ class SE3ManifoldT final : public ::ceres::Manifold {
     return true;
   }
 
+  /// d Minus(y, x) / d y at y = x: 6x7, row-major (see the class comment).
   bool MinusJacobian(const double* x, double* jacobian) const override {
     Eigen::Matrix<double, 6, 7> j = Eigen::Matrix<double, 6, 7>::Zero();
     const Eigen::Matrix<double, 3, 4> m = detail::quaternion_minus_jacobian<Right>(x);
@@ -181,9 +198,13 @@ using SE3LeftManifold = SE3ManifoldT<false>;
 /// L the square root of the information (L^T L = information). Parameter blocks: T_a, T_b
 /// (7 each, SE3 layout). For `ceres::AutoDiffCostFunction<RelativePoseResidual, 6, 7, 7>`.
 struct RelativePoseResidual {
+  /// The measured relative pose T_ab = T_a^-1 T_b.
   SE3d T_ab_measured;
+  /// L, the square root of the 6x6 information matrix in tangent order (v, w).
   Matrix6<double> sqrt_information = Matrix6<double>::Identity();
 
+  /// residual (6) from the parameter blocks a = T_a and b = T_b (7 scalars each); T is double
+  /// or a ceres::Jet. Always succeeds.
   template <class T>
   bool operator()(const T* a, const T* b, T* residual) const {
     const Eigen::Map<const SE3<T>> T_a(a), T_b(b);
@@ -197,9 +218,12 @@ struct RelativePoseResidual {
 /// Rotation prior r = L log(R_prior^-1 R) (3), one SO3 parameter block (4).
 /// For `ceres::AutoDiffCostFunction<RotationPriorResidual, 3, 4>`.
 struct RotationPriorResidual {
+  /// The prior rotation.
   SO3d R_prior;
+  /// L, the square root of the 3x3 information matrix (radians^-1).
   Matrix3<double> sqrt_information = Matrix3<double>::Identity();
 
+  /// residual (3) from the parameter block r = R (4 scalars, qx qy qz qw). Always succeeds.
   template <class T>
   bool operator()(const T* r, T* residual) const {
     const Eigen::Map<const SO3<T>> R(r);
@@ -214,10 +238,14 @@ struct RotationPriorResidual {
 /// its match q (frame a). One SE3 parameter block (7).
 /// For `ceres::AutoDiffCostFunction<PointToPointResidual, 3, 7>`.
 struct PointToPointResidual {
+  /// The point in frame b.
   Eigen::Vector3d p;
+  /// Its match in frame a.
   Eigen::Vector3d q;
+  /// L, the square root of the 3x3 information matrix (1/m).
   Matrix3<double> sqrt_information = Matrix3<double>::Identity();
 
+  /// residual (3) from the parameter block t = T_ab (7 scalars). Always succeeds.
   template <class T>
   bool operator()(const T* t, T* residual) const {
     const Eigen::Map<const SE3<T>> T_ab(t);
@@ -254,9 +282,12 @@ void lift_se3(const Eigen::Matrix<double, Rows, 6>& j, const double* x, double* 
 /// (right perturbations, through rigid's between and log Jacobians), lifted to 7 columns.
 class RelativePoseCost final : public ::ceres::SizedCostFunction<6, 7, 7> {
  public:
+  /// The residual of RelativePoseResidual for the measurement T_ab_measured and L.
   RelativePoseCost(const SE3d& T_ab_measured, const Matrix6<double>& sqrt_information)
       : Z_inv_(T_ab_measured.inverse()), L_(sqrt_information) {}
 
+  /// ceres::CostFunction::Evaluate: the residuals, and the row-major Jacobians w.r.t. the
+  /// ambient parameters where jacobians and its entries are not null. Always succeeds.
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const Eigen::Map<const SE3d> T_a(parameters[0]), T_b(parameters[1]);
@@ -286,9 +317,12 @@ class RelativePoseCost final : public ::ceres::SizedCostFunction<6, 7, 7> {
 /// lifted to the 4 ambient columns.
 class RotationPriorCost final : public ::ceres::SizedCostFunction<3, 4> {
  public:
+  /// The residual of RotationPriorResidual for R_prior and L.
   RotationPriorCost(const SO3d& R_prior, const Matrix3<double>& sqrt_information)
       : P_inv_(R_prior.inverse()), L_(sqrt_information) {}
 
+  /// ceres::CostFunction::Evaluate: the residuals, and the row-major Jacobians w.r.t. the
+  /// ambient parameters where jacobians and its entries are not null. Always succeeds.
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const Eigen::Map<const SO3d> R(parameters[0]);
@@ -315,10 +349,14 @@ class RotationPriorCost final : public ::ceres::SizedCostFunction<3, 4> {
 /// lifted to the 7 ambient columns.
 class PointToPointCost final : public ::ceres::SizedCostFunction<3, 7> {
  public:
+  /// The residual of PointToPointResidual for the point p (frame b), its match q (frame a) and
+  /// L.
   PointToPointCost(const Eigen::Vector3d& p, const Eigen::Vector3d& q,
                    const Matrix3<double>& sqrt_information)
       : p_(p), q_(q), L_(sqrt_information) {}
 
+  /// ceres::CostFunction::Evaluate: the residuals, and the row-major Jacobians w.r.t. the
+  /// ambient parameters where jacobians and its entries are not null. Always succeeds.
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const Eigen::Map<const SE3d> T_ab(parameters[0]);
@@ -337,5 +375,7 @@ class PointToPointCost final : public ::ceres::SizedCostFunction<3, 7> {
   Eigen::Vector3d p_, q_;
   Matrix3<double> L_;
 };
+
+/// @}
 
 }  // namespace rigid::ceres

@@ -1,4 +1,5 @@
-// rigid::ScrewChain — forward kinematics of serial chains as a product of exponentials.
+/// @file
+/// rigid::ScrewChain — forward kinematics of serial chains as a product of exponentials.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,11 +14,17 @@
 
 namespace rigid {
 
+/// @addtogroup kinematics
+/// @{
+
 template <class T>
 class ScrewChain;
 
+/// ScrewChain over double and over float.
+///@{
 using ScrewChaind = ScrewChain<double>;
 using ScrewChainf = ScrewChain<float>;
+///@}
 
 namespace detail {
 /// axis / |axis|; throws std::invalid_argument naming `fn` for a zero or non-finite axis.
@@ -96,12 +103,15 @@ Vector6<typename DerivedA::Scalar> helical_screw(const Eigen::MatrixBase<Derived
 template <class T>
 class ScrewChain {
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// A 6-vector over T: a screw axis or twist (v, w), linear part first.
   using Vector6 = rigid::Vector6<T>;
   /// Screw axes as columns (6 x n).
   using Screws = Eigen::Matrix<T, 6, Eigen::Dynamic>;
   /// A chain Jacobian (6 x n).
   using Jacobian = Eigen::Matrix<T, 6, Eigen::Dynamic>;
+  /// Joint values q (n; radians for revolute joints, metres for prismatic ones).
   using Joints = Eigen::Matrix<T, Eigen::Dynamic, 1>;
 
   /// A chain without joints whose end effector stays at the identity.
@@ -226,5 +236,7 @@ class ScrewChain {
   Screws screws_;
   SE3<T> home_;
 };
+
+/// @}
 
 }  // namespace rigid

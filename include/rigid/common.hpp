@@ -1,4 +1,5 @@
-// rigid — common type aliases, constants and tolerances shared by every header.
+/// @file
+/// rigid — common type aliases, constants and tolerances shared by every header.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,6 +12,9 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+
+/// @addtogroup common
+/// @{
 
 /// 1 when the translation unit is compiled with exceptions (the default), 0 under
 /// -fno-exceptions (GCC and Clang define __cpp_exceptions / __EXCEPTIONS, MSVC _CPPUNWIND).
@@ -31,7 +35,7 @@
 // list) passes through as one argument.
 #define RIGID_THROW(Exception, ...) ::rigid::detail::raise<Exception>(__VA_ARGS__)
 
-/// The headers under rigid/detail/ are internal and refuse a direct include (#error) unless
+/// The headers under rigid/detail/ are internal and refuse a direct include (an error) unless
 /// a public rigid header, which all include this one first, has defined this.
 #define RIGID_DETAIL_INSIDE 1
 
@@ -52,6 +56,7 @@ template <class Exception>
 }  // namespace detail
 
 /// Column vectors and matrices over the scalar T (Eigen fixed-size types).
+///@{
 template <class T>
 using Vector3 = Eigen::Matrix<T, 3, 1>;
 template <class T>
@@ -64,6 +69,7 @@ template <class T>
 using Matrix4 = Eigen::Matrix<T, 4, 4>;
 template <class T>
 using Matrix6 = Eigen::Matrix<T, 6, 6>;
+///@}
 
 namespace detail {
 /// The 6-vector (a, b) of two 3-vector expressions, e.g. a twist (v, w). Each half is assigned
@@ -135,23 +141,31 @@ inline T default_approx_tolerance() {
 template <class T, int Rows, int Cols>
 class OptionalJacobian {
  public:
+  /// The Jacobian's type: a Rows x Cols Eigen matrix over T.
   using Matrix = Eigen::Matrix<T, Rows, Cols>;
   /// What `*J` is: a Rows x Cols map over the bound storage (a 1-row Matrix is row-major
   /// in Eigen, so its column step is the inner stride).
   using Stride = std::conditional_t<Rows == 1, Eigen::InnerStride<>, Eigen::OuterStride<>>;
+  /// The type of `*J`: a Rows x Cols map of the bound storage with the bound column stride.
   using View = Eigen::Map<Matrix, Eigen::Unaligned, Stride>;
 
+  /// Empty: no Jacobian is asked for.
   OptionalJacobian() noexcept = default;
-  OptionalJacobian(std::nullptr_t) noexcept {}               // NOLINT: implicit by design
+  /// Empty (`nullptr`), so that callers pass `nullptr` to skip one Jacobian of several.
+  OptionalJacobian(std::nullptr_t) noexcept {}  // NOLINT: implicit by design
+  /// Writes into the matrix m.
   OptionalJacobian(Matrix& m) noexcept : data_(m.data()) {}  // NOLINT: implicit by design
+  /// Writes into *m; empty when m is null.
   OptionalJacobian(Matrix* m) noexcept : data_(m ? m->data() : nullptr) {}  // NOLINT
   /// A writable block (an lvalue, or the temporary `H.block<R, C>(i, j)` returns).
+  ///@{
   template <class OtherDerived>
   OptionalJacobian(Eigen::MatrixBase<OtherDerived>& m) noexcept  // NOLINT: implicit by design
       : data_(m.derived().data()), stride_(column_stride<OtherDerived>(m)) {}
   template <class OtherDerived>
   OptionalJacobian(Eigen::MatrixBase<OtherDerived>&& m) noexcept  // NOLINT: implicit by design
       : data_(m.derived().data()), stride_(column_stride<OtherDerived>(m)) {}
+  ///@}
 
   /// True when a Jacobian was asked for.
   explicit operator bool() const noexcept { return data_ != nullptr; }
@@ -183,3 +197,5 @@ class OptionalJacobian {
 };
 
 }  // namespace rigid
+
+/// @}

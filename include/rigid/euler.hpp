@@ -1,4 +1,5 @@
-// rigid::Euler — Euler angles of the 12 intrinsic axis sequences, with honest gimbal lock.
+/// @file
+/// rigid::Euler — Euler angles of the 12 intrinsic axis sequences, with honest gimbal lock.
 //
 // Convention (binding, docs/conventions.md): an intrinsic sequence a-b-c (rotations about the
 // moving axes) with angles (al, be, ga) is the rotation R = R_a(al) R_b(be) R_c(ga); angles are
@@ -37,10 +38,16 @@
 
 namespace rigid {
 
+/// @addtogroup euler
+/// @{
+
 /// Axis indices for the Euler template arguments: Euler<T, axis::z, axis::x, axis::y>.
 namespace axis {
+/// The x axis.
 inline constexpr int x = 0;
+/// The y axis.
 inline constexpr int y = 1;
+/// The z axis.
 inline constexpr int z = 2;
 }  // namespace axis
 
@@ -48,6 +55,11 @@ template <class T, int A0, int A1, int A2>
 class Euler;
 
 // Tait-Bryan sequences (three distinct axes): be in [-pi/2, pi/2], locked at be = +-pi/2.
+/// The 12 sequences over the scalar T, named in sequence order: EulerZXY<T> is
+/// Euler<T, 2, 0, 1>, R = Rz(al) Rx(be) Ry(ga). Tait-Bryan (three distinct axes: XYZ, XZY,
+/// YXZ, YZX, ZXY, ZYX): be in [-pi/2, pi/2], locked at be = +-pi/2. Proper (first axis =
+/// last: XYX, XZX, YXY, YZY, ZXZ, ZYZ): be in [0, pi], locked at be = 0 and pi.
+///@{
 template <class T>
 using EulerXYZ = Euler<T, 0, 1, 2>;
 template <class T>
@@ -73,7 +85,10 @@ template <class T>
 using EulerZXZ = Euler<T, 2, 0, 2>;
 template <class T>
 using EulerZYZ = Euler<T, 2, 1, 2>;
+///@}
 
+/// The 12 sequences over double.
+///@{
 using EulerXYZd = EulerXYZ<double>;
 using EulerXZYd = EulerXZY<double>;
 using EulerYXZd = EulerYXZ<double>;
@@ -86,7 +101,10 @@ using EulerYXYd = EulerYXY<double>;
 using EulerYZYd = EulerYZY<double>;
 using EulerZXZd = EulerZXZ<double>;
 using EulerZYZd = EulerZYZ<double>;
+///@}
 
+/// The 12 sequences over float.
+///@{
 using EulerXYZf = EulerXYZ<float>;
 using EulerXZYf = EulerXZY<float>;
 using EulerYXZf = EulerYXZ<float>;
@@ -99,6 +117,7 @@ using EulerYXYf = EulerYXY<float>;
 using EulerYZYf = EulerYZY<float>;
 using EulerZXZf = EulerZXZ<float>;
 using EulerZYZf = EulerZYZ<float>;
+///@}
 
 namespace detail {
 
@@ -187,6 +206,21 @@ class EulerNamedAngles<Derived, T, 2, 1, 0> : public EulerRollPitchYaw<Derived, 
 /// EulerXYZ ... EulerZYZ (and ...d, ...f). Any finite angles are accepted; the factories
 /// `from_matrix`, `from_quaternion`, `from_so3` return the principal solution (see the header
 /// comment), flagged by `is_gimbal_locked()` at the lock.
+///
+/// The two sequences with named angles, Z-X-Y (`R = Rz(yaw) Rx(roll) Ry(pitch)`, stored as
+/// (yaw, roll, pitch)) and Z-Y-X (`R = Rz(yaw) Ry(pitch) Rx(roll)`, stored as (yaw, pitch,
+/// roll)), also have, in radians and rad/s, with roll about x, pitch about y, yaw about z:
+/// - `roll()`, `pitch()`, `yaw()`: the angles by name;
+/// - `roll_pitch_yaw()`: the angles as (roll, pitch, yaw), not in the stored order;
+/// - `static from_roll_pitch_yaw(roll, pitch, yaw)`: the same rotation as the sequence-order
+///   constructor with the angles permuted (throws std::invalid_argument for a non-finite angle);
+/// - `body_rate_matrix_rpy()`: `body_rate_matrix()` with its columns in (roll, pitch, yaw)
+///   order, `w_b = E (roll_dot, pitch_dot, yaw_dot)`; for Z-X-Y,
+///   `E = [[c th, 0, -c ph s th], [0, 1, s ph], [s th, 0, c ph c th]]` (ph = roll, th = pitch);
+/// - `body_angular_velocity_rpy(rates)`: `w_b = vee(R^T Rdot)` from the (roll, pitch, yaw)
+///   rates;
+/// - `rpy_rates_from_body(w_b, tol = lock_tolerance())`: the (roll, pitch, yaw) rates from
+///   `w_b`; throws std::domain_error at gimbal lock, as `angle_rates_from_body`.
 template <class T, int A0, int A1, int A2>
 class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A2> {
   using Axes = detail::EulerAxes<A0, A1, A2>;
@@ -202,17 +236,24 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
   static constexpr int third_sign_ = Axes::third_sign;
 
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// A 3-vector over T (the angles, angular velocities).
   using Vector3 = rigid::Vector3<T>;
+  /// A 3x3 matrix over T (rotation and rate matrices).
   using Matrix3 = rigid::Matrix3<T>;
   /// Degrees of freedom (the rotation's) and number of stored scalars (the three angles).
+  ///@{
   static constexpr int DoF = 3;
   static constexpr int num_parameters = 3;
+  ///@}
 
   /// The axis sequence (0 = x, 1 = y, 2 = z).
+  ///@{
   static constexpr int axis0 = A0;
   static constexpr int axis1 = A1;
   static constexpr int axis2 = A2;
+  ///@}
   /// True for proper Euler sequences (A0 = A2: be in [0, pi]), false for Tait-Bryan
   /// (be in [-pi/2, pi/2]).
   static constexpr bool is_proper = Axes::proper;
@@ -778,5 +819,7 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
 
   Vector3 angles_;  // (al, be, ga) in sequence order, radians
 };
+
+/// @}
 
 }  // namespace rigid

@@ -1,7 +1,8 @@
-// rigid — kinematics: angular velocity of a rotating frame, quaternion kinematics, exact
-// integration for constant rates (SO3, unit quaternions, SE3), a fourth-order Lie-group
-// integrator for time-varying rates, twists of moving frames and point kinematics in a moving
-// frame.
+/// @file
+/// rigid — kinematics: angular velocity of a rotating frame, quaternion kinematics, exact
+/// integration for constant rates (SO3, unit quaternions, SE3), a fourth-order Lie-group
+/// integrator for time-varying rates, twists of moving frames and point kinematics in a moving
+/// frame.
 //
 // Conventions (docs/conventions.md, "Angular velocity"): for the orientation R = R_w_b of a body
 // frame b in a world (spatial) frame w,
@@ -26,6 +27,9 @@
 #include "rigid/so3.hpp"
 
 namespace rigid {
+
+/// @addtogroup kinematics
+/// @{
 
 namespace detail {
 
@@ -608,5 +612,7 @@ Vector3<typename SO3Base<OtherDerived>::Scalar> point_acceleration(
                          Vector3<T>(alpha_b).cross(r) + w.cross(w.cross(r));
   return Vector3<T>(a_o_w) + R_w_b * rel;
 }
+
+/// @}
 
 }  // namespace rigid

@@ -1,4 +1,5 @@
-// rigid::Quaternion — the Hamilton quaternion algebra, for quaternions of any norm.
+/// @file
+/// rigid::Quaternion — the Hamilton quaternion algebra, for quaternions of any norm.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,11 +14,17 @@
 
 namespace rigid {
 
+/// @addtogroup quaternion
+/// @{
+
 template <class T>
 class Quaternion;
 
+/// Quaternion over double and over float.
+///@{
 using Quaterniond = Quaternion<double>;
 using Quaternionf = Quaternion<float>;
+///@}
 
 /// A quaternion q = w + x i + y j + z k under Hamilton's rule i^2 = j^2 = k^2 = ijk = -1.
 /// Any norm is allowed; only `rotate` assumes a unit quaternion. Stored as (x, y, z, w), the
@@ -26,8 +33,11 @@ using Quaternionf = Quaternion<float>;
 template <class T>
 class Quaternion {
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// A 3-vector over T (the vector part, points to rotate).
   using Vector3 = rigid::Vector3<T>;
+  /// A 4-vector over T (the coefficients).
   using Vector4 = rigid::Vector4<T>;
 
   /// The identity 1 + 0i + 0j + 0k.
@@ -54,6 +64,9 @@ class Quaternion {
     return Eigen::Quaternion<T>(w(), x(), y(), z());
   }
 
+  /// The coefficients by name: w is the scalar (real) part, (x, y, z) the vector part. The
+  /// mutable forms write the coefficient.
+  ///@{
   T w() const noexcept { return coeffs_[3]; }
   T x() const noexcept { return coeffs_[0]; }
   T y() const noexcept { return coeffs_[1]; }
@@ -62,6 +75,7 @@ class Quaternion {
   T& x() noexcept { return coeffs_[0]; }
   T& y() noexcept { return coeffs_[1]; }
   T& z() noexcept { return coeffs_[2]; }
+  ///@}
   /// The vector (imaginary) part (x, y, z).
   Vector3 vec() const noexcept { return coeffs_.template head<3>(); }
   /// The coefficients as (w, x, y, z).
@@ -69,18 +83,26 @@ class Quaternion {
   /// The coefficients as (x, y, z, w), the storage order.
   const Vector4& xyzw() const noexcept { return coeffs_; }
   /// Pointer to the 4 coefficients in memory order (x, y, z, w).
+  ///@{
   const T* data() const noexcept { return coeffs_.data(); }
   T* data() noexcept { return coeffs_.data(); }
+  ///@}
 
+  /// The sum p + q, coefficient-wise.
   Quaternion operator+(const Quaternion& o) const noexcept {
     return Quaternion(coeffs_ + o.coeffs_);
   }
+  /// The difference p - q, coefficient-wise.
   Quaternion operator-(const Quaternion& o) const noexcept {
     return Quaternion(coeffs_ - o.coeffs_);
   }
+  /// The negation -q (for a unit quaternion, the same rotation).
   Quaternion operator-() const noexcept { return Quaternion(Vector4(-coeffs_)); }
+  /// The product q s with the real scalar s, coefficient-wise.
   Quaternion operator*(T s) const noexcept { return Quaternion(Vector4(coeffs_ * s)); }
+  /// The quotient q / s by the real scalar s, coefficient-wise.
   Quaternion operator/(T s) const noexcept { return Quaternion(Vector4(coeffs_ / s)); }
+  /// The product s q with the real scalar s (real scalars commute with every quaternion).
   friend Quaternion operator*(T s, const Quaternion& q) noexcept { return q * s; }
 
   /// Hamilton product (p0, p)(q0, q) = (p0 q0 - p.q, p0 q + q0 p + p x q). Not commutative.
@@ -90,11 +112,14 @@ class Quaternion {
                       w() * q.z() + x() * q.y() - y() * q.x() + z() * q.w(),
                       w() * q.w() - x() * q.x() - y() * q.y() - z() * q.z());
   }
+  /// p = p q (the Hamilton product, q on the right).
   Quaternion& operator*=(const Quaternion& q) noexcept { return *this = *this * q; }
+  /// p = p + q.
   Quaternion& operator+=(const Quaternion& q) noexcept {
     coeffs_ += q.coeffs_;
     return *this;
   }
+  /// p = p - q.
   Quaternion& operator-=(const Quaternion& q) noexcept {
     coeffs_ -= q.coeffs_;
     return *this;
@@ -263,5 +288,7 @@ class Quaternion {
 
   Vector4 coeffs_;  // (x, y, z, w)
 };
+
+/// @}
 
 }  // namespace rigid

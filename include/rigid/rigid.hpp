@@ -1,4 +1,5 @@
-// rigid — umbrella header: includes every public header of the library.
+/// @file
+/// rigid — umbrella header: includes every public header of the library.
 #pragma once
 
 #include "rigid/align.hpp"

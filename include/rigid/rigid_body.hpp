@@ -1,5 +1,6 @@
-// rigid::RigidBody — mass properties and the Newton-Euler equations of a free rigid body,
-// with inertia-tensor helpers (rotation, parallel-axis shift, principal axes, validity).
+/// @file
+/// rigid::RigidBody — mass properties and the Newton-Euler equations of a free rigid body,
+/// with inertia-tensor helpers (rotation, parallel-axis shift, principal axes, validity).
 //
 // The state is (p_w, v_w, R_w_b, w_b): the centre of mass's position and velocity in world
 // axes, the orientation of the body frame b (origin at the centre of mass) in the world, and
@@ -24,11 +25,17 @@
 
 namespace rigid {
 
+/// @addtogroup kinematics
+/// @{
+
 template <class T>
 class RigidBody;
 
+/// RigidBody over double and over float.
+///@{
 using RigidBodyd = RigidBody<double>;
 using RigidBodyf = RigidBody<float>;
+///@}
 
 // ---------------------------------------------------------------------------------------------
 // Inertia helpers
@@ -65,7 +72,9 @@ Matrix3<typename InertiaDerived::Scalar> parallel_axis(
 /// choice among many.
 template <class T>
 struct PrincipalInertia {
+  /// The principal moments of inertia (kg m^2), ascending.
   Vector3<T> moments;
+  /// The principal axes: the rotation from the principal frame p to the body frame b.
   SO3<T> R_b_p;
 };
 
@@ -155,9 +164,13 @@ PrincipalInertia<typename InertiaDerived::Scalar> principal_axes(
 /// and the body angular velocity w_b = vee(R^T Rdot) (rad/s, body axes).
 template <class T>
 struct RigidBodyState {
+  /// Position of the centre of mass in world axes (m).
   Vector3<T> p_w = Vector3<T>::Zero();
+  /// Velocity of the centre of mass in world axes (m/s).
   Vector3<T> v_w = Vector3<T>::Zero();
+  /// Orientation of the body frame in the world frame (maps body to world coordinates).
   SO3<T> R_w_b = SO3<T>();
+  /// Body angular velocity, w_b = vee(R_w_b^T R_w_b_dot), in body axes (rad/s).
   Vector3<T> w_b = Vector3<T>::Zero();
 };
 
@@ -166,16 +179,22 @@ struct RigidBodyState {
 /// from Euler's equations.
 template <class T>
 struct RigidBodyStateDerivative {
+  /// d p_w / dt = v_w (m/s, world axes).
   Vector3<T> p_w_dot = Vector3<T>::Zero();
+  /// d v_w / dt = F_w / m (m/s^2, world axes).
   Vector3<T> v_w_dot = Vector3<T>::Zero();
+  /// The attitude rate as the body angular velocity: R_w_b_dot = R_w_b hat(w_b) (rad/s).
   Vector3<T> w_b = Vector3<T>::Zero();
+  /// d w_b / dt = I^-1 (M_b - w_b x I w_b), Euler's equations (rad/s^2, body axes).
   Vector3<T> w_b_dot = Vector3<T>::Zero();
 };
 
 /// A resultant force in world axes (N) and moment about the centre of mass in body axes (N m).
 template <class T>
 struct Wrench {
+  /// The resultant force in world axes (N).
   Vector3<T> force_w = Vector3<T>::Zero();
+  /// The resultant moment about the centre of mass in body axes (N m).
   Vector3<T> moment_b = Vector3<T>::Zero();
 };
 
@@ -189,10 +208,15 @@ struct Wrench {
 template <class T>
 class RigidBody {
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// A 3-vector over T.
   using Vector3 = rigid::Vector3<T>;
+  /// A 3x3 matrix over T (inertia tensors).
   using Matrix3 = rigid::Matrix3<T>;
+  /// The state (p_w, v_w, R_w_b, w_b).
   using State = RigidBodyState<T>;
+  /// The state's time derivative.
   using Derivative = RigidBodyStateDerivative<T>;
 
   /// A body of the given mass and inertia about the centre of mass (body axes). The tensor is
@@ -322,5 +346,7 @@ class RigidBody {
   Matrix3 inertia_;
   Matrix3 inertia_inverse_;
 };
+
+/// @}
 
 }  // namespace rigid

@@ -1,4 +1,5 @@
-// rigid::SE3 — rigid motions of 3-space, stored as a unit quaternion and a translation.
+/// @file
+/// rigid::SE3 — rigid motions of 3-space, stored as a unit quaternion and a translation.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,11 +22,17 @@
 
 namespace rigid {
 
+/// @addtogroup lie_groups
+/// @{
+
 template <class T>
 class SE3;
 
+/// SE3 over double and over float.
+///@{
 using SE3d = SE3<double>;
 using SE3f = SE3<float>;
+///@}
 
 /// hat(xi) for a twist xi = (v, w) (linear part first): the 4x4 matrix [[hat(w), v], [0, 0]].
 template <
@@ -92,20 +99,33 @@ struct traits<SE3<T>> {
 template <class Derived>
 class SE3Base {
  public:
+  /// The scalar type (float, double, an autodiff scalar).
   using Scalar = typename detail::traits<Derived>::Scalar;
+  /// Short for Scalar.
   using T = Scalar;
+  /// A 3-vector over T (points, translations).
   using Vector3 = rigid::Vector3<T>;
+  /// A 4-vector over T (homogeneous points (p, 1) and vectors (v, 0)).
   using Vector4 = rigid::Vector4<T>;
+  /// A 6-vector over T (twists (v, w)).
   using Vector6 = rigid::Vector6<T>;
+  /// A 3x3 matrix over T.
   using Matrix3 = rigid::Matrix3<T>;
+  /// A 4x4 matrix over T (the homogeneous matrix [[R, t], [0, 1]]).
   using Matrix4 = rigid::Matrix4<T>;
+  /// A 6x6 matrix over T (adjoints, Jacobians).
   using Matrix6 = rigid::Matrix6<T>;
+  /// The 3x4 matrix [R, t].
   using Matrix3x4 = Eigen::Matrix<T, 3, 4>;
+  /// Eigen's isometry type, for conversions to and from Eigen::Isometry3.
   using Isometry = Eigen::Transform<T, 3, Eigen::Isometry>;
+  /// The tangent vector: the twist xi = (v, w), linear part first.
   using Tangent = Vector6;
+  /// The owning type SE3<T> that every operation returns (also for a Map).
   using Plain = SE3<T>;
-  /// Degrees of freedom (tangent dimension) and number of stored scalars.
+  /// Degrees of freedom: the tangent dimension.
   static constexpr int DoF = 6;
+  /// Number of stored scalars: the unit quaternion (x, y, z, w), then the translation.
   static constexpr int num_parameters = 7;
 
   /// The 7 stored scalars: quaternion (x, y, z, w), then translation (x, y, z).
@@ -436,6 +456,7 @@ class SE3Base {
   }
 
  protected:
+  /// This object as its storage type Derived (the CRTP downcast).
   const Derived& derived() const noexcept { return static_cast<const Derived&>(*this); }
 
  private:
@@ -496,13 +517,21 @@ class SE3MutableBase : public SE3Base<Derived> {
 template <class T>
 class SE3 : public SE3MutableBase<SE3<T>> {
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// A 3-vector over T.
   using Vector3 = rigid::Vector3<T>;
+  /// A 6-vector over T (twists (v, w)).
   using Vector6 = rigid::Vector6<T>;
+  /// A 3x3 matrix over T.
   using Matrix3 = rigid::Matrix3<T>;
+  /// A 4x4 matrix over T.
   using Matrix4 = rigid::Matrix4<T>;
+  /// A 6x6 matrix over T.
   using Matrix6 = rigid::Matrix6<T>;
+  /// The tangent vector: the twist xi = (v, w), linear part first.
   using Tangent = Vector6;
+  /// The 7 stored scalars (qx, qy, qz, qw, tx, ty, tz) as one vector.
   using Coeffs = Eigen::Matrix<T, 7, 1>;
 
   /// The identity motion.
@@ -624,9 +653,11 @@ class SE3 : public SE3MutableBase<SE3<T>> {
     return SE3(r, Vector3::Zero());
   }
   /// Pure rotations about the coordinate axes: (Rot(x, t), 0), (Rot(y, t), 0), (Rot(z, t), 0).
+  ///@{
   static SE3 rot_x(T t) noexcept { return from_rotation(SO3<T>::rot_x(t)); }
   static SE3 rot_y(T t) noexcept { return from_rotation(SO3<T>::rot_y(t)); }
   static SE3 rot_z(T t) noexcept { return from_rotation(SO3<T>::rot_z(t)); }
+  ///@}
 
   /// A random motion: a uniformly distributed rotation (SO3::random) and a translation with
   /// independent components uniform in [-translation_scale, translation_scale].
@@ -680,9 +711,12 @@ class SE3 : public SE3MutableBase<SE3<T>> {
     return left_jacobian_inverse(Vector6(-xi));
   }
 
-  /// The 7 stored scalars: quaternion (x, y, z, w), then translation (x, y, z), as a view.
+  /// The 7 stored scalars: quaternion (x, y, z, w), then translation (x, y, z), as a view; a
+  /// write through the mutable form must keep the quaternion unit.
+  ///@{
   Eigen::Map<const Coeffs> coeffs() const noexcept { return Eigen::Map<const Coeffs>(data_); }
   Eigen::Map<Coeffs> coeffs() noexcept { return Eigen::Map<Coeffs>(data_); }
+  ///@}
 
  private:
   template <class>
@@ -789,6 +823,8 @@ SE3<typename DerivedA::Scalar> interpolate(
   return a * e;
 }
 
+/// @}
+
 }  // namespace rigid
 
 namespace rigid::detail {
@@ -804,15 +840,22 @@ struct traits<Eigen::Map<const rigid::SE3<T>, Options>> {
 
 namespace Eigen {
 
+/// @addtogroup lie_groups
+/// @{
+
 /// An SE3 view over 7 scalars (qx, qy, qz, qw, tx, ty, tz) in memory whose quaternion must be
 /// unit; writes through the Map (and through its rotation() and translation()) edit that
 /// memory.
 template <class T, int Options>
 class Map<rigid::SE3<T>, Options> : public rigid::SE3MutableBase<Map<rigid::SE3<T>, Options>> {
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// The mapped 7 scalars (qx, qy, qz, qw, tx, ty, tz).
   using Coeffs = Eigen::Map<Eigen::Matrix<T, 7, 1>, Options>;
+  /// Views the 7 scalars at data; the memory must outlive the Map.
   explicit Map(T* data) noexcept : coeffs_(data) {}
+  /// Another view of the same memory.
   Map(const Map&) = default;
   /// Copies the motion into the mapped memory.
   template <class Other>
@@ -820,12 +863,16 @@ class Map<rigid::SE3<T>, Options> : public rigid::SE3MutableBase<Map<rigid::SE3<
     coeffs_ = o.coeffs();
     return *this;
   }
+  /// Copies the motion of o into the mapped memory (not a rebinding of the view).
   Map& operator=(const Map& o) noexcept {
     coeffs_ = o.coeffs();
     return *this;
   }
+  /// The mapped 7 scalars; a write through the mutable form must keep the quaternion unit.
+  ///@{
   const Coeffs& coeffs() const noexcept { return coeffs_; }
   Coeffs& coeffs() noexcept { return coeffs_; }
+  ///@}
 
  private:
   Coeffs coeffs_;
@@ -835,13 +882,19 @@ class Map<rigid::SE3<T>, Options> : public rigid::SE3MutableBase<Map<rigid::SE3<
 template <class T, int Options>
 class Map<const rigid::SE3<T>, Options> : public rigid::SE3Base<Map<const rigid::SE3<T>, Options>> {
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// The mapped 7 scalars (qx, qy, qz, qw, tx, ty, tz), read-only.
   using Coeffs = Eigen::Map<const Eigen::Matrix<T, 7, 1>, Options>;
+  /// Views the 7 scalars at data; the memory must outlive the Map.
   explicit Map(const T* data) noexcept : coeffs_(data) {}
+  /// The mapped 7 scalars.
   const Coeffs& coeffs() const noexcept { return coeffs_; }
 
  private:
   Coeffs coeffs_;
 };
+
+/// @}
 
 }  // namespace Eigen

@@ -1,7 +1,8 @@
-// rigid::Slerp — keyframe interpolation of rotations over a sequence of times, as SciPy's
-// Slerp(times, rotations)(t): between the keyframes t_i <= t <= t_{i+1} the rotation is
-// R_i exp(u log(R_i^-1 R_{i+1})), u = (t - t_i) / (t_{i+1} - t_i) (rigid::interpolate: the
-// shorter arc at constant angular rate).
+/// @file
+/// rigid::Slerp — keyframe interpolation of rotations over a sequence of times, as SciPy's
+/// Slerp(times, rotations)(t): between the keyframes t_i <= t <= t_{i+1} the rotation is
+/// R_i exp(u log(R_i^-1 R_{i+1})), u = (t - t_i) / (t_{i+1} - t_i) (rigid::interpolate: the
+/// shorter arc at constant angular rate).
 #pragma once
 
 #include <algorithm>
@@ -16,6 +17,9 @@
 #include "rigid/so3.hpp"
 
 namespace rigid {
+
+/// @addtogroup algorithms
+/// @{
 
 /// Keyframe slerp: rotations R_i at strictly increasing finite times t_i (at least two),
 /// interpolated piecewise along the geodesic between neighbours (see the header comment).
@@ -71,12 +75,16 @@ class Slerp {
   }
 
   /// The keyframe times and rotations.
+  ///@{
   const std::vector<T>& times() const noexcept { return times_; }
   const std::vector<SO3<T>>& rotations() const noexcept { return rotations_; }
+  ///@}
 
  private:
   std::vector<T> times_;
   std::vector<SO3<T>> rotations_;
 };
+
+/// @}
 
 }  // namespace rigid

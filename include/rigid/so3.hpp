@@ -1,4 +1,5 @@
-// rigid::SO3 — rotations of 3-space, stored as a unit quaternion.
+/// @file
+/// rigid::SO3 — rotations of 3-space, stored as a unit quaternion.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,17 +24,25 @@
 
 namespace rigid {
 
+/// @addtogroup lie_groups
+/// @{
+
 template <class T>
 class SO3;
 
+/// SO3 over double and over float.
+///@{
 using SO3d = SO3<double>;
 using SO3f = SO3<float>;
+///@}
 
 /// An axis and an angle: the rotation by `angle` radians about the unit vector `axis`
 /// (right-hand rule).
 template <class T>
 struct AxisAngle {
+  /// The unit rotation axis.
   Vector3<T> axis;
+  /// The angle in radians, about `axis` by the right-hand rule.
   T angle;
 };
 
@@ -85,14 +94,21 @@ struct traits<SO3<T>> {
 template <class Derived>
 class SO3Base {
  public:
+  /// The scalar type (float, double, an autodiff scalar).
   using Scalar = typename detail::traits<Derived>::Scalar;
+  /// Short for Scalar.
   using T = Scalar;
+  /// A 3-vector over T (points, rotation vectors).
   using Vector3 = rigid::Vector3<T>;
+  /// A 3x3 matrix over T (rotation matrices, Jacobians).
   using Matrix3 = rigid::Matrix3<T>;
+  /// The tangent (Lie algebra) vector: the rotation vector w = angle * axis, in radians.
   using Tangent = Vector3;
+  /// The owning type SO3<T> that every operation returns (also for a Map).
   using Plain = SO3<T>;
-  /// Degrees of freedom (tangent dimension) and number of stored scalars.
+  /// Degrees of freedom: the tangent dimension.
   static constexpr int DoF = 3;
+  /// Number of stored scalars: the unit quaternion (x, y, z, w).
   static constexpr int num_parameters = 4;
 
   /// The unit quaternion (x, y, z, w) as stored.
@@ -385,6 +401,7 @@ class SO3Base {
   }
 
  protected:
+  /// This object as its storage type Derived (the CRTP downcast).
   const Derived& derived() const noexcept { return static_cast<const Derived&>(*this); }
 
   /// +1 or -1: the sign that makes the stored quaternion canonical (detail::canonical_sign).
@@ -430,9 +447,13 @@ class SO3 : public SO3MutableBase<SO3<T>> {
   using Base = SO3Base<SO3<T>>;
 
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// A 3-vector over T.
   using Vector3 = rigid::Vector3<T>;
+  /// A 3x3 matrix over T.
   using Matrix3 = rigid::Matrix3<T>;
+  /// The tangent vector: the rotation vector w = angle * axis (radians).
   using Tangent = Vector3;
 
   /// The identity rotation.
@@ -712,9 +733,12 @@ class SO3 : public SO3MutableBase<SO3<T>> {
     return left_jacobian_inverse(-w);
   }
 
-  /// The stored unit quaternion (x, y, z, w).
+  /// The stored unit quaternion (x, y, z, w); a write through the mutable form must keep it
+  /// unit.
+  ///@{
   const Vector4<T>& coeffs() const noexcept { return q_; }
   Vector4<T>& coeffs() noexcept { return q_; }
+  ///@}
 
  private:
   explicit SO3(const Vector4<T>& q) noexcept : q_(q) {}
@@ -772,6 +796,8 @@ SO3<typename DerivedA::Scalar> interpolate(
   return a * e;
 }
 
+/// @}
+
 }  // namespace rigid
 
 namespace rigid::detail {
@@ -787,13 +813,19 @@ struct traits<Eigen::Map<const rigid::SO3<T>, Options>> {
 
 namespace Eigen {
 
+/// @addtogroup lie_groups
+/// @{
+
 /// An SO3 view over 4 scalars (x, y, z, w) in memory that must hold a unit quaternion;
 /// writes through the Map edit that memory.
 template <class T, int Options>
 class Map<rigid::SO3<T>, Options> : public rigid::SO3MutableBase<Map<rigid::SO3<T>, Options>> {
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// Views the 4 scalars at data (x, y, z, w); the memory must outlive the Map.
   explicit Map(T* data) noexcept : q_(data) {}
+  /// Another view of the same memory.
   Map(const Map&) = default;
   /// Copies the rotation into the mapped memory.
   template <class Other>
@@ -801,12 +833,17 @@ class Map<rigid::SO3<T>, Options> : public rigid::SO3MutableBase<Map<rigid::SO3<
     q_ = o.coeffs();
     return *this;
   }
+  /// Copies the rotation of o into the mapped memory (not a rebinding of the view).
   Map& operator=(const Map& o) noexcept {
     q_ = o.coeffs();
     return *this;
   }
+  /// The mapped unit quaternion (x, y, z, w); a write through the mutable form must keep it
+  /// unit.
+  ///@{
   const Eigen::Map<rigid::Vector4<T>, Options>& coeffs() const noexcept { return q_; }
   Eigen::Map<rigid::Vector4<T>, Options>& coeffs() noexcept { return q_; }
+  ///@}
 
  private:
   Eigen::Map<rigid::Vector4<T>, Options> q_;
@@ -816,12 +853,17 @@ class Map<rigid::SO3<T>, Options> : public rigid::SO3MutableBase<Map<rigid::SO3<
 template <class T, int Options>
 class Map<const rigid::SO3<T>, Options> : public rigid::SO3Base<Map<const rigid::SO3<T>, Options>> {
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// Views the 4 scalars at data (x, y, z, w); the memory must outlive the Map.
   explicit Map(const T* data) noexcept : q_(data) {}
+  /// The mapped unit quaternion (x, y, z, w).
   const Eigen::Map<const rigid::Vector4<T>, Options>& coeffs() const noexcept { return q_; }
 
  private:
   Eigen::Map<const rigid::Vector4<T>, Options> q_;
 };
+
+/// @}
 
 }  // namespace Eigen

@@ -1,4 +1,5 @@
-// rigid — the library's version, the one place it is written (CMake's project() reads it).
+/// @file
+/// rigid — the library's version, the one place it is written (CMake's project() reads it).
 #pragma once
 
 /// Major version: incremented by changes that break the API (semantic versioning).

@@ -1,5 +1,6 @@
-// rigid::batch — the array types and traits shared by the kernels of every group (see
-// rigid/batch.hpp for the layout of the arrays and how the kernels work).
+/// @file
+/// rigid::batch — the array types and traits shared by the kernels of every group (see
+/// rigid/batch.hpp for the layout of the arrays and how the kernels work).
 #pragma once
 
 #include <Eigen/Core>
@@ -8,6 +9,9 @@
 #include "rigid/detail/traits.hpp"
 
 namespace rigid::batch {
+
+/// @addtogroup batch
+/// @{
 
 /// A read-only K x N array (one element per column, contiguous columns, any outer stride).
 template <class T, int K>
@@ -22,12 +26,18 @@ using Out = Eigen::Ref<Eigen::Matrix<typename detail::non_deduced<T>::type, K, E
 /// G::DoF), the vocabulary of SO3, SE3 and Euler themselves.
 template <class G>
 struct traits {
+  /// The scalar type (float or double).
   using Scalar = typename G::Scalar;
+  /// Stored scalars per element: the rows K of G's array (4 for SO3, 7 for SE3, 3 for Euler).
   static constexpr int params = G::num_parameters;
+  /// Tangent coordinates per element: the rows of its tangent array (3 for SO3, 6 for SE3).
   static constexpr int dof = G::DoF;
 };
 
+/// The scalar type of G (traits<G>::Scalar).
 template <class G>
 using scalar_t = typename traits<G>::Scalar;
+
+/// @}
 
 }  // namespace rigid::batch

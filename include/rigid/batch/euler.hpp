@@ -1,5 +1,6 @@
-// rigid::batch — the Euler-angle kernels: angles <-> matrix and angles <-> quaternion, over
-// 3xN arrays of angles in sequence order (see rigid/batch.hpp).
+/// @file
+/// rigid::batch — the Euler-angle kernels: angles <-> matrix and angles <-> quaternion, over
+/// 3xN arrays of angles in sequence order (see rigid/batch.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -21,6 +22,9 @@
 #include "rigid/quaternion.hpp"
 
 namespace rigid::batch {
+
+/// @addtogroup batch
+/// @{
 
 /// Each Euler-angle triple's rotation matrix (3xN in sequence order -> 9xN, column-major in
 /// the 9 rows), as Euler::matrix; non-finite angles give NaN. Throws only on a size mismatch.
@@ -169,5 +173,7 @@ template <class G, std::enable_if_t<detail::is_euler<G>, int> = 0>
 void from_matrix_unchecked(In<scalar_t<G>, 9> m, Out<scalar_t<G>, traits<G>::params> out) {
   detail::from_matrix_impl<G, false>(m, out, scalar_t<G>(0), "from_matrix_unchecked");
 }
+
+/// @}
 
 }  // namespace rigid::batch

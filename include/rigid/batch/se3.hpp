@@ -1,5 +1,6 @@
-// rigid::batch — the SE3 kernels: exp, log, compose and transform, over 7xN arrays of poses
-// (see rigid/batch.hpp).
+/// @file
+/// rigid::batch — the SE3 kernels: exp, log, compose and transform, over 7xN arrays of poses
+/// (see rigid/batch.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -21,6 +22,9 @@
 #include "rigid/se3.hpp"
 
 namespace rigid::batch {
+
+/// @addtogroup batch
+/// @{
 
 /// A std::vector<SE3<T>> as the 7xN array of its poses (qx, qy, qz, qw, tx, ty, tz), outer
 /// stride 8 (an SE3 stores one padding scalar), without a copy.
@@ -201,5 +205,7 @@ void transform(const G& pose, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
                                               o[2][j]);
                      });
 }
+
+/// @}
 
 }  // namespace rigid::batch

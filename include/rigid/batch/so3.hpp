@@ -1,5 +1,6 @@
-// rigid::batch — the SO3 kernels: exp, log, compose, inverse, normalize, rotate, and
-// quaternion <-> matrix, over 4xN arrays of unit quaternions (see rigid/batch.hpp).
+/// @file
+/// rigid::batch — the SO3 kernels: exp, log, compose, inverse, normalize, rotate, and
+/// quaternion <-> matrix, over 4xN arrays of unit quaternions (see rigid/batch.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -21,6 +22,9 @@
 #include "rigid/so3.hpp"
 
 namespace rigid::batch {
+
+/// @addtogroup batch
+/// @{
 
 /// A std::vector<SO3<T>> as the 4xN array of its quaternions (x, y, z, w), without a copy.
 template <class T>
@@ -307,5 +311,7 @@ template <class G, std::enable_if_t<detail::is_so3<G>, int> = 0>
 void from_matrix_unchecked(In<scalar_t<G>, 9> m, Out<scalar_t<G>, traits<G>::params> out) {
   detail::from_matrix_impl<G, false>(m, out, scalar_t<G>(0), "from_matrix_unchecked");
 }
+
+/// @}
 
 }  // namespace rigid::batch
