@@ -2,6 +2,9 @@
 /// rigid — the library's version, the one place it is written (CMake's project() reads it).
 #pragma once
 
+/// @addtogroup common
+/// @{
+
 /// Major version: incremented by changes that break the API (semantic versioning).
 #define RIGID_VERSION_MAJOR 0
 /// Minor version: incremented by additions that keep the API compatible.
@@ -22,3 +25,5 @@
   RIGID_DETAIL_VERSION_STR(RIGID_VERSION_MAJOR)                                   \
   "." RIGID_DETAIL_VERSION_STR(RIGID_VERSION_MINOR) "." RIGID_DETAIL_VERSION_STR( \
       RIGID_VERSION_PATCH)
+
+/// @}
