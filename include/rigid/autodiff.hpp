@@ -1,14 +1,14 @@
 /// @file
 /// rigid — the functions that Eigen::AutoDiffScalar lacks and rigid calls.
-//
-// rigid's templates take any scalar whose functions are found by argument-dependent lookup
-// (ceres::Jet, float, double, ...). Eigen's forward-mode AutoDiffScalar (unsupported/Eigen/
-// AutoDiff, Drake's AutoDiffXd) declares sqrt, sin, cos, atan2, abs, ... but not atan,
-// isfinite, isinf, isnan or floor, which rigid's logarithms, validating factories and angle
-// wrapping call (Eigen's own `allFinite()` needs isfinite too). This header declares them in
-// namespace Eigen. Not included by rigid/rigid.hpp: include it once, before instantiating
-// rigid's templates with an AutoDiffScalar. Drake declares the classification functions and
-// floor in drake/common/autodiff_overloads.h; there, include that header instead.
+///
+/// rigid's templates take any scalar whose functions are found by argument-dependent lookup
+/// (ceres::Jet, float, double, ...). Eigen's forward-mode AutoDiffScalar (unsupported/Eigen/
+/// AutoDiff, Drake's AutoDiffXd) declares sqrt, sin, cos, atan2, abs, ... but not atan,
+/// isfinite, isinf, isnan or floor, which rigid's logarithms, validating factories and angle
+/// wrapping call (Eigen's own `allFinite()` needs isfinite too). This header declares them in
+/// namespace Eigen. Not included by rigid/rigid.hpp: include it once, before instantiating
+/// rigid's templates with an AutoDiffScalar. Drake declares the classification functions and
+/// floor in drake/common/autodiff_overloads.h; there, include that header instead.
 #pragma once
 
 #include <Eigen/Core>  // unsupported/Eigen/AutoDiff needs it first

@@ -7,12 +7,18 @@
 ///
 /// Layouts (the memory of rigid's types, so a parameter block is viewed in place with
 /// Eigen::Map<SO3d> / Eigen::Map<SE3d>):
-///   SO3: ambient 4 = (qx, qy, qz, qw), a unit Hamilton quaternion; tangent 3 = w.
-///   SE3: ambient 7 = (qx, qy, qz, qw, tx, ty, tz); tangent 6 = (v, w), linear part first.
+///
+///     SO3: ambient 4 = (qx, qy, qz, qw), a unit Hamilton quaternion; tangent 3 = w.
+///     SE3: ambient 7 = (qx, qy, qz, qw, tx, ty, tz); tangent 6 = (v, w), linear part first.
+///
 /// Perturbation: SO3Manifold, SE3Manifold are right-perturbation manifolds,
-///   Plus(X, tau) = X exp(tau), Minus(Y, X) = log(X^-1 Y);
+///
+///     Plus(X, tau) = X exp(tau), Minus(Y, X) = log(X^-1 Y);
+///
 /// SO3LeftManifold, SE3LeftManifold the left ones,
-///   Plus(X, tau) = exp(tau) X, Minus(Y, X) = log(Y X^-1).
+///
+///     Plus(X, tau) = exp(tau) X, Minus(Y, X) = log(Y X^-1).
+///
 /// See docs/ceres.md for the mapping to Ceres's, Sophus's and manif's manifolds.
 #pragma once
 

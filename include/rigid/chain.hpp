@@ -96,7 +96,9 @@ Vector6<typename DerivedA::Scalar> helical_screw(const Eigen::MatrixBase<Derived
 /// A serial chain in product-of-exponentials form (Brockett; Lynch & Park, "Modern Robotics"
 /// ch. 4-5): screw axes S_1..S_n in the space frame at the home configuration and the home
 /// pose M of the end effector. Joint values q give
-///   T(q) = exp(S_1 q_1) ... exp(S_n q_n) M,
+///
+///     T(q) = exp(S_1 q_1) ... exp(S_n q_n) M,
+///
 /// the space Jacobian J_s (column i = Ad_{exp(S_1 q_1) ... exp(S_{i-1} q_{i-1})} S_i, so that
 /// the spatial twist vee(Tdot T^-1) = J_s qdot) and the body Jacobian J_b = Ad_{T^-1} J_s
 /// (vee(T^-1 Tdot) = J_b qdot). Twists are ordered (v, w).

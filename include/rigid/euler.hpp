@@ -1,22 +1,24 @@
 /// @file
 /// rigid::Euler — Euler angles of the 12 intrinsic axis sequences, with honest gimbal lock.
-//
-// Convention (binding, docs/conventions.md): an intrinsic sequence a-b-c (rotations about the
-// moving axes) with angles (al, be, ga) is the rotation R = R_a(al) R_b(be) R_c(ga); angles are
-// stored and passed in sequence order. Tait-Bryan sequences have three distinct axes, proper
-// Euler sequences repeat the first axis last. The principal solution has al, ga in (-pi, pi]
-// and be in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper), as SciPy's
-// `Rotation.as_euler` for upper-case sequences. At gimbal lock (be = +-pi/2, or be in {0, pi})
-// the principal solution sets ga = 0 and puts the free angle into al.
-//
-// One mechanism serves all 12 sequences. With i, j the first two axes, k = 3 - i - j the
-// remaining one and e = +1 if (i, j, k) is a cyclic permutation of (x, y, z), else -1, the
-// rotation P = [e_i, e_j, e k] (columns) carries the reference sequences onto the sequence:
-//   Tait-Bryan:  R_i(al) R_j(be) R_k(ga) = P R_x(al) R_y(be) R_z(e ga) P^T,
-//   proper:      R_i(al) R_j(be) R_i(ga) = P R_x(al) R_y(be) R_x(ga) P^T.
-// Every formula is written once for x-y-z / x-y-x; the axis permutation and the signs are
-// compile-time constants that the compiler folds away, so that e.g. EulerZXY compiles to the
-// same code as a hand-written Z-X-Y closed form.
+///
+/// Convention (binding, docs/conventions.md): an intrinsic sequence a-b-c (rotations about the
+/// moving axes) with angles (al, be, ga) is the rotation R = R_a(al) R_b(be) R_c(ga); angles are
+/// stored and passed in sequence order. Tait-Bryan sequences have three distinct axes, proper
+/// Euler sequences repeat the first axis last. The principal solution has al, ga in (-pi, pi]
+/// and be in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] (proper), as SciPy's
+/// `Rotation.as_euler` for upper-case sequences. At gimbal lock (be = +-pi/2, or be in {0, pi})
+/// the principal solution sets ga = 0 and puts the free angle into al.
+///
+/// One mechanism serves all 12 sequences. With i, j the first two axes, k = 3 - i - j the
+/// remaining one and e = +1 if (i, j, k) is a cyclic permutation of (x, y, z), else -1, the
+/// rotation P = [e_i, e_j, e k] (columns) carries the reference sequences onto the sequence:
+///
+///     Tait-Bryan:  R_i(al) R_j(be) R_k(ga) = P R_x(al) R_y(be) R_z(e ga) P^T,
+///     proper:      R_i(al) R_j(be) R_i(ga) = P R_x(al) R_y(be) R_x(ga) P^T.
+///
+/// Every formula is written once for x-y-z / x-y-x; the axis permutation and the signs are
+/// compile-time constants that the compiler folds away, so that e.g. EulerZXY compiles to the
+/// same code as a hand-written Z-X-Y closed form.
 #pragma once
 
 #include <Eigen/Core>
@@ -55,8 +57,8 @@ template <class T, int A0, int A1, int A2>
 class Euler;
 
 // Tait-Bryan sequences (three distinct axes): be in [-pi/2, pi/2], locked at be = +-pi/2.
-/// The 12 sequences over the scalar T, named in sequence order: EulerZXY<T> is
-/// Euler<T, 2, 0, 1>, R = Rz(al) Rx(be) Ry(ga). Tait-Bryan (three distinct axes: XYZ, XZY,
+/// The 12 sequences over the scalar T, named in sequence order. EulerZXY<T> is
+/// Euler<T, 2, 0, 1>: R = Rz(al) Rx(be) Ry(ga). Tait-Bryan (three distinct axes: XYZ, XZY,
 /// YXZ, YZX, ZXY, ZYX): be in [-pi/2, pi/2], locked at be = +-pi/2. Proper (first axis =
 /// last: XYX, XZX, YXY, YZY, ZXZ, ZYZ): be in [0, pi], locked at be = 0 and pi.
 ///@{

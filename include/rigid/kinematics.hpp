@@ -3,15 +3,17 @@
 /// integration for constant rates (SO3, unit quaternions, SE3), a fourth-order Lie-group
 /// integrator for time-varying rates, twists of moving frames and point kinematics in a moving
 /// frame.
-//
-// Conventions (docs/conventions.md, "Angular velocity"): for the orientation R = R_w_b of a body
-// frame b in a world (spatial) frame w,
-//   body    w_b = vee(R^T Rdot),  Rdot = R hat(w_b),
-//   spatial w_s = vee(Rdot R^T),  Rdot = hat(w_s) R,   w_s = R w_b,
-//   qdot = 1/2 q (0, w_b) = 1/2 (0, w_s) q   (Hamilton quaternions),
-// and for a pose T = T_w_b the body twist xi_b = vee(T^-1 Tdot), the spatial twist
-// xi_s = vee(Tdot T^-1), xi_s = Ad_T xi_b, twists ordered linear part first: xi = (v, w).
-// Radians, seconds, metres.
+///
+/// Conventions (docs/conventions.md, "Angular velocity"): for the orientation R = R_w_b of a body
+/// frame b in a world (spatial) frame w,
+///
+///     body    w_b = vee(R^T Rdot),  Rdot = R hat(w_b),
+///     spatial w_s = vee(Rdot R^T),  Rdot = hat(w_s) R,   w_s = R w_b,
+///     qdot = 1/2 q (0, w_b) = 1/2 (0, w_s) q   (Hamilton quaternions),
+///
+/// and for a pose T = T_w_b the body twist xi_b = vee(T^-1 Tdot), the spatial twist
+/// xi_s = vee(Tdot T^-1), xi_s = Ad_T xi_b, twists ordered linear part first: xi = (v, w).
+/// Radians, seconds, metres.
 #pragma once
 
 #include <Eigen/Core>
@@ -398,9 +400,11 @@ SE3<typename SE3Base<OtherDerived>::Scalar> integrate_spatial_twist(
 /// One step of Runge-Kutta-Munthe-Kaas of order 4 (RKMK4) for Rdot = R hat(w_b(t, R)): the
 /// classical RK4 tableau applied to u' = dexp_u^-1 w_b in the Lie algebra, for
 /// R(t + s) = R exp(u(s)), u(0) = 0:
-///   k1 = w(t, R),  k2 = J_r^-1(h/2 k1) w(t + h/2, R exp(h/2 k1)),
-///   k3 = J_r^-1(h/2 k2) w(t + h/2, R exp(h/2 k2)),  k4 = J_r^-1(h k3) w(t + h, R exp(h k3)),
-///   R(t + h) = R exp(h/6 (k1 + 2 k2 + 2 k3 + k4)),
+///
+///     k1 = w(t, R),  k2 = J_r^-1(h/2 k1) w(t + h/2, R exp(h/2 k1)),
+///     k3 = J_r^-1(h/2 k2) w(t + h/2, R exp(h/2 k2)),  k4 = J_r^-1(h k3) w(t + h, R exp(h k3)),
+///     R(t + h) = R exp(h/6 (k1 + 2 k2 + 2 k3 + k4)),
+///
 /// with J_r^-1(u) w = w + u x w/2 + u x (u x w)/12 (enough for order 4).
 /// Why RKMK4: every stage is R exp(u), so the state is a rotation at every stage (no
 /// projection, no drift off SO3); the rate may depend on the attitude as well as on time (as

@@ -1,15 +1,17 @@
 /// @file
 /// rigid::RigidBody — mass properties and the Newton-Euler equations of a free rigid body,
 /// with inertia-tensor helpers (rotation, parallel-axis shift, principal axes, validity).
-//
-// The state is (p_w, v_w, R_w_b, w_b): the centre of mass's position and velocity in world
-// axes, the orientation of the body frame b (origin at the centre of mass) in the world, and
-// the body angular velocity w_b = vee(R^T Rdot). The equations (the lecture notes'
-// Newton-Euler equations) are
-//   m p_ddot = F_w,   R_dot = R hat(w_b),   I w_b_dot + w_b x (I w_b) = M_b,
-// with I the inertia tensor about the centre of mass in body axes (any symmetric positive
-// definite tensor, not only a principal one), F_w the resultant force in world axes and M_b
-// the resultant moment about the centre of mass in body axes. SI units.
+///
+/// The state is (p_w, v_w, R_w_b, w_b): the centre of mass's position and velocity in world
+/// axes, the orientation of the body frame b (origin at the centre of mass) in the world, and
+/// the body angular velocity w_b = vee(R^T Rdot). The equations (the lecture notes'
+/// Newton-Euler equations) are
+///
+///     m p_ddot = F_w,   R_dot = R hat(w_b),   I w_b_dot + w_b x (I w_b) = M_b,
+///
+/// with I the inertia tensor about the centre of mass in body axes (any symmetric positive
+/// definite tensor, not only a principal one), F_w the resultant force in world axes and M_b
+/// the resultant moment about the centre of mass in body axes. SI units.
 #pragma once
 
 #include <Eigen/Core>
