@@ -38,7 +38,7 @@ struct KarcherOptions {
 /// the last one.
 template <class G>
 struct KarcherResult {
-  /// The mean: the fixed point of the barycentre equation sum_i log(mean^-1 X_i) = 0.
+  /// The mean: the fixed point of the barycentre equation sum_i w_i log(mean^-1 X_i) = 0.
   G mean;
   /// The number of Newton steps taken.
   int iterations = 0;
