@@ -134,10 +134,13 @@ TEST(MigrationEigen, UmeyamaScalesByDefault) {
   const SO3d r = SO3d::random(gen);
   const Eigen::Vector3d t(0.5, -2.0, 1.0);
   const double s = 1.7;
-  Eigen::Matrix3Xd a = Eigen::Matrix3Xd::Random(3, 20);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  Eigen::Matrix3Xd a(3, 20);
   Eigen::Matrix3Xd b(3, 20);
-  for (int i = 0; i < 20; ++i)
+  for (int i = 0; i < 20; ++i) {
+    a.col(i) = Eigen::Vector3d(coordinate(gen), coordinate(gen), coordinate(gen));
     b.col(i) = s * (r * a.col(i)) + t + Eigen::Vector3d(noise(gen), noise(gen), noise(gen));
+  }
   const Eigen::Matrix4d eigen = Eigen::umeyama(a, b);  // with scaling
   const auto fit = rigid::align_points(a, b, {}, true);
   EXPECT_LE((fit.scale * fit.pose.rotation().matrix() - eigen.topLeftCorner<3, 3>())
