@@ -382,6 +382,14 @@ TYPED_TEST(AlgoTest, AlignVectorsSingleAndExactlyDetermined) {
 // align_points.
 // ---------------------------------------------------------------------------------------------
 
+/// n points with coordinates uniform in [-s, s], from the seeded generator.
+template <class T, class G>
+rigid::Matrix3X<T> random_points(G& g, Eigen::Index n, double s = 1.0) {
+  rigid::Matrix3X<T> a(3, n);
+  for (Eigen::Index i = 0; i < n; ++i) a.col(i) = rigid_test::random_vec<T, 3>(g, s);
+  return a;
+}
+
 /// b = s R a + t computed in long double, rounded to T.
 template <class T>
 rigid::Matrix3X<T> apply_ld(const rigid::SE3<T>& pose, T s, const rigid::Matrix3X<T>& a) {
@@ -401,7 +409,7 @@ TEST(AlignPoints, MatchesEigenUmeyama) {
   for (double coord : {1.0, 1e3, 1e6}) {
     for (int n : {3, 10, 100, 1000}) {
       for (bool scaled : {false, true}) {
-        const rigid::Matrix3X<double> a = rigid::Matrix3X<double>::Random(3, n) * coord;
+        const rigid::Matrix3X<double> a = random_points<double>(g, n, coord);
         const auto pose = rigid::SE3d::random(g, coord);
         rigid::Matrix3X<double> b = apply_ld(pose, scaled ? 1.7 : 1.0, a);
         for (Eigen::Index i = 0; i < n; ++i)
@@ -432,7 +440,7 @@ TYPED_TEST(AlgoTest, AlignPointsRecoversNoiselessMotion) {
   auto g = make_rng(10);
   for (int n = 0; n < 40; ++n) {
     const auto pose = rigid::SE3<T>::random(g, T(2));
-    rigid::Matrix3X<T> a = rigid::Matrix3X<double>::Random(3, 20).cast<T>();
+    rigid::Matrix3X<T> a = random_points<T>(g, 20);
     if (n % 2) a.row(2).setZero();  // planar
     const auto r = rigid::align_points(a, apply_ld(pose, T(1), a));
     EXPECT_GE(r.rank, 2);
@@ -462,7 +470,7 @@ TYPED_TEST(AlgoTest, AlignPointsRecoversNoiselessMotion) {
   // bounds what any method can recover; double gets within a few of it.
   if (std::is_same_v<T, double>) {
     const auto pose = rigid::SE3<T>::random(g, T(1e6));
-    rigid::Matrix3X<T> a = rigid::Matrix3X<T>::Random(3, 50);
+    rigid::Matrix3X<T> a = random_points<T>(g, 50);
     a.colwise() += rigid::Vector3<T>(T(1e6), T(-2e6), T(3e6));
     const auto r = rigid::align_points(a, apply_ld(pose, T(1), a));
     EXPECT_LT(angle_between(rigid::SO3<T>(r.pose.rotation()), rigid::SO3<T>(pose.rotation())),
@@ -470,11 +478,72 @@ TYPED_TEST(AlgoTest, AlignPointsRecoversNoiselessMotion) {
   }
 }
 
+// Ill-conditioned sets: nearly collinear (spread ratios down to 3e-4, the line in a random
+// direction), nearly planar, 1e6-scale coordinates, 1e6 offsets of a unit spread. With H the
+// centred cross-covariance and s0 >= s1 >= |s2| its sign-corrected singular values, Horn's
+// matrix has the eigenvalue gap 2 (s1 + s2) below its largest, 2 (s0 + s1 + s2), so the
+// optimal rotation is determined to eps k with k = s0 / (s1 + s2) (and to eps k |offset| /
+// spread when the centring loses digits): align_points stays within 8 eps k of the optimum,
+// computed by Eigen::umeyama in long double on the same double input, and as close to Eigen's
+// umeyama in double, which reaches the same bound by an SVD.
+TEST(AlignPoints, IllConditionedSetsMeetTheConditioningBound) {
+  auto g = make_rng(13);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  struct Shape {
+    double sx, sy, sz, offset;
+  };
+  std::vector<Shape> shapes;
+  for (double d : {1e-1, 1e-2, 3e-3, 1e-3, 3e-4}) shapes.push_back({1.0, d, d, 0.0});
+  for (double d : {1e-2, 1e-4, 1e-6}) shapes.push_back({1.0, 1.0, d, 0.0});
+  shapes.push_back({1e6, 1e6, 1e6, 0.0});
+  shapes.push_back({1e6, 1e3, 1e3, 0.0});
+  shapes.push_back({1.0, 1.0, 1.0, 1e6});
+  shapes.push_back({1.0, 1e-2, 1e-2, 1e6});
+  for (const Shape& sh : shapes) {
+    for (int trial = 0; trial < 10; ++trial) {
+      const Eigen::Index n = 40;
+      rigid::Matrix3X<double> a = random_points<double>(g, n);
+      a.row(0) *= sh.sx;
+      a.row(1) *= sh.sy;
+      a.row(2) *= sh.sz;
+      a = rigid::SO3d::random(g).matrix() * a;
+      a.colwise() += rigid::Vector3<double>(1, -2, 3) * sh.offset;
+      const auto pose = rigid::SE3d::random(g, 2.0);
+      rigid::Matrix3X<double> b = apply_ld(pose, 1.0, a);
+      for (Eigen::Index i = 0; i < n; ++i)
+        for (int k = 0; k < 3; ++k) b(k, i) += 1e-3 * sh.sz * noise(g);
+      const auto r = rigid::align_points(a, b);
+
+      using ML = Eigen::Matrix<LD, 3, Eigen::Dynamic>;
+      const ML al = a.cast<LD>(), bl = b.cast<LD>();
+      const Eigen::Matrix<LD, 4, 4> e = Eigen::umeyama(al, bl, false);
+      const rigid::SO3<LD> opt = rigid::SO3<LD>::from_matrix(e.topLeftCorner<3, 3>().eval());
+      const Eigen::Matrix<LD, 3, 1> ma = al.rowwise().mean(), mb = bl.rowwise().mean();
+      const Eigen::Matrix<LD, 3, 3> h = (bl.colwise() - mb) * (al.colwise() - ma).transpose();
+      const Eigen::JacobiSVD<Eigen::Matrix<LD, 3, 3>> svd(h);
+      const auto sv = svd.singularValues();
+      const LD k = sv(0) / (sv(1) + sv(2));
+      const LD spread = std::max({sh.sx, sh.sy, sh.sz});
+      const LD bound = 8 * LD(eps<double>()) * k * (1 + LD(sh.offset) / spread);
+
+      const LD err = rigid::distance(rigid::SO3<LD>(r.pose.rotation().cast<LD>()), opt);
+      EXPECT_LT(err, bound) << "spread " << sh.sx << " " << sh.sy << " " << sh.sz << " offset "
+                            << sh.offset << " k " << double(k);
+      const Eigen::Matrix4d ed = Eigen::umeyama(a, b, false);
+      const LD err_eigen =
+          rigid::distance(rigid::SO3<LD>(r.pose.rotation().cast<LD>()),
+                          rigid::SO3<LD>::from_matrix(ed.topLeftCorner<3, 3>().cast<LD>().eval()));
+      EXPECT_LT(err_eigen, 2 * bound);
+    }
+  }
+}
+
 // Mirror images (in the least-spread axis z, and in the widest x): the fit is a proper
 // rotation (det +1), the Kabsch-corrected one that Eigen::umeyama finds too.
 TYPED_TEST(AlgoTest, AlignPointsHandlesReflections) {
   using T = TypeParam;
-  rigid::Matrix3X<T> a = rigid::Matrix3X<double>::Random(3, 30).cast<T>();
+  auto g = make_rng(12);
+  rigid::Matrix3X<T> a = random_points<T>(g, 30);
   a.row(0) *= T(4);
   a.row(1) *= T(2);
   a.row(2) *= T(0.1);

@@ -137,38 +137,59 @@ bool horn_rotation(const Matrix3<T>& h, SO3<T>& r, T& l) noexcept {
     l -= step;
     if (abs(step) <= T(4) * epsilon<T>() * l) break;
   }
-  const Matrix4<T> a = n - l * Matrix4<T>::Identity();
   // adj(A) = kappa q q^T with kappa = prod (l_j - l): its largest diagonal entry (a principal
   // 3x3 minor) marks the largest |q_j|, and its column j holds the cofactors C_ij =
   // (-1)^(i+j) M_ij (M_ij: the minor without row i and column j; A is symmetric).
   static constexpr int rest[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
-  const auto minor = [&a](int i, int j) {
-    const int* r3 = rest[i];
-    const int* c3 = rest[j];
-    return a(r3[0], c3[0]) *
-               (a(r3[1], c3[1]) * a(r3[2], c3[2]) - a(r3[1], c3[2]) * a(r3[2], c3[1])) -
-           a(r3[0], c3[1]) *
-               (a(r3[1], c3[0]) * a(r3[2], c3[2]) - a(r3[1], c3[2]) * a(r3[2], c3[0])) +
-           a(r3[0], c3[2]) *
-               (a(r3[1], c3[0]) * a(r3[2], c3[1]) - a(r3[1], c3[1]) * a(r3[2], c3[0]));
-  };
-  int jmax = 0;
-  T dmax = T(0);
-  for (int j = 0; j < 4; ++j) {
-    const T d = abs(minor(j, j));
-    if (d > dmax) {
-      dmax = d;
-      jmax = j;
+  const auto adjugate_column = [&n](T lambda, Vector4<T>& col) {
+    using std::abs;
+    const Matrix4<T> a = n - lambda * Matrix4<T>::Identity();
+    const auto minor = [&a](int i, int j) {
+      const int* r3 = rest[i];
+      const int* c3 = rest[j];
+      return a(r3[0], c3[0]) *
+                 (a(r3[1], c3[1]) * a(r3[2], c3[2]) - a(r3[1], c3[2]) * a(r3[2], c3[1])) -
+             a(r3[0], c3[1]) *
+                 (a(r3[1], c3[0]) * a(r3[2], c3[2]) - a(r3[1], c3[2]) * a(r3[2], c3[0])) +
+             a(r3[0], c3[2]) *
+                 (a(r3[1], c3[0]) * a(r3[2], c3[1]) - a(r3[1], c3[1]) * a(r3[2], c3[0]));
+    };
+    int jmax = 0;
+    T dmax = T(0);
+    for (int j = 0; j < 4; ++j) {
+      const T d = abs(minor(j, j));
+      if (d > dmax) {
+        dmax = d;
+        jmax = j;
+      }
     }
-  }
+    for (int i = 0; i < 4; ++i) col(i) = ((i + jmax) % 2 ? T(-1) : T(1)) * minor(i, jmax);
+  };
   Vector4<T> best;
-  for (int i = 0; i < 4; ++i) best(i) = ((i + jmax) % 2 ? T(-1) : T(1)) * minor(i, jmax);
+  adjugate_column(l, best);
   const T best2 = best.squaredNorm();
-  // |column| = |prod (l_j - l)| |q_j| with max_j |q_j| >= 1/2; the other l_j lie within 2 l.
+  // |column| = |prod (l_j - l)| |q_j| with max_j |q_j| >= 1/2; the other l_j lie within 2 l,
+  // so the column's norm over (2 l)^3 bounds the relative gap 1 / k = (l - l_2) / (2 l).
   const T scale = T(2) * l;
-  if (!(l > T(0)) || !(sqrt(best2) > T(0.5) * default_tolerance<T>() * scale * scale * scale))
+  using std::cbrt;
+  if (!(l > T(0)) || !(sqrt(best2) > T(0.5) * cbrt(epsilon<T>()) * scale * scale * scale))
     return false;
   best /= sqrt(best2);
+  // The root of the quartic carries an error of eps |N| / gap (its derivative at l is
+  // kappa = prod (l_j - l)), and the adjugate column turns by that error over the gap again:
+  // eps |N|^2 / gap^2. The Rayleigh quotient of the column is accurate to the square of the
+  // column's error, so the column recomputed from it is determined to eps |N| / gap, what the
+  // eigenvector's conditioning allows.
+  const T rayleigh = best.dot(n * best);
+  if (rayleigh > T(0)) {
+    Vector4<T> refined;
+    adjugate_column(rayleigh, refined);
+    const T refined2 = refined.squaredNorm();
+    if (refined2 > T(0) && refined2 < std::numeric_limits<T>::infinity()) {
+      l = rayleigh;
+      best = refined / sqrt(refined2);
+    }
+  }
   if (best(0) < T(0)) best = -best;
   r = SO3<T>::from_quaternion_unchecked(
       Quaternion<T>::from_wxyz(best(0), best(1), best(2), best(3)));
