@@ -13,4 +13,5 @@
 #include "rigid/se3.hpp"
 #include "rigid/slerp.hpp"
 #include "rigid/so3.hpp"
+#include "rigid/spline.hpp"
 #include "rigid/version.hpp"
