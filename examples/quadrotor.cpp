@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "rigid/rigid.hpp"
 
@@ -31,11 +32,45 @@ struct Params {
   double max_tilt = 30;                 // commanded roll/pitch limit (deg)
 };
 
-/// The desired trajectory at t: position, velocity, acceleration, yaw.
+/// The desired trajectory at t: position, velocity, acceleration (world), yaw, and the
+/// feed-forward body angular velocity and acceleration of the reference attitude.
 struct Target {
   Vec3 r = Vec3::Zero(), v = Vec3::Zero(), a = Vec3::Zero();
   double yaw = 0;
+  Vec3 w_b = Vec3::Zero(), dw_b = Vec3::Zero();
 };
+
+/// The `--trajectory spline` reference: a cubic rigid::SE3Spline over `points` poses on a
+/// figure eight of half-width `size` (m), heading swinging by +-0.6 rad, knots every `knot`
+/// seconds, starting at t = 0. Its control poses turn about world z only, so the reference
+/// attitude is a pure yaw.
+rigid::SE3Spline<double> figure_eight(double size, double knot, int points) {
+  std::vector<rigid::SE3d> poses;
+  for (int m = 0; m < points; ++m) {
+    const double th = 2 * rigid::pi<double>() * (m - 1) / 8.0;
+    poses.emplace_back(rigid::SO3d::rot_z(0.6 * std::sin(th)),
+                       Vec3(size * std::sin(th), size * std::sin(th) * std::cos(th),
+                            0.2 * size * (1 - std::cos(th))));
+  }
+  return rigid::SE3Spline<double>(poses, knot, 0.0);
+}
+
+/// The reference of the spline at t: the pose's origin with its world velocity R v and
+/// acceleration R (dv/dt + w x v) from the body twist (v, w) and its derivative, the yaw of
+/// the pose, and the spline's body angular velocity and acceleration as feed-forward.
+Target spline_target(const rigid::SE3Spline<double>& spline, double t) {
+  const auto e = spline.evaluate(std::clamp(t, spline.t_min(), spline.t_max()));
+  const rigid::SO3d r = e.value.rotation();
+  const Vec3 v = e.velocity.head<3>(), w = e.velocity.tail<3>();
+  Target g;
+  g.r = e.value.translation();
+  g.v = r * v;
+  g.a = r * Vec3(e.acceleration.head<3>() + w.cross(v));
+  g.yaw = rigid::EulerZXYd::from_so3(r).yaw();
+  g.w_b = w;
+  g.dw_b = e.acceleration.tail<3>();
+  return g;
+}
 
 /// Rotor speeds (rad/s) realising thrust u1 and body moments M within 0 <= w_i <= w_max, by
 /// inverting u1 = sum F_i, M = (L (F2 - F4), L (F3 - F1), g (F1 - F2 + F3 - F4)), g = k_M/k_F.
@@ -85,9 +120,12 @@ std::array<double, 4> control(const Params& p, const Body& body, const State& s,
   const double roll_c = std::clamp((acc[0] * sy - acc[1] * cy) / p.g, -lim, lim);
   const double pitch_c = planar ? 0 : std::clamp((acc[0] * cy + acc[1] * sy) / p.g, -lim, lim);
   const double yaw_c = planar ? 0 : t.yaw;
-  const Vec3 alpha(p.kp_att * (roll_c - e.roll()) - p.kd_att * s.w_b[0],
-                   p.kp_att * (pitch_c - e.pitch()) - p.kd_att * s.w_b[1],
-                   p.kp_yaw * wrap_pi(yaw_c - e.yaw()) - p.kd_yaw * s.w_b[2]);
+  // Rate errors against the reference's body angular velocity, plus its angular acceleration
+  // (both zero except on the spline).
+  const Vec3 alpha(
+      p.kp_att * (roll_c - e.roll()) + p.kd_att * (t.w_b[0] - s.w_b[0]) + t.dw_b[0],
+      p.kp_att * (pitch_c - e.pitch()) + p.kd_att * (t.w_b[1] - s.w_b[1]) + t.dw_b[1],
+      p.kp_yaw * wrap_pi(yaw_c - e.yaw()) + p.kd_yaw * (t.w_b[2] - s.w_b[2]) + t.dw_b[2]);
   Vec3 m = body.inertia() * alpha;
   if (planar) m[1] = m[2] = 0;
   return rotor_speeds(p, u1, m);
@@ -112,9 +150,15 @@ int main(int argc, char** argv) {
   double duration = 0, dt = 0.002, sample = 0.01, step_size = 0.5, radius = 0.5, rate = 1.0;
   double roll0 = 0, pitch0 = 0, yaw0 = 0;
   bool planar = false;
-  app.add_option("--trajectory", trajectory, "hover, step or circle")
-      ->check(CLI::IsMember({"hover", "step", "circle"}))
+  double knot = 1.0;
+  bool no_feedforward = false;
+  app.add_option("--trajectory", trajectory,
+                 "hover, step, circle, or spline (a cubic SE3 B-spline figure eight with yaw)")
+      ->check(CLI::IsMember({"hover", "step", "circle", "spline"}))
       ->capture_default_str();
+  app.add_option("--knot", knot, "spline: knot spacing (s)")->capture_default_str();
+  app.add_flag("--no-feedforward", no_feedforward,
+               "spline: without the angular velocity and acceleration feed-forward");
   app.add_flag("--planar", planar, "the notes' planar (y, z, phi) model");
   app.add_option("--duration", duration, "seconds (default 6; circle 4 turns)");
   app.add_option("--dt", dt, "integration and control step (s)")->capture_default_str();
@@ -122,7 +166,8 @@ int main(int argc, char** argv) {
   app.add_option("--output,-o", output, "CSV file, - for stdout")->capture_default_str();
   app.add_option("--step", step_size, "step: target (s, s, s/2) in 3D, (s, s/2) planar (m)")
       ->capture_default_str();
-  app.add_option("--radius", radius, "circle radius (m)")->capture_default_str();
+  app.add_option("--radius", radius, "circle radius; spline: figure-eight half-width (m)")
+      ->capture_default_str();
   app.add_option("--rate", rate, "circle angular rate (rad/s)")->capture_default_str();
   app.add_option("--roll0", roll0, "initial roll (deg)")->capture_default_str();
   app.add_option("--pitch0", pitch0, "initial pitch (deg)")->capture_default_str();
@@ -152,7 +197,16 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   const double pi = rigid::pi<double>(), deg = pi / 180;
-  if (duration <= 0) duration = trajectory == "circle" ? 4 * 2 * pi / rate : 6;
+  // The spline: 8 knots a lap, two laps (19 control poses, 16 segments).
+  const int spline_points = 19;
+  if (duration <= 0)
+    duration = trajectory == "circle"   ? 4 * 2 * pi / rate
+               : trajectory == "spline" ? (spline_points - 3) * knot
+                                        : 6;
+  if (trajectory == "spline" && !(knot > 0)) {
+    std::fprintf(stderr, "quadrotor-sim: need --knot > 0\n");
+    return 2;
+  }
   if (!(dt > 0) || !(sample >= dt) || !(duration / dt < 1e8)) {
     std::fprintf(stderr, "quadrotor-sim: need 0 < dt <= sample and duration/dt < 1e8\n");
     return 2;
@@ -160,9 +214,13 @@ int main(int argc, char** argv) {
 
   try {
     const Body body(p.mass, Vec3(p.ixx, p.iyy, p.izz).asDiagonal().toDenseMatrix());
+    const auto spline = figure_eight(radius, trajectory == "spline" ? knot : 1.0, spline_points);
     const auto target_at = [&](double t) {
       Target g;
-      if (trajectory == "step") {
+      if (trajectory == "spline") {
+        g = spline_target(spline, t);
+        if (no_feedforward) g.w_b = g.dw_b = Vec3::Zero();
+      } else if (trajectory == "step") {
         g.r =
             planar ? Vec3(0, step_size, step_size / 2) : Vec3(step_size, step_size, step_size / 2);
       } else if (trajectory == "circle") {
@@ -198,6 +256,7 @@ int main(int argc, char** argv) {
     const long n = std::lround(duration / dt);
     const long every = std::max(1L, std::lround(sample / dt));
     double max_tilt = 0, max_err = 0, settle_time = 0, max_w = 0, min_w = 1e300;
+    double max_yaw_err = 0;  // after the first knot (the start from rest)
     const Vec3 r_final_target = target_at(duration).r;
     const double tol_settle = trajectory == "step" ? 0.02 * step_size : 0.0;
     for (long k = 0; k <= n; ++k) {
@@ -211,6 +270,9 @@ int main(int argc, char** argv) {
       const double tilt = std::atan2(std::hypot(zb[0], zb[1]), zb[2]);
       max_tilt = std::max(max_tilt, tilt);
       max_err = std::max(max_err, err);
+      if (t >= knot)
+        max_yaw_err = std::max(
+            max_yaw_err, std::abs(wrap_pi(g.yaw - rigid::EulerZXYd::from_so3(s.R_w_b).yaw())));
       if (trajectory == "step" && err > tol_settle) settle_time = t;
       for (double wi : w) {
         max_w = std::max(max_w, wi);
@@ -246,6 +308,8 @@ int main(int argc, char** argv) {
     std::fprintf(summary, "max tilt: %.6g deg\n", max_tilt / deg);
     std::fprintf(summary, "rotor speeds: %.6g to %.6g rad/s\n", min_w, max_w);
     if (trajectory == "step") std::fprintf(summary, "settling time (2%%): %.4g s\n", settle_time);
+    if (trajectory == "spline")
+      std::fprintf(summary, "max yaw error after %g s: %.6g deg\n", knot, max_yaw_err / deg);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "quadrotor-sim: %s\n", e.what());
     return 2;

@@ -5,7 +5,8 @@ Usage: check_quadrotor.py <path to quadrotor-sim>. Tolerances (stated here and i
 report): exact hover holds to 1e-9 m with every rotor at sqrt(m g / (4 k_F)); a 10/-5/20 deg
 attitude upset returns to within 1 mm in 6 s; the 3D and planar steps settle to 2% in under
 3.5 s and end within 1 mm with tilt under the 30 deg command limit; the circle
-(r = 0.5 m, 1 rad/s) is tracked within 2 cm after the first turn. Standard library only.
+(r = 0.5 m, 1 rad/s) is tracked within 2 cm after the first turn; the spline figure eight's
+yaw lags by (kd/kp) psi_dot without the angular feed-forward and by under 5% of that with it. Standard library only.
 """
 import csv
 import math
@@ -82,6 +83,40 @@ if rows:
     errs = [math.hypot(q["x"] - r * math.cos(w * q["t"]), q["y"] - r * math.sin(w * q["t"]))
             for q in rows if q["t"] > 2 * math.pi / w]
     check(errs and max(errs) < 0.02, "circle tracking error %g" % max(errs or [1]))
+
+# The spline figure eight: 19 control poses with yaw psi_m = 0.6 sin(2 pi (m - 1) / 8), knots
+# 1 s apart, 16 s. Rotations about z commute, so the reference yaw is the scalar cubic
+# B-spline of psi_m, whose rate is sum_m B_m'(u) psi_(i+m) (per knot second). Without the
+# rate feed-forward, the yaw loop alpha = kp e - kd w has the ramp lag e = (kd / kp) psi_dot
+# (kp 50, kd 14: the defaults); with the spline's body rate and acceleration fed forward the
+# lag goes, so the error must fall far below that (to 5% of it).
+psi = [0.6 * math.sin(2 * math.pi * (m - 1) / 8) for m in range(19)]
+
+
+def psi_rate(t):
+    i = min(int(t), 15)
+    u = t - i
+    db = (-(1 - u) ** 2 / 2, (9 * u * u - 12 * u) / 6, (-9 * u * u + 6 * u + 3) / 6, u * u / 2)
+    return sum(db[m] * psi[i + m] for m in range(4))
+
+
+lag = math.degrees(14.0 / 50.0 * max(abs(psi_rate(k / 100.0)) for k in range(1601)))
+s_ff, rows = sim(["--trajectory", "spline"])
+s_no, _ = sim(["--trajectory", "spline", "--no-feedforward"])
+if rows and s_no:
+    check(len(rows) == 1601, "spline: 16 s at 0.01 s gives 1601 rows, got %d" % len(rows))
+    yaw_ff = num(s_ff, "max yaw error after 1 s")
+    yaw_no = num(s_no, "max yaw error after 1 s")
+    check(0.8 * lag < yaw_no < 1.05 * lag,
+          "spline without feed-forward: yaw lag %g deg, predicted (kd/kp) psi_dot = %g deg" %
+          (yaw_no, lag))
+    check(yaw_ff < 0.05 * lag, "spline with feed-forward: yaw error %g deg (lag %g)" %
+          (yaw_ff, lag))
+    # The path spans the figure eight's half-width 0.5 m (less the spline's smoothing).
+    xs = [q["x"] for q in rows]
+    check(0.4 < max(xs) < 0.5 and -0.5 < min(xs) < -0.4, "spline x range %g..%g" %
+          (min(xs), max(xs)))
+    check(num(s_ff, "final error") < 0.02, "spline final error %s" % s_ff["final error"])
 
 p = subprocess.run([EXE, "--dt", "0"], capture_output=True, text=True)
 check(p.returncode == 2, "bad --dt gives exit 2")
