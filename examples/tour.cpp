@@ -151,6 +151,19 @@ int main() {
   show_scalar("det E at phi = 90 =", e_sing.body_rate_matrix_rpy().determinant());
   std::printf("  Columns 2 and 3 coincide: pitch and yaw rates cannot be told apart.\n");
 
+  heading("B-spline on SO3: a cubic through yaw keyframes");
+  // Keyframes Rz(yaw_m) every 0.5 s. Rotations about one axis commute, so the SO3 spline is
+  // Rz of the scalar cubic B-spline of the yaws, and w_b = (0, 0, yaw rate).
+  const std::vector<double> yaws = {0, 0.2, 0.6, 1.2, 2.0, 3.0};
+  std::vector<SO3d> keys;
+  for (double y : yaws) keys.push_back(SO3d::rot_z(y));
+  const rigid::SO3Spline<double> spline(keys, 0.5, 0.0);
+  const auto sample = spline.evaluate(0.6);
+  std::printf("  yaws (0, 0.2, 0.6, 1.2, 2, 3) rad, knots every 0.5 s, t in [0, 1.5]; t = 0.6:\n");
+  show_scalar("yaw (rad) =", sample.value.log()[2]);
+  show_vec("w_b (rad/s) =", sample.velocity);
+  show_vec("dw_b/dt (rad/s^2) =", sample.acceleration);
+
   heading("Forward kinematics: the revolute-prismatic chain");
   const double l1 = 0.5, l2 = 0.3, l3 = 0.2, l4 = 0.1, q1 = pi / 6, q2 = 0.25;
   std::printf("  l1 = %g, l2 = %g, l3 = %g, l4 = %g; q1 = 30 deg, q2 = %g\n", l1, l2, l3, l4, q2);

@@ -176,6 +176,18 @@ expect("Forward kinematics", "M = T_03(0) =",
 expect("Forward kinematics", "T_03 = exp(S1 q1) exp(S2 q2) M =",
        [[c1, -s1, 0, -s1 * L], [s1, c1, 0, c1 * L], [0, 0, 1, 0.4 + 0.25], [0, 0, 0, 1]])
 
+# The cubic B-spline of the yaws (0, 0.2, 0.6, 1.2, 2, 3) at t = 0.6, knots 0.5 s apart:
+# segment 1, u = 0.2, basis (1-u)^3/6, (3u^3 - 6u^2 + 4)/6, (-3u^3 + 3u^2 + 3u + 1)/6, u^3/6
+# on yaws 0.2, 0.6, 1.2, 2.0 and its first and second derivatives over dt and dt^2.
+u, h, ys = 0.2, 0.5, (0.2, 0.6, 1.2, 2.0)
+b = ((1 - u) ** 3 / 6, (3 * u**3 - 6 * u**2 + 4) / 6, (-3 * u**3 + 3 * u**2 + 3 * u + 1) / 6,
+     u**3 / 6)
+db = (-(1 - u) ** 2 / 2, (9 * u**2 - 12 * u) / 6, (-9 * u**2 + 6 * u + 3) / 6, u**2 / 2)
+ddb = (1 - u, (18 * u - 12) / 6, (-18 * u + 6) / 6, u)
+expect("B-spline", "yaw (rad) =", sum(x * y for x, y in zip(b, ys)))
+expect("B-spline", "w_b (rad/s) =", (0, 0, sum(x * y for x, y in zip(db, ys)) / h))
+expect("B-spline", "dw_b/dt (rad/s^2) =", (0, 0, sum(x * y for x, y in zip(ddb, ys)) / h**2))
+
 for f in failures:
     print("FAIL:", f)
 print("%d failures, %d values parsed" % (len(failures), len(values)))
