@@ -58,7 +58,7 @@ void register_spline(const char* name) {
         }
         state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * ts.size()));
       },
-      2.0);
+      1.5);
   add(k + "/numdiff", [](benchmark::State& state) {
     static const auto s = make_spline<G>();
     const auto& ts = times(s);
