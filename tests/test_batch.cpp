@@ -237,20 +237,18 @@ TEST(BatchMath, Atan2Sweep) {
   // Every direction of the plane (a dense sweep of the angle, both axes, the octant
   // boundaries 7/16, 11/16, 1 of the reduction) at radii from 1e-300 to 1e300, in ulp of the
   // correctly rounded angle.
-  // Both variants: poly_atan2 (the log kernels) and poly_atan2_horner (the Euler kernels),
-  // and atan2 on VecD registers (the SO3 log kernel), each lane against the reference.
-  double worst = 0, worst3 = 0, worst_vec = 0;
+  // poly_atan2 on scalars and on VecD registers (the log and Euler kernels), each lane
+  // against the reference.
+  double worst = 0, worst_vec = 0;
   auto check = [&](double y, double x) {
     const Ref ref = std::atan2(Ref(y), Ref(x));
     const double r = rigid::detail::poly_atan2(y, x);
-    const double r3 = rigid::detail::poly_atan2_horner(y, x);
     // The first-quadrant variant (the log kernels) drops cases, not operations: bit for bit.
     if (x >= 0 && y >= 0 && !std::signbit(x) && !std::signbit(y)) {
       EXPECT_EQ(rigid::detail::poly_atan2<true>(y, x), r)
           << "atan2<true>(" << y << ", " << x << ")";
     }
     worst = std::max(worst, double(std::abs(Ref(r) - ref) / Ref(ulp_of(ref))));
-    worst3 = std::max(worst3, double(std::abs(Ref(r3) - ref) / Ref(ulp_of(ref))));
 #if RIGID_DETAIL_VECTOR_EXT
     // Lane i holds (y, x) scaled by 2^-i: the same angle, other exponents in each lane.
     double ys[rigid::detail::kVecLanes], xs[rigid::detail::kVecLanes], rv[rigid::detail::kVecLanes];
@@ -285,15 +283,13 @@ TEST(BatchMath, Atan2Sweep) {
     }
   }
   RecordProperty("atan2_max_ulp", std::to_string(worst));
-  RecordProperty("atan2_horner_max_ulp", std::to_string(worst3));
   RecordProperty("atan2_vec_max_ulp", std::to_string(worst_vec));
   // atan2: fdlibm's polynomial (< 2^-57) on the exactly reduced u, and the base angle added
   // once: the division t = mn/mx (0.5 ulp, scaled by at most 1 by atan), the division for u
-  // and the final rounding give < 1.5 ulp. poly_atan2_horner: its documented < 2 ulp.
+  // and the final rounding give < 1.5 ulp.
   EXPECT_LT(worst, 1.5);
   EXPECT_LT(worst_vec, 1.5);
-  EXPECT_LT(worst3, 2.0);
-  // Zeros and signs as std::atan2, for all three.
+  // Zeros and signs as std::atan2, on scalars and lanes.
   auto atan2_vec = [](double y, double x) {
 #if RIGID_DETAIL_VECTOR_EXT
     return rigid::detail::poly_atan2(rigid::detail::splat(y),
@@ -303,8 +299,7 @@ TEST(BatchMath, Atan2Sweep) {
 #endif
   };
   using Fn = double (*)(double, double);
-  const Fn variants[] = {&rigid::detail::poly_atan2<false, double>,
-                         &rigid::detail::poly_atan2_horner<double>, Fn(atan2_vec)};
+  const Fn variants[] = {&rigid::detail::poly_atan2<false, double>, Fn(atan2_vec)};
   for (Fn f : variants) {
     EXPECT_EQ(f(0.0, 0.0), 0.0);
     EXPECT_TRUE(std::signbit(f(-0.0, 1.0)));

@@ -300,34 +300,16 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
                   "from_matrix_unchecked takes a 3x3 matrix");
     using std::sqrt;
     const T m00 = ref_entry<0, 0>(r), m01 = ref_entry<0, 1>(r), m02 = ref_entry<0, 2>(r);
+    // |sin be| (Proper) or |cos be| (Tait-Bryan).
+    const T n = is_proper ? sqrt(m01 * m01 + m02 * m02) : sqrt(m00 * m00 + m01 * m01);
+    T sg, y[3], x[3], a[3];
+    detail::euler_matrix_angle_args<is_proper>(
+        m00, m01, m02, ref_entry<1, 0>(r), ref_entry<1, 1>(r), ref_entry<1, 2>(r),
+        ref_entry<2, 0>(r), ref_entry<2, 1>(r), ref_entry<2, 2>(r), n, sg, y, x);
+    detail::atan2_3(y, x, a);
+    const bool locked = n <= T(4) * lock_tolerance() && lock_measure(a[0]) <= lock_tolerance();
     T al, be, ga;
-    if constexpr (is_proper) {
-      const T n = sqrt(m01 * m01 + m02 * m02);  // |sin be|
-      const T sg = m00 >= T(0) ? T(1) : T(-1);
-      // be; ga; al + sg ga from (1 + |cos be|) (sin, cos)(al + sg ga), never small.
-      const T y[3] = {n, m01, T(ref_entry<2, 1>(r) - sg * ref_entry<1, 2>(r))};
-      const T x[3] = {m00, m02, T(ref_entry<1, 1>(r) + sg * ref_entry<2, 2>(r))};
-      T a[3];
-      detail::atan2_3(y, x, a);
-      be = a[0];
-      ga = detail::wrap_angle_once(a[1]);
-      if (n <= T(4) * lock_tolerance() && lock_measure(be) <= lock_tolerance()) ga = T(0);
-      al = detail::wrap_angle_once(T(a[2] - sg * ga));
-    } else {
-      const T n = sqrt(m00 * m00 + m01 * m01);  // |cos be|
-      const T sg = m02 >= T(0) ? T(1) : T(-1);
-      // be; g = e ga (the reference third angle); g + sg al from (1 + |sin be|) (sin, cos)(...).
-      const T y[3] = {m02, T(-m01), T(ref_entry<1, 0>(r) + sg * ref_entry<2, 1>(r))};
-      const T x[3] = {n, m00, T(ref_entry<1, 1>(r) - sg * ref_entry<2, 0>(r))};
-      T a[3];
-      detail::atan2_3(y, x, a);
-      be = a[0];
-      T g = a[1];
-      const bool locked = n <= T(4) * lock_tolerance() && lock_measure(be) <= lock_tolerance();
-      if (locked) g = T(0);
-      al = detail::wrap_angle_once(T(sg * (a[2] - g)));
-      ga = locked ? T(0) : detail::wrap_angle_once(detail::signed_by<par_>(g));
-    }
+    detail::euler_angles_from_matrix_atan2<is_proper, par_>(a, sg, locked, al, be, ga);
     return Euler(al, be, ga, Unchecked{});
   }
 

@@ -127,8 +127,7 @@ void from_quaternion(In<scalar_t<E>, 4> q, Out<scalar_t<E>, 3> out) {
           detail::euler_quaternion_angle_args<E::is_proper, Axes::parity>(w, vi, vj, vk, qw, qx, qy,
                                                                           qz, n_wx, n_yz, y, x);
           for (int r = 0; r < 3; ++r)
-            a[r] = detail::narrow<V>(
-                detail::poly_atan2_horner(detail::widen(y[r]), detail::widen(x[r])));
+            a[r] = detail::narrow<V>(detail::poly_atan2(detail::widen(y[r]), detail::widen(x[r])));
           V al, be, ga;
           detail::euler_angles_from_atan2<E::is_proper, Axes::parity>(a, al, be, ga);
           detail::st(o[0], j, detail::wrap_angle_once(al));

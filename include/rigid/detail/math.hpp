@@ -123,6 +123,15 @@ void unit_exp_coefficients(T n2, T& w, T& s, T vx, T vy, T vz) {
   }
 }
 
+/// c w = 1 - |v|^2/(3 w^2) (n2 = |v|^2): the small-angle series of unit_log_coefficient's c,
+/// times w (the callers divide by w). V is a scalar (autodiff ones included) or a lane type
+/// (the batch log kernel).
+template <class V>
+EIGEN_ALWAYS_INLINE V unit_log_series_times_w(V n2, V w) {
+  using S = lane_scalar_t<V>;
+  return S(1) - n2 / (S(3) * w * w);
+}
+
 /// For a unit quaternion (w, v) with w >= 0: the factor c with log = c v, i.e.
 /// c = atan(|v|/w)/|v| (the half angle over |v|). Below |v|^2 < eps the series
 /// (1 - |v|^2/(3 w^2))/w is exact to rounding (next term |v|^4/5 < eps^2/5); this also
@@ -132,7 +141,7 @@ T unit_log_coefficient(T n2, T w) {
   using std::atan;
   using std::atan2;
   using std::sqrt;
-  if (n2 < epsilon<T>()) return (T(1) - n2 / (T(3) * w * w)) / w;
+  if (n2 < epsilon<T>()) return unit_log_series_times_w(n2, w) / w;
   const T n = sqrt(n2);
   // The angles are named Ts: an autodiff quotient of a temporary would refer into it.
   if (w > T(0)) {

@@ -130,31 +130,19 @@ void from_matrix_impl(
           sqrt_lanes(s2, s);
           for_lanes<T>([&](int j, auto lanes) RIGID_DETAIL_LANES_INLINE {
             using V = decltype(lanes);
-            const auto atan2v = [](V y, V x) {
-              return narrow<V>(poly_atan2_horner(widen(y), widen(x)));
-            };
-            const V m00 = ref_lanes<G, 0, 0, V>(r, j), m01 = ref_lanes<G, 0, 1, V>(r, j),
-                    m02 = ref_lanes<G, 0, 2, V>(r, j);
-            const V n = ld<V>(s, j);
-            const V one = splat_as(n, 1.0), minus_one = splat_as(n, -1.0);
-            if constexpr (G::is_proper) {
-              const V sg = m00 >= T(0) ? one : minus_one;
-              const V y2 = ref_lanes<G, 2, 1, V>(r, j) - sg * ref_lanes<G, 1, 2, V>(r, j);
-              const V x2 = ref_lanes<G, 1, 1, V>(r, j) + sg * ref_lanes<G, 2, 2, V>(r, j);
-              const V a0 = atan2v(n, m00), a1 = atan2v(m01, m02), a2 = atan2v(y2, x2);
-              const V ga = wrap_angle_once(a1);
-              st(o[0], j, wrap_angle_once(V(a2 - sg * ga)));
-              st(o[1], j, a0);
-              st(o[2], j, ga);
-            } else {
-              const V sg = m02 >= T(0) ? one : minus_one;
-              const V y2 = ref_lanes<G, 1, 0, V>(r, j) + sg * ref_lanes<G, 2, 1, V>(r, j);
-              const V x2 = ref_lanes<G, 1, 1, V>(r, j) - sg * ref_lanes<G, 2, 0, V>(r, j);
-              const V a0 = atan2v(m02, n), g = atan2v(-m01, m00), a2 = atan2v(y2, x2);
-              st(o[0], j, wrap_angle_once(V(sg * (a2 - g))));
-              st(o[1], j, a0);
-              st(o[2], j, wrap_angle_once(signed_by<Axes::parity>(g)));
-            }
+            // The lanes at the lock are redone by the scalar path below.
+            V sg, y[3], x[3], a[3], al, be, ga;
+            euler_matrix_angle_args<G::is_proper>(
+                ref_lanes<G, 0, 0, V>(r, j), ref_lanes<G, 0, 1, V>(r, j),
+                ref_lanes<G, 0, 2, V>(r, j), ref_lanes<G, 1, 0, V>(r, j),
+                ref_lanes<G, 1, 1, V>(r, j), ref_lanes<G, 1, 2, V>(r, j),
+                ref_lanes<G, 2, 0, V>(r, j), ref_lanes<G, 2, 1, V>(r, j),
+                ref_lanes<G, 2, 2, V>(r, j), ld<V>(s, j), sg, y, x);
+            for (int k = 0; k < 3; ++k) a[k] = narrow<V>(poly_atan2(widen(y[k]), widen(x[k])));
+            euler_angles_from_matrix_atan2<G::is_proper, Axes::parity>(a, sg, false, al, be, ga);
+            st(o[0], j, al);
+            st(o[1], j, be);
+            st(o[2], j, ga);
           });
           for (int j = 0; j < mm; ++j) {
             const bool bad = Checked && !(e2[j] <= tol2);

@@ -25,10 +25,10 @@ EIGEN_ALWAYS_INLINE void so3_log_lanes(T x, T y, T z, T qw, T n2, T n, T& w0, T&
                                        T& aw) noexcept {
   aw = lane_abs(qw);
   const T h = narrow<T>(poly_atan2<true>(widen(n), widen(aw)));
-  // c = (1 - n2/(3 aw^2))/aw for n2 < eps, else h/n: the operands selected, one division.
+  // c = unit_log_series_times_w(n2, aw)/aw for n2 < eps, else h/n: the operands selected,
+  // one division.
   const auto small = n2 < epsilon<S>();
-  const T num_small = S(1) - n2 / (S(3) * aw * aw);
-  c = (small ? num_small : h) / (small ? aw : n);
+  c = (small ? unit_log_series_times_w(n2, aw) : h) / (small ? aw : n);
   const T k = S(2) * canonical_sign(x, y, z, qw) * c;
   w0 = k * x;
   w1 = k * y;

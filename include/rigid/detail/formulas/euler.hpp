@@ -151,6 +151,52 @@ EIGEN_ALWAYS_INLINE void euler_canonical_quaternion(V sa, V ca, V sb, V cb, V sc
   }
 }
 
+/// The atan2 arguments (y[r], x[r]) of the matrix method, from the entries m_ab of M = P^T R P
+/// (R in the reference sequence's axes) and n = hypot(M01, M02) (Proper, |sin be|) or
+/// hypot(M00, M01) (Tait-Bryan, |cos be|); sg = sign M00 (Proper) or sign M02 (Tait-Bryan),
+/// +1 at +-0. Proper (x-y-x): be, ga and al + sg ga from (n, M00), (M01, M02) and
+/// (M21 - sg M12, M11 + sg M22); Tait-Bryan (x-y-z): be, the reference third angle g = e ga and
+/// g + sg al from (M02, n), (-M01, M00) and (M10 + sg M21, M11 - sg M20). The third pair has
+/// size 1 + |cos be| (Proper) or 1 + |sin be| (Tait-Bryan) >= 1, so the angle that stays
+/// determined at the lock never comes from a cancellation. Euler::from_matrix_unchecked and the
+/// batch kernels; V is a scalar or a lane type.
+template <bool Proper, class V>
+EIGEN_ALWAYS_INLINE void euler_matrix_angle_args(V m00, V m01, V m02, V m10, V m11, V m12, V m20,
+                                                 V m21, V m22, V n, V& sg, V (&y)[3],
+                                                 V (&x)[3]) noexcept {
+  const V zero = splat_as(n, 0.0), one = splat_as(n, 1.0), minus_one = splat_as(n, -1.0);
+  if constexpr (Proper) {
+    sg = m00 >= zero ? one : minus_one;
+    y[0] = n, x[0] = m00;
+    y[1] = m01, x[1] = m02;
+    y[2] = m21 - sg * m12, x[2] = m11 + sg * m22;
+  } else {
+    sg = m02 >= zero ? one : minus_one;
+    y[0] = m02, x[0] = n;
+    y[1] = -m01, x[1] = m00;
+    y[2] = m10 + sg * m21, x[2] = m11 - sg * m20;
+  }
+}
+
+/// The angles (al, be, ga), wrapped, from a[r] = atan2(y[r], x[r]) of euler_matrix_angle_args
+/// and its sg. `locked` (a bool or a lane mask: the returned be at the lock, see
+/// Euler::lock_tolerance) applies the convention ga = 0, so that al carries the free sum or
+/// difference.
+template <bool Proper, int Parity, class V, class L>
+EIGEN_ALWAYS_INLINE void euler_angles_from_matrix_atan2(const V (&a)[3], V sg, L locked, V& al,
+                                                        V& be, V& ga) noexcept {
+  const V zero = splat_as(sg, 0.0);
+  be = a[0];
+  if constexpr (Proper) {
+    ga = locked ? zero : wrap_angle_once(a[1]);
+    al = wrap_angle_once(V(a[2] - sg * ga));
+  } else {
+    const V g = locked ? zero : a[1];
+    al = wrap_angle_once(V(sg * (a[2] - g)));
+    ga = locked ? zero : wrap_angle_once(signed_by<Parity>(g));
+  }
+}
+
 /// The quaternion (w, vi, vj, vk) (its components on the sequence's axes i, j, k) as the
 /// reference x-y-x quaternion (qw, qx, qy, qz) = (cos(be'/2) (cos h, sin h), sin(be'/2)
 /// (cos d, sin d)) with h = (al + ga')/2, d = (al - ga')/2: for Proper the components
@@ -197,15 +243,16 @@ EIGEN_ALWAYS_INLINE void euler_quaternion_angle_args(V w, V vi, V vj, V vk, V qw
     y[0] = n_yz;
     x[0] = n_wx;
   } else {
-    // |u| as a select, for scalars (autodiff ones included) and lanes alike.
-    const auto mag = [](V u) { return u < -u ? V(-u) : u; };
+    // Both forms computed, one selected: the choice depends on the data (unpredictable), so
+    // it is lane_select (no branch on scalars) over values that are there anyway.
     const V v2 = signed_by<Parity>(vk);
     const V wv0 = w * vi, v1v2 = vj * v2, v0v1 = vi * vj, wv2 = w * v2;
-    const V m = mag(xy) + mag(wz);
+    const V m = lane_abs(xy) + lane_abs(wz);
     y[0] = S(2) * (w * vj + vi * v2);
     x[0] = n_wx * n_yz;
-    y[1] = S(2) * (mag(wv0) + mag(v1v2)) < m ? V(S(2) * (wv0 - v1v2)) : y[1];
-    y[2] = S(2) * (mag(v0v1) + mag(wv2)) < m ? V(S(2) * (v0v1 - wv2)) : y[2];
+    const V alt1 = S(2) * (wv0 - v1v2), alt2 = S(2) * (v0v1 - wv2);
+    y[1] = lane_select(S(2) * (lane_abs(wv0) + lane_abs(v1v2)) < m, alt1, y[1]);
+    y[2] = lane_select(S(2) * (lane_abs(v0v1) + lane_abs(wv2)) < m, alt2, y[2]);
   }
 }
 

@@ -20,6 +20,8 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 /// 1 where GCC's and Clang's vector extensions give the lane types VecD and VecF, else 0.
@@ -70,8 +72,42 @@ EIGEN_ALWAYS_INLINE double widen(float x) noexcept { return x; }
 EIGEN_ALWAYS_INLINE double widen(double x) noexcept { return x; }
 EIGEN_ALWAYS_INLINE float lane_abs(float x) noexcept { return std::abs(x); }
 EIGEN_ALWAYS_INLINE double lane_abs(double x) noexcept { return std::abs(x); }
+EIGEN_ALWAYS_INLINE long double lane_abs(long double x) noexcept { return std::abs(x); }
 EIGEN_ALWAYS_INLINE double lane_copysign(double m, double s) noexcept {
   return std::copysign(m, s);
+}
+/// |x| of a class scalar (an autodiff scalar) by a select on its value.
+template <class T, std::enable_if_t<std::is_class_v<T>, int> = 0>
+EIGEN_ALWAYS_INLINE T lane_abs(const T& x) noexcept {
+  return x < -x ? T(-x) : x;
+}
+
+/// m ? a : b, lane by lane for the lane types (a mask m) and for scalars (a bool m). On float
+/// and double it selects the bits by an integer mask, so that the compiler cannot turn the
+/// select back into a branch (GCC branches on an unpredictable scalar select whose operands
+/// are arithmetic results); other scalars (autodiff ones) select as `?:`.
+template <class M, class T>
+EIGEN_ALWAYS_INLINE T lane_select(const M& m, const T& a, const T& b) noexcept {
+  return m ? a : b;
+}
+/// m ? a : b for a float type F by the bits, Int an unsigned integer of F's size.
+template <class Int, class F>
+EIGEN_ALWAYS_INLINE F bit_select(bool m, F a, F b) noexcept {
+  static_assert(sizeof(Int) == sizeof(F), "an integer of the float's size");
+  Int ia, ib;
+  std::memcpy(&ia, &a, sizeof a);
+  std::memcpy(&ib, &b, sizeof b);
+  const Int k = Int(0) - Int(m);  // all ones or zero
+  const Int r = (ia & k) | (ib & ~k);
+  F out;
+  std::memcpy(&out, &r, sizeof out);
+  return out;
+}
+EIGEN_ALWAYS_INLINE double lane_select(bool m, double a, double b) noexcept {
+  return bit_select<std::uint64_t>(m, a, b);
+}
+EIGEN_ALWAYS_INLINE float lane_select(bool m, float a, float b) noexcept {
+  return bit_select<std::uint32_t>(m, a, b);
 }
 
 #if RIGID_DETAIL_VECTOR_EXT

@@ -19,9 +19,8 @@
 //   octant and the reduction as one two-part constant, so that the result is rounded once;
 //   atan2(0, 0) = 0 and the sign of a zero y is kept. Error < 1.5 ulp (the test sweeps the
 //   unit circle and the ratio range against long double std::atan2, on scalars and VecD).
-//   poly_atan2<true> is the same for x, y >= +0 with fewer selects.
-// - poly_atan2_horner(y, x): the same reduction and polynomial by Horner's scheme, the base
-//   angle and the quadrant added in two steps; < 2 ulp. The Euler conversions use it.
+//   poly_atan2<true> is the same for x, y >= +0 with fewer selects. The log and the Euler
+//   conversions (scalar atan2_3 and the batch kernels alike) call it.
 // - sincos3, atan2_3: three values at once in one VecD (4 lanes with AVX, else 2 x 2), for
 //   float and double under GCC or Clang without -ffast-math (which would fold the rounding
 //   tricks) and without x87 excess precision; elsewhere, and for |x| >= 1e5, std::sin,
@@ -107,14 +106,14 @@ EIGEN_ALWAYS_INLINE void poly_sincos(V x, V& s, V& c) noexcept {
   s = x == 0.0 ? x : sr;  // sin(-0) = -0
 }
 
-/// fdlibm's atan polynomial (aT[0..10] of s_atan.c), shared by both atan2 below.
+/// fdlibm's atan polynomial (aT[0..10] of s_atan.c) of poly_atan2.
 inline constexpr double kAtanCoefficients[11] = {
     3.33333333333329318027e-01,  -1.99999999998764832476e-01, 1.42857142725034663711e-01,
     -1.11111104054623557880e-01, 9.09088713343650656196e-02,  -7.69187620504482999495e-02,
     6.66107313738753120669e-02,  -5.83357013379057348645e-02, 4.97687799461593236017e-02,
     -3.65315727442169155270e-02, 1.62858201153657823623e-02};
 
-/// The octant reduction of both atan2 below: mx = max(|x|, |y|) and mn = min (swap: |y| > |x|),
+/// The octant reduction of poly_atan2: mx = max(|x|, |y|) and mn = min (swap: |y| > |x|),
 /// then fdlibm's reduction of t = mn/mx in [0, 1] to u = t, (2t - 1)/(2 + t) or
 /// (t - 1)/(t + 1), |u| <= 7/16 (mid: t > 7/16, high: t > 11/16), with t folded into one
 /// division: u = mn/mx, (2 mn - mx)/(2 mx + mn) or (mn - mx)/(mn + mx), whose numerators are
@@ -203,35 +202,6 @@ EIGEN_ALWAYS_INLINE V poly_atan2(V y, V x) noexcept {
   return lane_copysign(c_hi + (c_lo + sg * p), y);
 }
 
-/// atan2(y, x) with fdlibm's polynomial by Horner's scheme and the base angle added in two
-/// steps (< 2 ulp), the rounding of the Euler conversions (scalar atan2_3 and the batch
-/// kernels alike); `poly_atan2` above rounds once and serves log.
-template <class V>
-EIGEN_ALWAYS_INLINE V poly_atan2_horner(V y, V x) noexcept {
-  const auto& a = kAtanCoefficients;
-  constexpr double half_hi = 4.63647609000806093515e-01, half_lo = 2.26987774529616870924e-17;
-  constexpr double pio4_hi = 7.85398163397448278999e-01, pio4_lo = 3.06161699786838301793e-17;
-  constexpr double pio2_hi = 1.57079632679489655800e+00, pio2_lo = 6.12323399573676603587e-17;
-  constexpr double pi_hi = 3.14159265358979311600e+00, pi_lo = 1.22464679914735317720e-16;
-  const auto k = [&](double c) { return splat_as(x, c); };  // a constant as a V
-  const AtanOctant<V> r = atan_octant(y, x);
-  const auto swap = r.swap, mid = r.mid, high = r.high;
-  const V u = r.u;
-  const V z = u * u;
-  const V w = z * z;
-  const V t1 = z * (a[0] + w * (a[2] + w * (a[4] + w * (a[6] + w * (a[8] + w * a[10])))));
-  const V t2 = w * (a[1] + w * (a[3] + w * (a[5] + w * (a[7] + w * a[9]))));
-  const V b_hi = high ? k(pio4_hi) : (mid ? k(half_hi) : k(0.0));
-  const V b_lo = high ? k(pio4_lo) : (mid ? k(half_lo) : k(0.0));
-  const V r0 = b_hi + ((u - u * (t1 + t2)) + b_lo);  // atan(mn/mx) in [0, pi/4]
-  const V sx = lane_copysign(k(1.0), x);
-  const auto xneg = sx < 0.0;
-  const V c_hi = swap ? k(pio2_hi) : (xneg ? k(pi_hi) : k(0.0));
-  const V c_lo = swap ? k(pio2_lo) : (xneg ? k(pi_lo) : k(0.0));
-  const V r1 = r0 * (swap ? -sx : sx);
-  return lane_copysign((c_hi + r1) + c_lo, y);
-}
-
 /// s[n] = sin(x[n]), c[n] = cos(x[n]) for n = 0, 1, 2 (see the header comment for accuracy).
 template <class T>
 void sincos3(const T (&x)[3], T (&s)[3], T (&c)[3]) noexcept {
@@ -272,13 +242,12 @@ void atan2_3(const T (&y)[3], const T (&x)[3], T (&r)[3]) noexcept {
 #if RIGID_DETAIL_TRIG3_VECTOR
   if constexpr (std::is_same_v<T, double> || std::is_same_v<T, float>) {
 #if RIGID_DETAIL_AVX  // kVecLanes = 4
-    const VecD v = poly_atan2_horner(VecD{double(y[0]), double(y[1]), double(y[2]), 0.0},
-                                     VecD{double(x[0]), double(x[1]), double(x[2]), 1.0});
+    const VecD v = poly_atan2(VecD{double(y[0]), double(y[1]), double(y[2]), 0.0},
+                              VecD{double(x[0]), double(x[1]), double(x[2]), 1.0});
     for (int n = 0; n < 3; ++n) r[n] = T(v[n]);
 #else
-    const VecD a =
-        poly_atan2_horner(VecD{double(y[0]), double(y[1])}, VecD{double(x[0]), double(x[1])});
-    const VecD b = poly_atan2_horner(VecD{double(y[2]), 0.0}, VecD{double(x[2]), 1.0});
+    const VecD a = poly_atan2(VecD{double(y[0]), double(y[1])}, VecD{double(x[0]), double(x[1])});
+    const VecD b = poly_atan2(VecD{double(y[2]), 0.0}, VecD{double(x[2]), 1.0});
     r[0] = T(a[0]), r[1] = T(a[1]), r[2] = T(b[0]);
 #endif
     return;
