@@ -25,27 +25,67 @@ target_compile_options(
   rigid_test_flags
   INTERFACE $<$<CXX_COMPILER_ID:Clang,AppleClang>:-Wno-gnu-zero-variadic-macro-arguments>)
 
+# What the test build compiles and how CTest runs it. The CI presets (CMakePresets.json) use
+# these so that each piece of work is done once per CI run: the Ceres tests and the header
+# check in the ci-clang workflow, the unit tests of the sanitizer workflow in shards.
+option(RIGID_TEST_CERES "Build the Ceres and autodiff tests (when Ceres is found)" ON)
+option(RIGID_TEST_HEADERS "Compile every public header on its own (the header check)" ON)
+set(RIGID_TEST_SHARDS
+    "0"
+    CACHE STRING
+          "0: one CTest test per GoogleTest test; N > 0: each test executable as N CTest tests, \
+its GoogleTest shards (one process start per shard, which a sanitizer build pays dearly)")
+
 # A GoogleTest executable of rigid's tests: warnings as errors, the reference data read from the
-# source tree, every test registered with CTest under LABEL (names prefixed by PREFIX).
+# source tree, every test registered with CTest under LABEL (names prefixed by PREFIX), or with
+# RIGID_TEST_SHARDS = N the executable's N shards (PREFIX<name>.shard<i>of<N>).
 function(rigid_add_gtest_executable name label prefix)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE rigid::rigid rigid_warnings rigid_test_flags
                                         GTest::gtest_main)
   target_compile_definitions(${name}
                              PRIVATE "RIGID_TEST_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\"")
-  gtest_discover_tests(
-    ${name}
-    TEST_PREFIX "${prefix}"
-    DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS ${label})
+  if(RIGID_TEST_SHARDS GREATER 0)
+    math(EXPR _last "${RIGID_TEST_SHARDS} - 1")
+    foreach(_shard RANGE ${_last})
+      set(_test "${prefix}${name}.shard${_shard}of${RIGID_TEST_SHARDS}")
+      add_test(NAME ${_test} COMMAND ${name})
+      set_tests_properties(
+        ${_test} PROPERTIES LABELS ${label} ENVIRONMENT
+                            "GTEST_TOTAL_SHARDS=${RIGID_TEST_SHARDS};GTEST_SHARD_INDEX=${_shard}")
+    endforeach()
+  else()
+    gtest_discover_tests(
+      ${name}
+      TEST_PREFIX "${prefix}"
+      DISCOVERY_TIMEOUT 60
+      PROPERTIES LABELS ${label})
+  endif()
 endfunction()
 
-rigid_add_gtest_executable(rigid_tests unit "" ${RIGID_TEST_SOURCES})
+# On x86 without FMA instructions in the flags (no -mfma, no -march that has them) nothing can
+# be contracted, so rigid_tests' copy of test_batch.cpp would run the same code as
+# rigid_tests_bitexact's (below) under weaker assertions: there test_batch.cpp is compiled and
+# run once, in rigid_tests_bitexact.
+set(_rigid_unit_sources ${RIGID_TEST_SOURCES})
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  include(CheckCXXSourceCompiles)
+  check_cxx_source_compiles(
+    "#if !(defined(__x86_64__) || defined(__i386__)) || defined(__FMA__) || defined(__FMA4__)
+#error the target may contract a * b + c
+#endif
+int main() { return 0; }"
+    RIGID_TEST_NO_FMA_TARGET)
+  if(RIGID_TEST_NO_FMA_TARGET)
+    list(REMOVE_ITEM _rigid_unit_sources test_batch.cpp)
+  endif()
+endif()
+rigid_add_gtest_executable(rigid_tests unit "" ${_rigid_unit_sources})
 
 # rigid with real autodiff scalars (ceres::Jet, Eigen::AutoDiffScalar) and rigid/ceres.hpp's
 # manifolds and cost functions: one executable, two translation units (Ceres headers compile
 # slowly), built when Ceres is found.
-if(TARGET rigid::ceres)
+if(TARGET rigid::ceres AND RIGID_TEST_CERES)
   rigid_add_gtest_executable(rigid_tests_ceres ceres "" test_autodiff.cpp test_ceres.cpp)
   target_link_libraries(rigid_tests_ceres PRIVATE rigid::ceres GTest::gmock)
 endif()
@@ -118,29 +158,32 @@ endif()
 # Every public header compiles on its own: one generated translation unit per header, which
 # includes nothing else, built as an object library (a missing #include fails the build).
 # ---------------------------------------------------------------------------------------------
-# Public subfolders (rigid/batch/...) are included; detail/ is private and reached through them.
-file(
-  GLOB_RECURSE _rigid_public_headers CONFIGURE_DEPENDS
-  RELATIVE "${PROJECT_SOURCE_DIR}/include"
-  "${PROJECT_SOURCE_DIR}/include/rigid/*.hpp")
-list(FILTER _rigid_public_headers EXCLUDE REGEX "/detail/")
-# rigid/ceres.hpp needs Ceres: checked (with rigid::ceres) only when Ceres is found.
-if(NOT TARGET rigid::ceres)
-  list(FILTER _rigid_public_headers EXCLUDE REGEX "^rigid/ceres\\.hpp$")
-endif()
-set(_rigid_header_check_sources)
-foreach(_header IN LISTS _rigid_public_headers)
-  # rigid/batch/so3.hpp -> header_check/batch_so3.cpp (unique per header).
-  string(REGEX REPLACE "^rigid/(.*)\\.hpp$" "\\1" _name "${_header}")
-  string(REPLACE "/" "_" _name "${_name}")
-  set(_source "${CMAKE_CURRENT_BINARY_DIR}/header_check/${_name}.cpp")
-  file(CONFIGURE OUTPUT "${_source}" CONTENT "#include \"${_header}\"\n")
-  list(APPEND _rigid_header_check_sources "${_source}")
-endforeach()
-add_library(rigid_header_check OBJECT ${_rigid_header_check_sources})
-target_link_libraries(rigid_header_check PRIVATE rigid::rigid rigid_warnings)
-if(TARGET rigid::ceres)
-  target_link_libraries(rigid_header_check PRIVATE rigid::ceres)
+# Off (RIGID_TEST_HEADERS) where another build of the same tree checks them.
+if(RIGID_TEST_HEADERS)
+  # Public subfolders (rigid/batch/...) are included; detail/ is private and reached through them.
+  file(
+    GLOB_RECURSE _rigid_public_headers CONFIGURE_DEPENDS
+    RELATIVE "${PROJECT_SOURCE_DIR}/include"
+    "${PROJECT_SOURCE_DIR}/include/rigid/*.hpp")
+  list(FILTER _rigid_public_headers EXCLUDE REGEX "/detail/")
+  # rigid/ceres.hpp needs Ceres: checked (with rigid::ceres) only when Ceres is found.
+  if(NOT TARGET rigid::ceres)
+    list(FILTER _rigid_public_headers EXCLUDE REGEX "^rigid/ceres\\.hpp$")
+  endif()
+  set(_rigid_header_check_sources)
+  foreach(_header IN LISTS _rigid_public_headers)
+    # rigid/batch/so3.hpp -> header_check/batch_so3.cpp (unique per header).
+    string(REGEX REPLACE "^rigid/(.*)\\.hpp$" "\\1" _name "${_header}")
+    string(REPLACE "/" "_" _name "${_name}")
+    set(_source "${CMAKE_CURRENT_BINARY_DIR}/header_check/${_name}.cpp")
+    file(CONFIGURE OUTPUT "${_source}" CONTENT "#include \"${_header}\"\n")
+    list(APPEND _rigid_header_check_sources "${_source}")
+  endforeach()
+  add_library(rigid_header_check OBJECT ${_rigid_header_check_sources})
+  target_link_libraries(rigid_header_check PRIVATE rigid::rigid rigid_warnings)
+  if(TARGET rigid::ceres)
+    target_link_libraries(rigid_header_check PRIVATE rigid::ceres)
+  endif()
 endif()
 
 # ---------------------------------------------------------------------------------------------
