@@ -43,7 +43,9 @@
 #include <type_traits>
 #include <vector>
 
+#include "rigid/se23.hpp"
 #include "rigid/se3.hpp"
+#include "rigid/sim3.hpp"
 #include "rigid/so3.hpp"
 #include "test_util.hpp"
 
@@ -64,6 +66,14 @@ using rebind_t = typename rebind<G, U>::type;
 /// rotation angle, the hard elements. The one specialisation a new group writes.
 template <class G>
 struct GroupSampler;
+
+/// True when G has static hat/vee members (a group whose free hat or vee would clash with
+/// another group's of the same size, as Sim3's 4x4 vee with se(3)'s); else the free functions.
+template <class G, class = void>
+struct member_hat_vee : std::false_type {};
+template <class G>
+struct member_hat_vee<G, std::void_t<decltype(G::vee(std::declval<G>().matrix()))>>
+    : std::true_type {};
 
 /// The view the suite has of a group: its tangent as a DoF-vector, its matrix form, and the
 /// calls that take or return a tangent, converted. It fits every group with rigid's member
@@ -104,8 +114,20 @@ struct LieGroupAdapter {
   }
   static G exp(const Vec& v) { return G::exp(from_vec(v)); }
   static Vec log(const G& x) { return to_vec(x.log()); }
-  static Mat hat(const Vec& v) { return rigid::hat(from_vec(v)); }
-  static Vec vee(const Mat& m) { return to_vec(rigid::vee(m)); }
+  static Mat hat(const Vec& v) {
+    if constexpr (member_hat_vee<G>::value) {
+      return G::hat(from_vec(v));
+    } else {
+      return rigid::hat(from_vec(v));
+    }
+  }
+  static Vec vee(const Mat& m) {
+    if constexpr (member_hat_vee<G>::value) {
+      return to_vec(G::vee(m));
+    } else {
+      return to_vec(rigid::vee(m));
+    }
+  }
 };
 
 /// SO3: its tangent is the rotation vector w; random elements Haar-uniform.
@@ -174,6 +196,67 @@ struct GroupSampler<rigid::SE3<T>> {
       out.push_back(G(r, random_vec<T, 3>(g)));
     }
     out.push_back(G::from_translation(rigid::Vector3<T>(T(1), T(-3), T(0.5))));
+    return out;
+  }
+  static T angle(const V& v) { return v.template tail<3>().norm(); }
+};
+
+/// Sim3: tangent (v, w, sigma); random similarities with translations in [-1, 1]^3 and
+/// log-scales in [-1, 1].
+template <class T>
+struct GroupSampler<rigid::Sim3<T>> {
+  using G = rigid::Sim3<T>;
+  using V = Eigen::Matrix<T, 7, 1>;
+  static constexpr const char* name() { return "Sim3"; }
+  static constexpr int point_dim = 3;
+  template <class R>
+  static G random(R& g) {
+    return G::random(g);
+  }
+  template <class R>
+  static V tangent_with_angle(R& g, T angle) {
+    V v;
+    v.template head<3>() = random_vec<T, 3>(g);
+    v.template segment<3>(3) = random_unit<T>(g) * angle;
+    v(6) = T(std::uniform_real_distribution<double>(-1, 1)(g));
+    return v;
+  }
+  /// SE3's hard elements at scales 1, 2 and 1/3, and a scale a hair from 1.
+  static std::vector<G> hard_elements() {
+    std::vector<G> out;
+    for (const auto& x : GroupSampler<rigid::SE3<T>>::hard_elements())
+      for (const double s : {1.0, 2.0, 1.0 / 3.0, 1.0 + 1e-7})
+        out.push_back(G(x.rotation(), x.translation(), T(s)));
+    return out;
+  }
+  static T angle(const V& v) { return v.template segment<3>(3).norm(); }
+};
+
+/// SE23: tangent (rho_v, rho_p, w); random extended poses with velocity and position in
+/// [-1, 1]^3.
+template <class T>
+struct GroupSampler<rigid::SE23<T>> {
+  using G = rigid::SE23<T>;
+  using V = Eigen::Matrix<T, 9, 1>;
+  static constexpr const char* name() { return "SE23"; }
+  static constexpr int point_dim = 3;
+  template <class R>
+  static G random(R& g) {
+    return G::random(g);
+  }
+  template <class R>
+  static V tangent_with_angle(R& g, T angle) {
+    V v;
+    v.template head<6>() = random_vec<T, 6>(g);
+    v.template tail<3>() = random_unit<T>(g) * angle;
+    return v;
+  }
+  /// SE3's hard elements with a random velocity.
+  static std::vector<G> hard_elements() {
+    std::vector<G> out;
+    std::mt19937_64 g(78);
+    for (const auto& x : GroupSampler<rigid::SE3<T>>::hard_elements())
+      out.push_back(G(x, random_vec<T, 3>(g)));
     return out;
   }
   static T angle(const V& v) { return v.template tail<3>().norm(); }

@@ -13,6 +13,7 @@
 
 #include "rigid/common.hpp"
 #include "rigid/se3.hpp"
+#include "rigid/sim3.hpp"
 #include "rigid/so3.hpp"
 
 namespace rigid {
@@ -29,6 +30,9 @@ struct AlignPointsResult {
   SE3<T> pose;
   /// The scale; 1 for the rigid fit.
   T scale = T(1);
+  /// The same fit as one similarity (R, t, scale): b_i ~ sim3 * a_i. Its scale is positive
+  /// unless the points of b coincide (then 0, and the Sim3 is not a valid element).
+  Sim3<T> sim3;
   /// sqrt(sum w_i |scale R a_i + t - b_i|^2 / sum w_i), from the residuals themselves.
   T rms = T(0);
   /// Rank of the centred cross-covariance: 3 (or 2, planar) determine R; 1 (collinear points)
@@ -243,6 +247,7 @@ AlignPointsResult<T> align_points(const Points<T>& a, const Points<T>& b, const 
   const Matrix3<T> sr = r.scale * rot.matrix();
   const Vector3<T> t = mb - sr * ma;
   r.pose = SE3<T>(rot, t);
+  r.sim3 = Sim3<T>(rot, t, r.scale);
   T sum2 = T(0);
   for (Eigen::Index i = 0; i < n; ++i) {
     const T wi = weighted ? w[static_cast<std::size_t>(i)] : T(1);
