@@ -8,6 +8,8 @@ set(RIGID_TEST_SOURCES
     test_so3.cpp
     test_euler.cpp
     test_se3.cpp
+    test_sim3.cpp
+    test_se23.cpp
     test_chain.cpp
     test_kinematics.cpp
     test_rigid_body.cpp
