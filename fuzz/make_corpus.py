@@ -102,6 +102,33 @@ def se3_from_matrix():
         write(h, f"nan_translation_{t}", bytes([ty, 0]) + scalars(nan, fl))
 
 
+def sim3_se23_from_matrix():
+    h = "fuzz_sim3_se23_from_matrix"
+    for ty, fl in ((0, False), (1, True)):
+        t = "float" if fl else "double"
+        # Sim3 (head bit 1 clear): a quaternion, a scale byte (2^(k - 8)), a translation.
+        write(h, f"sim3_scaled_{t}", bytes([ty, 1]) + scalars([1, 0, 0, 0], fl) + bytes([10])
+              + scalars([1, 2, 3], fl))
+        write(h, f"sim3_half_turn_tiny_scale_{t}", bytes([ty, 1]) + scalars([0, 1, 0, 0], fl)
+              + bytes([0]) + special(T_MAX) + scalars([0, 0], fl))
+        neg = [-2, 0, 0, 0, -2, 0, 0, 0, -2, 0, 0, 0]
+        write(h, f"sim3_negative_scale_{t}", bytes([ty, 0]) + scalars(neg, fl))
+        aniso = [1, 0, 0, 0, 2, 0, 0, 0, 1, 0, 0, 0]
+        write(h, f"sim3_anisotropic_{t}", bytes([ty, 0]) + scalars(aniso, fl))
+        write(h, f"sim3_zero_block_{t}", bytes([ty, 0]) + scalars([0] * 12, fl))
+        write(h, f"sim3_bad_bottom_row_{t}", bytes([ty, 0x11]) + scalars([1, 0, 0, 0], fl)
+              + bytes([8]) + scalars([0, 0, 0], fl) + bytes([3]) + scalars([1.5], fl))
+        # SE23 (head bit 1 set): a quaternion, then velocity and position.
+        write(h, f"se23_identity_{t}", bytes([ty | 2, 1]) + scalars([1, 0, 0, 0], fl)
+              + scalars([1, 2, 3, 4, 5, 6], fl))
+        write(h, f"se23_huge_columns_{t}", bytes([ty | 2, 1]) + scalars([0, 0, 1, 0], fl)
+              + special(T_MAX) + special(NEG + T_MAX) + special(T_DENORM) + scalars([0, 0, 0], fl))
+        write(h, f"se23_swapped_bottom_{t}", bytes([ty | 2, 0x11]) + scalars([1, 0, 0, 0], fl)
+              + scalars([0] * 6, fl) + bytes([6]) + scalars([1], fl))
+        nan = [1, 0, 0, 0, 1, 0, 0, 0, 1, 0, math.nan, 0, 0, 0, 0]
+        write(h, f"se23_nan_velocity_{t}", bytes([ty | 2, 0]) + scalars(nan, fl))
+
+
 def euler():
     h = "fuzz_euler"
     names = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"]
@@ -141,6 +168,7 @@ if __name__ == "__main__":
     so3_from_matrix()
     so3_from_quaternion()
     se3_from_matrix()
+    sim3_se23_from_matrix()
     euler()
     parse_numbers()
     for d in sorted(os.listdir(ROOT)):
