@@ -5,6 +5,7 @@ set(RIGID_BENCH_SOURCES
     bench_so3.cpp
     bench_euler.cpp
     bench_se3.cpp
+    bench_sim3_se23.cpp
     bench_kinematics.cpp
     bench_jacobians_so3.cpp
     bench_jacobians_se3.cpp
