@@ -160,5 +160,11 @@ int main() {
       rigid::SE3d(SO3d(), Vec3(0, l2 + l3, l1 - l4)));
   show("M = T_03(0) =", chain.home().matrix());
   show("T_03 = exp(S1 q1) exp(S2 q2) M =", chain.forward(Eigen::Vector2d(q1, q2)).matrix());
+
+  heading("More groups: Sim3 and SE23");
+  const rigid::Sim3d sim(SO3d::rot_z(pi / 2), Vec3(1, 0, 0), 2.0);
+  show_vec("Sim3: S p = 2 Rot(z, pi/2) p + (1,0,0) =", sim * p);
+  const rigid::SE23d nav(SO3d::rot_z(pi / 2), Vec3(1, 0, 0), Vec3(0, 0, 1));
+  show_vec("SE23: (X X) velocity = R v + v =", (nav * nav).velocity());
   return 0;
 }

@@ -176,6 +176,11 @@ expect("Forward kinematics", "M = T_03(0) =",
 expect("Forward kinematics", "T_03 = exp(S1 q1) exp(S2 q2) M =",
        [[c1, -s1, 0, -s1 * L], [s1, c1, 0, c1 * L], [0, 0, 1, 0.4 + 0.25], [0, 0, 0, 1]])
 
+# Sim3 (Rot(z, 90 deg), (1, 0, 0), s = 2) on p = (1, 2, 1): 2 (-2, 1, 1) + (1, 0, 0); SE23
+# (Rot(z, 90 deg), v = (1, 0, 0), p = (0, 0, 1)) composed with itself: velocity R v + v.
+expect("More groups", "Sim3: S p = 2 Rot(z, pi/2) p + (1,0,0) =", (-3, 2, 2))
+expect("More groups", "SE23: (X X) velocity = R v + v =", (1, 1, 0))
+
 for f in failures:
     print("FAIL:", f)
 print("%d failures, %d values parsed" % (len(failures), len(values)))
