@@ -187,6 +187,10 @@ ddb = (1 - u, (18 * u - 12) / 6, (-18 * u + 6) / 6, u)
 expect("B-spline", "yaw (rad) =", sum(x * y for x, y in zip(b, ys)))
 expect("B-spline", "w_b (rad/s) =", (0, 0, sum(x * y for x, y in zip(db, ys)) / h))
 expect("B-spline", "dw_b/dt (rad/s^2) =", (0, 0, sum(x * y for x, y in zip(ddb, ys)) / h**2))
+# Sim3 (Rot(z, 90 deg), (1, 0, 0), s = 2) on p = (1, 2, 1): 2 (-2, 1, 1) + (1, 0, 0); SE23
+# (Rot(z, 90 deg), v = (1, 0, 0), p = (0, 0, 1)) composed with itself: velocity R v + v.
+expect("More groups", "Sim3: S p = 2 Rot(z, pi/2) p + (1,0,0) =", (-3, 2, 2))
+expect("More groups", "SE23: (X X) velocity = R v + v =", (1, 1, 0))
 
 for f in failures:
     print("FAIL:", f)
