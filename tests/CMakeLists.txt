@@ -15,7 +15,8 @@ set(RIGID_TEST_SOURCES
     test_jacobians_se3.cpp
     test_batch.cpp
     test_algorithms.cpp
-    test_slerp.cpp)
+    test_slerp.cpp
+    test_io.cpp)
 
 # GoogleTest's TYPED_TEST_SUITE(Suite, Types) leaves its `...` empty, which clang's -Wpedantic
 # flags in C++17 (googletest issue #2271, left open: "turn the warning off"). The flag must come
@@ -41,6 +42,14 @@ function(rigid_add_gtest_executable name label prefix)
 endfunction()
 
 rigid_add_gtest_executable(rigid_tests unit "" ${RIGID_TEST_SOURCES})
+
+# rigid/fmt.hpp's formatters, where {fmt} is installed (Debian libfmt-dev): one more source in
+# the unit-test executable.
+find_package(fmt QUIET CONFIG)
+if(fmt_FOUND)
+  target_sources(rigid_tests PRIVATE test_fmt.cpp)
+  target_link_libraries(rigid_tests PRIVATE fmt::fmt)
+endif()
 
 # rigid with real autodiff scalars (ceres::Jet, Eigen::AutoDiffScalar) and rigid/ceres.hpp's
 # manifolds and cost functions: one executable, two translation units (Ceres headers compile
@@ -128,6 +137,10 @@ list(FILTER _rigid_public_headers EXCLUDE REGEX "/detail/")
 if(NOT TARGET rigid::ceres)
   list(FILTER _rigid_public_headers EXCLUDE REGEX "^rigid/ceres\\.hpp$")
 endif()
+# rigid/fmt.hpp needs {fmt}: checked (with fmt::fmt) only when fmt is found.
+if(NOT fmt_FOUND)
+  list(FILTER _rigid_public_headers EXCLUDE REGEX "^rigid/fmt\\.hpp$")
+endif()
 set(_rigid_header_check_sources)
 foreach(_header IN LISTS _rigid_public_headers)
   # rigid/batch/so3.hpp -> header_check/batch_so3.cpp (unique per header).
@@ -141,6 +154,9 @@ add_library(rigid_header_check OBJECT ${_rigid_header_check_sources})
 target_link_libraries(rigid_header_check PRIVATE rigid::rigid rigid_warnings)
 if(TARGET rigid::ceres)
   target_link_libraries(rigid_header_check PRIVATE rigid::ceres)
+endif()
+if(fmt_FOUND)
+  target_link_libraries(rigid_header_check PRIVATE fmt::fmt)
 endif()
 
 # ---------------------------------------------------------------------------------------------

@@ -1157,7 +1157,7 @@ TEST(EulerMisc, NamesPrintingAndCast) {
                                rigid::EulerZXYd>);
   std::ostringstream os;
   os << rigid::EulerZXYd(0.5, -0.25, 1);
-  EXPECT_EQ(os.str(), "EulerZXY(0.5, -0.25, 1)");
+  EXPECT_EQ(os.str(), "EulerZXY(al: 0.5, be: -0.25, ga: 1)");
   const rigid::EulerZXYd d;
   EXPECT_EQ(d.angles(), Eigen::Vector3d::Zero());
   EXPECT_EQ(d.matrix(), Eigen::Matrix3d::Identity());

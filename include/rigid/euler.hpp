@@ -31,6 +31,7 @@
 #include "rigid/common.hpp"
 #include "rigid/detail/errors.hpp"
 #include "rigid/detail/formulas/euler.hpp"
+#include "rigid/detail/io.hpp"
 #include "rigid/detail/simd/trig.hpp"
 #include "rigid/quaternion.hpp"
 #include "rigid/so3.hpp"
@@ -611,10 +612,11 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
     return Euler<U, A0, A1, A2>(U(angles_[0]), U(angles_[1]), U(angles_[2]));
   }
 
-  /// Prints "EulerZXY(al, be, ga)" (sequence order, radians).
+  /// Prints "EulerZXY(al: .., be: .., ga: ..)" (the angles in sequence order, radians) with
+  /// the stream's precision; at std::numeric_limits<T>::max_digits10 digits rigid::from_string
+  /// reads back the same bits (rigid/io.hpp).
   friend std::ostream& operator<<(std::ostream& os, const Euler& e) {
-    return os << "Euler" << name() << "(" << e.angles_[0] << ", " << e.angles_[1] << ", "
-              << e.angles_[2] << ")";
+    return detail::write_text(os, e);
   }
 
  private:
@@ -780,3 +782,27 @@ class Euler : public detail::EulerNamedAngles<Euler<T, A0, A1, A2>, T, A0, A1, A
 };
 
 }  // namespace rigid
+
+namespace rigid::detail {
+/// The text form "EulerZXY(al: .., be: .., ga: ..)" (see detail/io.hpp): any finite angles, as
+/// the Euler constructor takes.
+template <class T, int A0, int A1, int A2>
+struct text_form<Euler<T, A0, A1, A2>> {
+  using Scalar = T;
+  static constexpr char text_name[] = {
+      'E', 'u', 'l', 'e', 'r', char('X' + A0), char('X' + A1), char('X' + A2), '\0'};
+  static constexpr const char* name = text_name;
+  static constexpr std::array<const char*, 3> labels{"al", "be", "ga"};
+  static std::array<T, 3> values(const Euler<T, A0, A1, A2>& e) {
+    return {e.angles()[0], e.angles()[1], e.angles()[2]};
+  }
+  static std::optional<Euler<T, A0, A1, A2>> make(const std::array<T, 3>& v, std::string& why) {
+    if (!all_finite(v)) {
+      why = std::string("rigid::") + text_name +
+            ": a non-finite angle; expected finite angles in radians";
+      return std::nullopt;
+    }
+    return Euler<T, A0, A1, A2>(v[0], v[1], v[2]);
+  }
+};
+}  // namespace rigid::detail

@@ -9,6 +9,7 @@
 
 #include "rigid/common.hpp"
 #include "rigid/detail/formulas/quaternion.hpp"
+#include "rigid/detail/io.hpp"
 #include "rigid/detail/math.hpp"
 
 namespace rigid {
@@ -242,10 +243,11 @@ class Quaternion {
     return a * Quaternion(s * d.x(), s * d.y(), s * d.z(), cw);
   }
 
-  /// Prints "Quaternion(w: .., x: .., y: .., z: ..)".
+  /// Prints "Quaternion(w: .., x: .., y: .., z: ..)" with the stream's precision; at
+  /// std::numeric_limits<T>::max_digits10 digits rigid::from_string reads back the same bits
+  /// (rigid/io.hpp).
   friend std::ostream& operator<<(std::ostream& os, const Quaternion& q) {
-    return os << "Quaternion(w: " << q.w() << ", x: " << q.x() << ", y: " << q.y()
-              << ", z: " << q.z() << ")";
+    return detail::write_text(os, q);
   }
 
  private:
@@ -265,3 +267,18 @@ class Quaternion {
 };
 
 }  // namespace rigid
+
+namespace rigid::detail {
+/// The text form "Quaternion(w: .., x: .., y: .., z: ..)" (see detail/io.hpp): any values, as
+/// Quaternion::from_wxyz takes.
+template <class T>
+struct text_form<Quaternion<T>> {
+  using Scalar = T;
+  static constexpr const char* name = "Quaternion";
+  static constexpr std::array<const char*, 4> labels{"w", "x", "y", "z"};
+  static std::array<T, 4> values(const Quaternion<T>& q) { return {q.w(), q.x(), q.y(), q.z()}; }
+  static std::optional<Quaternion<T>> make(const std::array<T, 4>& v, std::string&) {
+    return Quaternion<T>::from_wxyz(v[0], v[1], v[2], v[3]);
+  }
+};
+}  // namespace rigid::detail

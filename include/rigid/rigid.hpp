@@ -7,6 +7,7 @@
 #include "rigid/chain.hpp"
 #include "rigid/common.hpp"
 #include "rigid/euler.hpp"
+#include "rigid/io.hpp"
 #include "rigid/kinematics.hpp"
 #include "rigid/quaternion.hpp"
 #include "rigid/rigid_body.hpp"

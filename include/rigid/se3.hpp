@@ -15,6 +15,7 @@
 #include "rigid/detail/formulas/quaternion.hpp"
 #include "rigid/detail/formulas/rotation_matrix.hpp"
 #include "rigid/detail/formulas/se3_jacobian.hpp"
+#include "rigid/detail/io.hpp"
 #include "rigid/detail/math.hpp"
 #include "rigid/quaternion.hpp"
 #include "rigid/so3.hpp"
@@ -110,6 +111,14 @@ class SE3Base {
 
   /// The 7 stored scalars: quaternion (x, y, z, w), then translation (x, y, z).
   decltype(auto) coeffs() const noexcept { return derived().coeffs(); }
+
+  /// Prints "SE3(qw: .., qx: .., qy: .., qz: .., tx: .., ty: .., tz: ..)", the stored unit
+  /// quaternion of R and the translation t, with the stream's precision; at
+  /// std::numeric_limits<T>::max_digits10 digits rigid::from_string reads back the same bits
+  /// (rigid/io.hpp).
+  friend std::ostream& operator<<(std::ostream& os, const SE3Base& g) {
+    return detail::write_text(os, g.derived());
+  }
   /// Pointer to the 7 stored scalars in memory order (qx, qy, qz, qw, tx, ty, tz).
   const T* data() const noexcept { return coeffs().data(); }
 
@@ -845,3 +854,30 @@ class Map<const rigid::SE3<T>, Options> : public rigid::SE3Base<Map<const rigid:
 };
 
 }  // namespace Eigen
+
+namespace rigid::detail {
+/// The text form "SE3(qw: .., qx: .., qy: .., qz: .., tx: .., ty: .., tz: ..)" (see
+/// detail/io.hpp): the quaternion validated as SO3's, the translation finite.
+template <class T>
+struct text_form<SE3<T>> {
+  using Scalar = T;
+  static constexpr const char* name = "SE3";
+  static constexpr std::array<const char*, 7> labels{"qw", "qx", "qy", "qz", "tx", "ty", "tz"};
+  template <class X>
+  static std::array<T, 7> values(const X& g) {
+    const auto& c = g.coeffs();
+    return {c[3], c[0], c[1], c[2], c[4], c[5], c[6]};
+  }
+  static std::optional<SE3<T>> make(const std::array<T, 7>& v, std::string& why) {
+    const auto q = text_unit_quaternion(v[1], v[2], v[3], v[0], "SE3", why);
+    if (!q) return std::nullopt;
+    if (!all_finite(std::array<T, 3>{v[4], v[5], v[6]})) {
+      why = "rigid::SE3: a non-finite translation component; expected a finite translation";
+      return std::nullopt;
+    }
+    return SE3<T>(SO3<T>::from_quaternion_unchecked(
+                      Quaternion<T>::from_xyzw((*q)[0], (*q)[1], (*q)[2], (*q)[3])),
+                  Vector3<T>(v[4], v[5], v[6]));
+  }
+};
+}  // namespace rigid::detail

@@ -18,6 +18,7 @@
 #include "rigid/detail/errors.hpp"
 #include "rigid/detail/formulas/quaternion.hpp"
 #include "rigid/detail/formulas/rotation_matrix.hpp"
+#include "rigid/detail/io.hpp"
 #include "rigid/detail/math.hpp"
 #include "rigid/quaternion.hpp"
 
@@ -33,8 +34,16 @@ using SO3f = SO3<float>;
 /// (right-hand rule).
 template <class T>
 struct AxisAngle {
+  /// The unit rotation axis.
   Vector3<T> axis;
+  /// The angle in radians.
   T angle;
+
+  /// Prints "AxisAngle(x: .., y: .., z: .., angle: ..)" (the axis, then the angle in radians)
+  /// with the stream's precision; rigid::from_string reads it back (rigid/io.hpp).
+  friend std::ostream& operator<<(std::ostream& os, const AxisAngle& a) {
+    return detail::write_text(os, a);
+  }
 };
 
 /// hat(a) = [[0, -a3, a2], [a3, 0, -a1], [-a2, a1, 0]], so that hat(a) b = a x b.
@@ -97,6 +106,13 @@ class SO3Base {
 
   /// The unit quaternion (x, y, z, w) as stored.
   decltype(auto) coeffs() const noexcept { return derived().coeffs(); }
+
+  /// Prints "SO3(w: .., x: .., y: .., z: ..)", the stored unit quaternion (w may be negative),
+  /// with the stream's precision; at std::numeric_limits<T>::max_digits10 digits
+  /// rigid::from_string reads back the same bits (rigid/io.hpp).
+  friend std::ostream& operator<<(std::ostream& os, const SO3Base& r) {
+    return detail::write_text(os, r.derived());
+  }
   /// Pointer to the 4 stored scalars in memory order (x, y, z, w).
   const T* data() const noexcept { return coeffs().data(); }
 
@@ -825,3 +841,53 @@ class Map<const rigid::SO3<T>, Options> : public rigid::SO3Base<Map<const rigid:
 };
 
 }  // namespace Eigen
+
+namespace rigid::detail {
+/// The text form "SO3(w: .., x: .., y: .., z: ..)" (see detail/io.hpp).
+template <class T>
+struct text_form<SO3<T>> {
+  using Scalar = T;
+  static constexpr const char* name = "SO3";
+  static constexpr std::array<const char*, 4> labels{"w", "x", "y", "z"};
+  template <class X>
+  static std::array<T, 4> values(const X& r) {
+    const auto& c = r.coeffs();
+    return {c[3], c[0], c[1], c[2]};
+  }
+  static std::optional<SO3<T>> make(const std::array<T, 4>& v, std::string& why) {
+    if (auto q = text_unit_quaternion(v[1], v[2], v[3], v[0], "SO3", why))
+      return SO3<T>::from_quaternion_unchecked(
+          Quaternion<T>::from_xyzw((*q)[0], (*q)[1], (*q)[2], (*q)[3]));
+    return std::nullopt;
+  }
+};
+
+/// The text form "AxisAngle(x: .., y: .., z: .., angle: ..)": finite, the axis unit to within
+/// default_tolerance (kept as written).
+template <class T>
+struct text_form<AxisAngle<T>> {
+  using Scalar = T;
+  static constexpr const char* name = "AxisAngle";
+  static constexpr std::array<const char*, 4> labels{"x", "y", "z", "angle"};
+  static std::array<T, 4> values(const AxisAngle<T>& a) {
+    return {a.axis[0], a.axis[1], a.axis[2], a.angle};
+  }
+  static std::optional<AxisAngle<T>> make(const std::array<T, 4>& v, std::string& why) {
+    using std::abs;
+    using std::sqrt;
+    if (!all_finite(v)) {
+      why = "rigid::AxisAngle: a non-finite value; expected a finite axis and angle";
+      return std::nullopt;
+    }
+    const Vector3<T> axis(v[0], v[1], v[2]);
+    if (!(abs(axis.norm() - T(1)) <= default_tolerance<T>())) {
+      std::ostringstream os;
+      os << "rigid::AxisAngle: the axis has norm " << axis.norm()
+         << "; expected a unit axis (to within " << default_tolerance<T>() << ")";
+      why = os.str();
+      return std::nullopt;
+    }
+    return AxisAngle<T>{axis, v[3]};
+  }
+};
+}  // namespace rigid::detail

@@ -48,6 +48,7 @@ endif()
 # A fence word beyond global/nocompile names a requirement: the package found for it and the
 # target a block links.
 set(_rigid_docs_requirement_ceres Ceres Ceres::ceres)
+set(_rigid_docs_requirement_fmt fmt fmt::fmt)
 
 # A snippet shows a result without always using it. Clang applies warning flags in order, so
 # these come after rigid_warnings' -Wall: an interface target linked after it.
@@ -62,7 +63,7 @@ function(rigid_docs_snippet unit source)
   foreach(requirement IN LISTS ARGN)
     if(NOT DEFINED _rigid_docs_requirement_${requirement})
       message(FATAL_ERROR "docs: unknown fence word '${requirement}' (unit ${unit}); "
-                          "known: global, nocompile, ceres (tests/project/CMakeLists.txt)")
+                          "known: global, nocompile, ceres, fmt (tests/project/CMakeLists.txt)")
     endif()
     list(GET _rigid_docs_requirement_${requirement} 0 package)
     list(GET _rigid_docs_requirement_${requirement} 1 target)
