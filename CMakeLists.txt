@@ -76,7 +76,7 @@ if(RIGID_BUILD_TESTS
 
   # Warnings for rigid's own targets only: not installed, not exported. -Wshadow and
   # -Wconversion hold every own target (tests, examples, benchmarks, header check) to explicit
-  # casts: the tests instantiate everything for float, double and a dual number, where an
+  # casts: the tests instantiate everything for float, double and autodiff numbers, where an
   # implicit double -> float or long double -> double conversion silently loses precision.
   add_library(rigid_warnings INTERFACE)
   target_compile_options(
@@ -160,4 +160,22 @@ if(RIGID_INSTALL)
                 "${PROJECT_BINARY_DIR}/rigidConfigVersion.cmake"
           DESTINATION "${RIGID_INSTALL_CMAKEDIR}")
   install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" DESTINATION "${CMAKE_INSTALL_DOCDIR}")
+  # The documentation travels with the headers: the README, the changelog and docs/*.md.
+  file(GLOB _rigid_doc_pages CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/docs/*.md")
+  install(FILES "${PROJECT_SOURCE_DIR}/README.md" "${PROJECT_SOURCE_DIR}/CHANGELOG.md"
+          DESTINATION "${CMAKE_INSTALL_DOCDIR}")
+  install(FILES ${_rigid_doc_pages} DESTINATION "${CMAKE_INSTALL_DOCDIR}/docs")
+
+  # pkg-config (rigid.pc) for build systems that read it (Meson, Make, Bazel rules): in the
+  # arch-independent share/pkgconfig, as the library is header-only.
+  set(RIGID_INSTALL_PKGCONFIGDIR "${CMAKE_INSTALL_DATADIR}/pkgconfig")
+  file(RELATIVE_PATH RIGID_PC_RELATIVE_PREFIX "/prefix/${RIGID_INSTALL_PKGCONFIGDIR}" "/prefix")
+  string(REGEX REPLACE "/$" "" RIGID_PC_RELATIVE_PREFIX "${RIGID_PC_RELATIVE_PREFIX}")
+  configure_file("${PROJECT_SOURCE_DIR}/cmake/rigid.pc.in" "${PROJECT_BINARY_DIR}/rigid.pc" @ONLY)
+  install(FILES "${PROJECT_BINARY_DIR}/rigid.pc" DESTINATION "${RIGID_INSTALL_PKGCONFIGDIR}")
+
+  # Nothing that is built is installed (the library is headers), so installing, and CPack's
+  # preinstall step, need not build the tests and benchmarks first.
+  set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
+  include(cmake/RigidCPack.cmake)
 endif()

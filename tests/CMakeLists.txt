@@ -109,18 +109,39 @@ if(RIGID_INSTALL)
   if(TARGET rigid_ceres)
     set(_rigid_package_ceres ON)
   endif()
-  add_test(
-    NAME package
-    COMMAND
-      "${CMAKE_COMMAND}" "-DRIGID_BUILD_DIR=${PROJECT_BINARY_DIR}"
+  # pkg-config checks the installed rigid.pc where it is installed (Debian: pkg-config).
+  find_program(RIGID_PKG_CONFIG_EXECUTABLE NAMES pkg-config pkgconf)
+  if(NOT RIGID_PKG_CONFIG_EXECUTABLE)
+    set(RIGID_PKG_CONFIG_EXECUTABLE "")
+    message(STATUS "rigid: the package tests skip rigid.pc (no pkg-config: apt-get install pkg-config)")
+  endif()
+  set(_rigid_package_args
+      "-DRIGID_BUILD_DIR=${PROJECT_BINARY_DIR}"
       "-DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package"
-      "-DWORK_DIR=${PROJECT_BINARY_DIR}/package-test"
-      "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}" "-DBUILD_TYPE=${_rigid_package_config}"
-      "-DGENERATOR=${CMAKE_GENERATOR}" "-DGENERATOR_PLATFORM=${CMAKE_GENERATOR_PLATFORM}"
-      "-DGENERATOR_TOOLSET=${CMAKE_GENERATOR_TOOLSET}" "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}"
-      "-DEXECUTABLE_SUFFIX=${CMAKE_EXECUTABLE_SUFFIX}" "-DWITH_CERES=${_rigid_package_ceres}" -P
-      "${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.cmake")
+      "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+      "-DBUILD_TYPE=${_rigid_package_config}"
+      "-DGENERATOR=${CMAKE_GENERATOR}"
+      "-DGENERATOR_PLATFORM=${CMAKE_GENERATOR_PLATFORM}"
+      "-DGENERATOR_TOOLSET=${CMAKE_GENERATOR_TOOLSET}"
+      "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}"
+      "-DEXECUTABLE_SUFFIX=${CMAKE_EXECUTABLE_SUFFIX}"
+      "-DWITH_CERES=${_rigid_package_ceres}"
+      "-DPKG_CONFIG=${RIGID_PKG_CONFIG_EXECUTABLE}"
+      "-DVERSION=${PROJECT_VERSION}")
+  add_test(NAME package
+           COMMAND "${CMAKE_COMMAND}" ${_rigid_package_args}
+                   "-DWORK_DIR=${PROJECT_BINARY_DIR}/package-test" -DMODE=install -P
+                   "${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.cmake")
   set_tests_properties(package PROPERTIES LABELS package TIMEOUT 300)
+  # The Debian package (CPack's DEB generator), where dpkg-deb is there to inspect it.
+  find_program(RIGID_DPKG_DEB_EXECUTABLE dpkg-deb)
+  if(RIGID_DPKG_DEB_EXECUTABLE)
+    add_test(NAME package_deb
+             COMMAND "${CMAKE_COMMAND}" ${_rigid_package_args}
+                     "-DWORK_DIR=${PROJECT_BINARY_DIR}/package-deb-test" -DMODE=deb -P
+                     "${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.cmake")
+    set_tests_properties(package_deb PROPERTIES LABELS package TIMEOUT 300)
+  endif()
 endif()
 
 # ---------------------------------------------------------------------------------------------
