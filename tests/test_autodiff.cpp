@@ -12,6 +12,13 @@
 
 #include "test_util.hpp"
 
+// Explicit instantiation with a real autodiff scalar: every non-template member of the groups'
+// classes and of the screw chain compiles for ceres::Jet.
+template class rigid::SO3<ceres::Jet<double, 6>>;
+template class rigid::SE3<ceres::Jet<double, 6>>;
+template class rigid::SE3Base<rigid::SE3<ceres::Jet<double, 6>>>;
+template class rigid::ScrewChain<ceres::Jet<double, 6>>;
+
 namespace {
 
 using Jet6 = ceres::Jet<double, 6>;
@@ -19,11 +26,6 @@ using Jet3 = ceres::Jet<double, 3>;
 using AdX = Eigen::AutoDiffScalar<Eigen::VectorXd>;
 using Ad6 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
 using Ref = long double;
-
-template <class T>
-constexpr bool is_jet = false;
-template <int N>
-constexpr bool is_jet<ceres::Jet<double, N>> = true;
 
 /// The value of a scalar as double.
 inline double value(double x) { return x; }
@@ -114,9 +116,8 @@ double exercise() {
   qj << T(0.3), T(0.2);
   s += chain.forward(qj).coeffs()(5) + chain.space_jacobian(qj)(2, 1) +
        chain.body_jacobian(qj)(4, 0);
-  // RigidBody: its validating constructor runs Eigen's SelfAdjointEigenSolver, which does not
-  // compile for ceres::Jet (its comma initializers take int, Jet's constructor is explicit).
-  if constexpr (!is_jet<T>) {
+  // RigidBody: its validating constructor checks the inertia on the values of the entries.
+  {
     rigid::Matrix3<T> I = rigid::Matrix3<T>::Identity();
     I(0, 0) = T(2);
     const rigid::RigidBody<T> body(T(1.5), I);
@@ -124,17 +125,18 @@ double exercise() {
     st.w_b = w;
     const auto st2 = body.step(st, T(0.01), p, w);
     s += st2.p_w(0) + st2.R_w_b.coeffs()(0) + body.kinetic_energy(st2);
+    s += rigid::is_valid_inertia(I) ? T(1) : T(0);
   }
   return value(s);
 }
 
 TEST(Autodiff, WholeApiCompilesAndAgreesWithDouble) {
   const double ref = exercise<double>();
-  // The double run includes the RigidBody terms the Jet run skips; compare like with like.
   EXPECT_NEAR(exercise<AdX>(), ref, 1e-12 * std::abs(ref));
   EXPECT_NEAR(exercise<Ad6>(), ref, 1e-12 * std::abs(ref));
   const double jet = exercise<Jet6>();
   EXPECT_TRUE(std::isfinite(jet));
+  EXPECT_NEAR(jet, ref, 1e-12 * std::abs(ref));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -359,6 +361,209 @@ TEST(AutodiffDerivatives, EulerNearTheLockMatchesAnalyticAndCentralDifferences) 
   check(rigid::EulerYZY<Jet3>());
   check(rigid::EulerZXZ<Jet3>());
   check(rigid::EulerZYZ<Jet3>());
+}
+
+TEST(AutodiffDerivatives, RigidBodyMatchesClosedFormsAndCentralDifferences) {
+  // Inputs x = (w_b, I11, I22, I33) of a body with a full (non-diagonal) inertia tensor.
+  const double mass = 1.5;
+  const auto body_of = [&](const auto& x) {
+    using S = std::decay_t<decltype(x(0))>;
+    rigid::Matrix3<S> I;
+    I << x(3), S(0.1), S(-0.05), S(0.1), x(4), S(0.02), S(-0.05), S(0.02), x(5);
+    return rigid::RigidBody<S>(S(mass), I);
+  };
+  const auto state_of = [](const auto& x) {
+    using S = std::decay_t<decltype(x(0))>;
+    rigid::RigidBodyState<S> st;
+    st.v_w = rigid::Vector3<S>(S(0.5), S(-1), S(2));
+    st.R_w_b = rigid::SO3<S>::exp(rigid::Vector3<S>(S(0.3), S(-0.2), S(0.9)));
+    st.w_b = x.template head<3>();
+    return st;
+  };
+  // One RKMK4 step under a constant wrench: the new w_b and the rotation's quaternion.
+  const auto step = [&](const auto& x) {
+    using S = std::decay_t<decltype(x(0))>;
+    const auto st = body_of(x).step(state_of(x), S(0.05), rigid::Vector3<S>(S(1), S(0), S(-1)),
+                                    rigid::Vector3<S>(S(0.2), S(0.4), S(-0.3)));
+    Eigen::Matrix<S, 7, 1> y;
+    y << st.w_b, st.R_w_b.coeffs();
+    return y;
+  };
+  using X = Eigen::Matrix<double, 6, 1>;
+  X x;
+  x << 1.0, -2.0, 0.5, 2.0, 3.0, 4.0;
+  const auto xj = seed<6>(x);
+
+  // Kinetic energy 1/2 m |v|^2 + 1/2 w^T I w: d/dw = I w, d/dI_ii = w_i^2 / 2.
+  const Jet6 e = body_of(xj).kinetic_energy(state_of(xj));
+  const Eigen::Matrix3d I = body_of(x).inertia();
+  const Eigen::Vector3d w = x.head<3>();
+  EXPECT_LT(rel(e.v.head<3>(), I * w), 1e-15);
+  EXPECT_LT(rel(e.v.tail<3>(), Eigen::Vector3d(w.cwiseProduct(w) / 2)), 1e-15);
+
+  // The step against long double central differences of the same step.
+  const Eigen::Matrix<double, 7, 6> jet = jacobian<7, 6>(step(xj));
+  const Eigen::Matrix<Ref, 7, 6> ref = central<7, 6>(
+      [&](const Eigen::Matrix<Ref, 6, 1>& a) { return step(a); }, x.cast<Ref>(), Ref(1e-6));
+  EXPECT_LT(rel(jet, ref), 1e-9);
+  // The Jet value is the double step's.
+  Eigen::Matrix<double, 7, 1> values;
+  for (int i = 0; i < 7; ++i) values(i) = step(xj)(i).a;
+  EXPECT_LT(rel(values, step(x)), 1e-15);
+
+  // A Jet inertia that is not one is rejected as for double.
+  X bad = x;
+  bad(5) = 6.0;  // 2 + 3 < 6: the triangle inequality fails
+  EXPECT_THROW(body_of(seed<6>(bad)), std::invalid_argument);
+  EXPECT_THROW(body_of(bad), std::invalid_argument);
+  EXPECT_FALSE(rigid::is_valid_inertia(body_of(x).inertia() - 3 * Eigen::Matrix3d::Identity()));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Directional derivatives (one infinitesimal) through every branch, against the analytic
+// Jacobians and long double differences
+// ---------------------------------------------------------------------------------------------
+
+using Jet1 = ceres::Jet<double, 1>;
+template <class T>
+using V3 = rigid::Vector3<T>;
+template <class T>
+using M3 = rigid::Matrix3<T>;
+using Vector6L = Eigen::Matrix<Ref, 6, 1>;
+
+/// a + b e: the value a, the derivative b along the one infinitesimal.
+Jet1 dual(double a, double b) { return Jet1(a, Eigen::Matrix<double, 1, 1>(b)); }
+
+/// v uniform in [-1, 1]^3, w = angle u with u uniform on the sphere and angle uniform in
+/// [0, max_angle].
+rigid::Vector6<double> random_twist(std::mt19937& gen, double max_angle) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_real_distribution<double> a(0.0, max_angle);
+  const Eigen::Vector3d w = rigid_test::random_unit<double>(gen) * a(gen);
+  rigid::Vector6<double> xi;
+  xi << u(gen), u(gen), u(gen), w(0), w(1), w(2);
+  return xi;
+}
+
+// exp, log, matrix, products and the Jacobians of SO3 under Jet: the derivatives match long
+// double central differences on both sides of every series branch.
+TEST(SO3AutoDiff, DerivativesThroughEveryBranch) {
+  using D = rigid::SO3<Jet1>;
+  using RR = rigid::SO3<Ref>;
+  auto g = rigid_test::make_rng(18);
+  for (double mag : {0.0, 1e-9, 1e-3, 0.5, 2.0, 3.1}) {
+    const V3<double> w0 = rigid_test::random_unit<double>(g) * mag;
+    const V3<double> dir = rigid_test::random_unit<double>(g);
+    const V3<double> p = rigid_test::random_vec<double, 3>(g);
+    // f(s) = log(exp(w0 + s dir) * exp(p)) * p, differentiated at s = 0.
+    V3<Jet1> w;
+    for (int i = 0; i < 3; ++i) w(i) = dual(w0(i), dir(i));
+    const V3<Jet1> pd = p.cast<Jet1>();
+    const D r = D::exp(w) * D::exp(pd);
+    const Jet1 f =
+        r.log().dot(pd) + (r * pd).sum() + r.matrix().trace() + (D::left_jacobian(w) * pd).sum();
+    auto f_ref = [&](Ref s) {
+      const V3<Ref> wr = w0.cast<Ref>() + s * dir.cast<Ref>();
+      const V3<Ref> pr = p.cast<Ref>();
+      const RR x = RR::exp(wr) * RR::exp(pr);
+      return x.log().dot(pr) + (x * pr).sum() + x.matrix().trace() +
+             (RR::left_jacobian(wr) * pr).sum();
+    };
+    const Ref h = rigid_test::ref_step();
+    const Ref df = (f_ref(h) - f_ref(-h)) / (2 * h);
+    EXPECT_NEAR(f.a, double(f_ref(0)), 1e-13) << "|w| = " << mag;
+    EXPECT_NEAR(f.v[0], double(df), 1e-11 * (1 + std::abs(double(df)))) << "|w| = " << mag;
+  }
+}
+
+/// Forward mode under Jet (which also proves that every Jacobian compiles for it): for
+/// X (+) eps d, the derivative parts of log, of the rotated point and of exp(w + eps d) (-)
+/// exp(w) are J d, with J from the double calls. Same arithmetic to rounding: 64 eps of double.
+TEST(JacobiansSO3AutoDiff, ForwardModeMatchesJacobians) {
+  using D = rigid::SO3<Jet1>;
+  auto g = rigid_test::make_rng(607);
+  const Ref tol = 64 * Ref(rigid_test::eps<double>());
+  for (int n = 0; n < 20; ++n) {
+    const rigid::SO3d X = rigid::SO3d::random(g);
+    const V3<double> d = rigid_test::random_vec<double, 3>(g),
+                     p = rigid_test::random_vec<double, 3>(g);
+    const V3<double> w = X.log();
+    V3<Jet1> de;
+    for (int i = 0; i < 3; ++i) de(i) = dual(0.0, d(i));
+    const D Xd = D(X.cast<Jet1>()) * D::exp(de);
+    M3<double> Jlog, Jact, Jexp;
+    X.log(Jlog);
+    X.act(p, Jact);
+    rigid::SO3d::exp(w, Jexp);
+    const V3<Jet1> lw = Xd.log();
+    const V3<Jet1> rp = Xd * p.cast<Jet1>();
+    V3<Jet1> wd;
+    for (int i = 0; i < 3; ++i) wd(i) = dual(w(i), d(i));
+    const V3<Jet1> ew = (D(rigid::SO3d::exp(w).cast<Jet1>()).inverse() * D::exp(wd)).log();
+    V3<double> dl, dr, de2;
+    for (int i = 0; i < 3; ++i) dl(i) = lw(i).v[0], dr(i) = rp(i).v[0], de2(i) = ew(i).v[0];
+    EXPECT_LE(rigid_test::rel_err(dl, V3<double>(Jlog * d)), tol);
+    EXPECT_LE(rigid_test::rel_err(dr, V3<double>(Jact * d)), tol * 10);  // |p| up to sqrt(3)
+    EXPECT_LE(rigid_test::rel_err(de2, V3<double>(Jexp * d)), tol);
+  }
+  // Every Jacobian entry point instantiates for Jet.
+  const D A = D::exp(V3<Jet1>(Jet1(0.1), Jet1(0.2), Jet1(0.3)));
+  const V3<Jet1> ones = V3<Jet1>::Constant(Jet1(1.0));
+  M3<Jet1> J1, J2;
+  Eigen::Matrix<Jet1, 9, 3> Jm;
+  A.inverse(J1);
+  A.compose(A, J1, J2);
+  A.act(ones, J1, J2);
+  A.log(J1);
+  D::exp(ones, J1);
+  A.plus(ones, J1, J2);
+  A.minus(A, J1, J2);
+  A.between(A, J1, J2);
+  A.apply_adjoint(ones, J1, J2);
+  A.lplus(ones, J1, J2);
+  A.lminus(A, J1, J2);
+  A.matrix(Jm);
+  interpolate(A, A, Jet1(0.5), J1, J2);
+  Eigen::Matrix<Jet1, 3, 4> Jq;
+  A.quaternion().rotate(ones, J1, J2, Jq);
+  EXPECT_NEAR(J2(0, 0).a, A.matrix()(0, 0).a, 1e-15);  // J_v = R
+}
+
+/// SE3 under Jet goes through exp, log, products, inverse, the point map and the four
+/// Jacobians, on both sides of every series branch (|w|^2 against eps, 1, 4 and 10); its
+/// derivative matches a long double 5-point difference of the same function.
+TEST(SE3AutoDiff, DerivativesThroughEveryBranch) {
+  using D = rigid::SE3<Jet1>;
+  using GL = rigid::SE3<Ref>;
+  std::mt19937 gen(15);
+  const auto wide = [](const auto& m) { return m.template cast<Ref>().eval(); };
+  for (double mag : {0.0, 1e-9, 1e-3, 0.9, 1.1, 1.9, 2.1, 3.0, 3.2}) {
+    rigid::Vector6<double> xi0 = random_twist(gen, 1.0);
+    xi0.tail<3>() = rigid_test::random_unit<double>(gen) * mag;
+    const rigid::Vector6<double> dir = random_twist(gen, 1.0);
+    const rigid::Vector6<double> eta = random_twist(gen, 0.5);
+    const rigid::Vector3<double> p(0.3, -1.2, 0.7);
+    rigid::Vector6<Jet1> xi;
+    for (int i = 0; i < 6; ++i) xi(i) = dual(xi0(i), dir(i));
+    const rigid::Vector6<Jet1> eta_d = eta.cast<Jet1>();
+    const D g = D::exp(xi) * D::exp(eta_d);
+    const Jet1 f = g.log().dot(eta_d) + (g.inverse() * p.cast<Jet1>()).sum() +
+                   (D::right_jacobian(xi) * eta_d).sum() + (D::left_jacobian(xi) * eta_d).sum() +
+                   (D::right_jacobian_inverse(xi) * eta_d).sum() +
+                   (D::left_jacobian_inverse(xi) * eta_d).sum();
+    const auto f_ref = [&](Ref s) {
+      const Vector6L x = wide(xi0) + s * wide(dir);
+      const Vector6L e = wide(eta);
+      const GL r = GL::exp(x) * GL::exp(e);
+      return r.log().dot(e) + (r.inverse() * wide(p)).sum() + (GL::right_jacobian(x) * e).sum() +
+             (GL::left_jacobian(x) * e).sum() + (GL::right_jacobian_inverse(x) * e).sum() +
+             (GL::left_jacobian_inverse(x) * e).sum();
+    };
+    const Ref h = std::ldexp(1.0L, -12);
+    const Ref df = (-f_ref(2 * h) + 8 * f_ref(h) - 8 * f_ref(-h) + f_ref(-2 * h)) / (12 * h);
+    EXPECT_NEAR(f.a, double(f_ref(0)), 1e-13 * (1 + std::abs(double(f_ref(0))))) << mag;
+    EXPECT_NEAR(f.v[0], double(df), 1e-12 * (1 + std::abs(double(df)))) << mag;
+  }
 }
 
 TEST(AutodiffDerivatives, AutoDiffScalarLogNearPiMatchesInverseRightJacobian) {

@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "dual.hpp"
 #include "rigid/chain.hpp"
 #include "test_util.hpp"
 
@@ -18,7 +17,6 @@
 template class rigid::ScrewChain<float>;
 template class rigid::ScrewChain<double>;
 template class rigid::ScrewChain<long double>;
-template class rigid::ScrewChain<rigid_test::Dual>;
 
 namespace {
 

@@ -17,13 +17,11 @@
 #include <string>
 #include <vector>
 
-#include "dual.hpp"
 #include "rigid/se3.hpp"
 #include "test_util.hpp"
 
 // Every non-template member (inverse(J), log(J), matrix3x4(J), ...) compiles for a dual
 // scalar and for the Maps.
-template class rigid::SE3Base<rigid::SE3<rigid_test::Dual>>;
 template class rigid::SE3Base<Eigen::Map<rigid::SE3<float>>>;
 template class rigid::SE3Base<Eigen::Map<const rigid::SE3<float>>>;
 

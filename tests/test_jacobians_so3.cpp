@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "dual.hpp"
 #include "rigid/quaternion.hpp"
 #include "rigid/so3.hpp"
 #include "test_util.hpp"
@@ -409,60 +408,6 @@ TYPED_TEST(JacobiansSO3, Maps) {
   EXPECT_EQ(a2, c2);
   EXPECT_EQ(mm.log(a1), X.log(b1));
   EXPECT_EQ(a1, b1);
-}
-
-/// Forward-mode check with the dual-number scalar (which also proves that every Jacobian
-/// compiles for an autodiff scalar): for X (+) eps d, the derivative parts of log, of the
-/// rotated point and of exp(w + eps d) (-) exp(w) are J d, with J from the double calls.
-/// Same arithmetic to rounding: 64 eps of double.
-TEST(JacobiansSO3Dual, ForwardModeMatchesJacobians) {
-  using rigid_test::Dual;
-  using D = rigid::SO3<Dual>;
-  auto g = rigid_test::make_rng(607);
-  const Ref tol = 64 * Ref(eps<double>());
-  for (int n = 0; n < 20; ++n) {
-    const rigid::SO3d X = rigid::SO3d::random(g);
-    const V3<double> d = rigid_test::random_vec<double, 3>(g),
-                     p = rigid_test::random_vec<double, 3>(g);
-    const V3<double> w = X.log();
-    V3<Dual> de;
-    for (int i = 0; i < 3; ++i) de(i) = Dual(0.0, d(i));
-    const D Xd = D(X.cast<Dual>()) * D::exp(de);
-    M3<double> Jlog, Jact, Jexp;
-    X.log(Jlog);
-    X.act(p, Jact);
-    rigid::SO3d::exp(w, Jexp);
-    const V3<Dual> lw = Xd.log();
-    const V3<Dual> rp = Xd * p.cast<Dual>();
-    V3<Dual> wd;
-    for (int i = 0; i < 3; ++i) wd(i) = Dual(w(i), d(i));
-    const V3<Dual> ew = (D(rigid::SO3d::exp(w).cast<Dual>()).inverse() * D::exp(wd)).log();
-    V3<double> dl, dr, de2;
-    for (int i = 0; i < 3; ++i) dl(i) = lw(i).b, dr(i) = rp(i).b, de2(i) = ew(i).b;
-    EXPECT_LE(rel_err(dl, V3<double>(Jlog * d)), tol);
-    EXPECT_LE(rel_err(dr, V3<double>(Jact * d)), tol * 10);  // |p| up to sqrt(3)
-    EXPECT_LE(rel_err(de2, V3<double>(Jexp * d)), tol);
-  }
-  // Every Jacobian entry point instantiates for the dual scalar.
-  const D A = D::exp(V3<Dual>(Dual(0.1), Dual(0.2), Dual(0.3)));
-  M3<Dual> J1, J2;
-  Eigen::Matrix<Dual, 9, 3> Jm;
-  A.inverse(J1);
-  A.compose(A, J1, J2);
-  A.act(V3<Dual>(V3<Dual>::Ones()), J1, J2);
-  A.log(J1);
-  D::exp(V3<Dual>(V3<Dual>::Ones()), J1);
-  A.plus(V3<Dual>(V3<Dual>::Ones()), J1, J2);
-  A.minus(A, J1, J2);
-  A.between(A, J1, J2);
-  A.apply_adjoint(V3<Dual>(V3<Dual>::Ones()), J1, J2);
-  A.lplus(V3<Dual>(V3<Dual>::Ones()), J1, J2);
-  A.lminus(A, J1, J2);
-  A.matrix(Jm);
-  interpolate(A, A, Dual(0.5), J1, J2);
-  Eigen::Matrix<Dual, 3, 4> Jq;
-  A.quaternion().rotate(V3<Dual>(V3<Dual>::Ones()), J1, J2, Jq);
-  EXPECT_NEAR(J2(0, 0).a, A.matrix()(0, 0).a, 1e-15);  // J_v = R
 }
 
 }  // namespace

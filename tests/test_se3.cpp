@@ -18,7 +18,6 @@
 #include <string>
 #include <vector>
 
-#include "dual.hpp"
 #include "rigid/rigid.hpp"
 #include "test_util.hpp"
 
@@ -34,7 +33,6 @@ template class Eigen::Map<const rigid::SE3<float>>;
 template class Eigen::Map<const rigid::SE3<double>>;
 template class rigid::SE3Base<Eigen::Map<rigid::SE3<double>>>;
 template class rigid::SE3Base<Eigen::Map<const rigid::SE3<double>>>;
-template class rigid::SE3<rigid_test::Dual>;
 
 namespace {
 
@@ -732,44 +730,6 @@ TYPED_TEST(SE3Test, LogExpAccuracyTable) {
     EXPECT_LE(worst_log, bound) << "|w| = " << double(angle);
   }
   std::cout << table.str();
-}
-
-/// An autodiff scalar (tests/dual.hpp, standing in for ceres::Jet) goes through exp, log,
-/// products, inverse, the point map and the four Jacobians, on both sides of every series
-/// branch (|w|^2 against eps, 1, 4 and 10); its derivative matches a long double 5-point
-/// difference of the same function.
-TEST(SE3AutoDiff, DerivativesThroughEveryBranch) {
-  using rigid_test::Dual;
-  using D = rigid::SE3<Dual>;
-  using GL = rigid::SE3<LD>;
-  std::mt19937 gen(15);
-  for (double mag : {0.0, 1e-9, 1e-3, 0.9, 1.1, 1.9, 2.1, 3.0, 3.2}) {
-    rigid::Vector6<double> xi0 = random_twist<double>(gen, 1.0);
-    xi0.tail<3>() = (random_unit(gen) * LD(mag)).cast<double>();
-    const rigid::Vector6<double> dir = random_twist<double>(gen, 1.0);
-    const rigid::Vector6<double> eta = random_twist<double>(gen, 0.5);
-    const rigid::Vector3<double> p(0.3, -1.2, 0.7);
-    rigid::Vector6<Dual> xi;
-    for (int i = 0; i < 6; ++i) xi(i) = Dual(xi0(i), dir(i));
-    const rigid::Vector6<Dual> eta_d = eta.cast<Dual>();
-    const D g = D::exp(xi) * D::exp(eta_d);
-    const Dual f = g.log().dot(eta_d) + (g.inverse() * p.cast<Dual>()).sum() +
-                   (D::right_jacobian(xi) * eta_d).sum() + (D::left_jacobian(xi) * eta_d).sum() +
-                   (D::right_jacobian_inverse(xi) * eta_d).sum() +
-                   (D::left_jacobian_inverse(xi) * eta_d).sum();
-    const auto f_ref = [&](LD s) {
-      const Vector6L x = wide(xi0) + s * wide(dir);
-      const Vector6L e = wide(eta);
-      const GL r = GL::exp(x) * GL::exp(e);
-      return r.log().dot(e) + (r.inverse() * wide(p)).sum() + (GL::right_jacobian(x) * e).sum() +
-             (GL::left_jacobian(x) * e).sum() + (GL::right_jacobian_inverse(x) * e).sum() +
-             (GL::left_jacobian_inverse(x) * e).sum();
-    };
-    const LD h = std::ldexp(1.0L, -12);
-    const LD df = (-f_ref(2 * h) + 8 * f_ref(h) - 8 * f_ref(-h) + f_ref(-2 * h)) / (12 * h);
-    EXPECT_NEAR(f.a, double(f_ref(0)), 1e-13 * (1 + std::abs(double(f_ref(0))))) << mag;
-    EXPECT_NEAR(f.b, double(df), 1e-12 * (1 + std::abs(double(df)))) << mag;
-  }
 }
 
 }  // namespace

@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "dual.hpp"
 #include "rigid/so3.hpp"
 #include "test_util.hpp"
 
@@ -602,39 +601,6 @@ TYPED_TEST(SO3Test, ProjectGivesTheNearestRotation) {
 }
 
 }  // namespace
-
-// An autodiff scalar (the dual number of dual.hpp, standing in for ceres::Jet) compiles
-// through exp, log, matrix, products and the Jacobians, and its derivatives match long
-// double central differences on both sides of every series branch.
-TEST(SO3AutoDiff, DerivativesThroughEveryBranch) {
-  using rigid_test::Dual;
-  using D = rigid::SO3<Dual>;
-  using RR = rigid::SO3<Ref>;
-  auto g = rigid_test::make_rng(18);
-  for (double mag : {0.0, 1e-9, 1e-3, 0.5, 2.0, 3.1}) {
-    const V3<double> w0 = rigid_test::random_unit<double>(g) * mag;
-    const V3<double> dir = rigid_test::random_unit<double>(g);
-    const V3<double> p = rigid_test::random_vec<double, 3>(g);
-    // f(s) = log(exp(w0 + s dir) * exp(p)) * p, differentiated at s = 0.
-    V3<Dual> w;
-    for (int i = 0; i < 3; ++i) w(i) = Dual(w0(i), dir(i));
-    const V3<Dual> pd = p.cast<Dual>();
-    const D r = D::exp(w) * D::exp(pd);
-    const Dual f =
-        r.log().dot(pd) + (r * pd).sum() + r.matrix().trace() + (D::left_jacobian(w) * pd).sum();
-    auto f_ref = [&](Ref s) {
-      const V3<Ref> wr = w0.cast<Ref>() + s * dir.cast<Ref>();
-      const V3<Ref> pr = p.cast<Ref>();
-      const RR x = RR::exp(wr) * RR::exp(pr);
-      return x.log().dot(pr) + (x * pr).sum() + x.matrix().trace() +
-             (RR::left_jacobian(wr) * pr).sum();
-    };
-    const Ref h = rigid_test::ref_step();
-    const Ref df = (f_ref(h) - f_ref(-h)) / (2 * h);
-    EXPECT_NEAR(f.a, double(f_ref(0)), 1e-13) << "|w| = " << mag;
-    EXPECT_NEAR(f.b, double(df), 1e-11 * (1 + std::abs(double(df)))) << "|w| = " << mag;
-  }
-}
 
 // Inputs at the ends of the floating-point range still give valid rotations: no overflow in
 // |w|^2, in sin/|axis| or in 1/|v|.

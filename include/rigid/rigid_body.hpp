@@ -19,6 +19,7 @@
 #include <string>
 
 #include "rigid/common.hpp"
+#include "rigid/detail/traits.hpp"
 #include "rigid/kinematics.hpp"
 #include "rigid/so3.hpp"
 
@@ -72,21 +73,27 @@ struct PrincipalInertia {
 namespace detail {
 
 /// Why the tensor is not an inertia tensor, or an empty string when it is one (tol as
-/// check_inertia).
+/// check_inertia). The tests look at values only: for an autodiff scalar they run on the values
+/// of its entries (scalar_value), in the builtin type of T's precision, so the eigensolver is
+/// never instantiated for the autodiff type; for float, double and long double that is T.
 template <class T>
-std::string inertia_problem(const Matrix3<T>& I, T tol) {
-  using std::isfinite;
+std::string inertia_problem(const Matrix3<T>& I_in, T tol_in) {
+  using V = literal_t<T>;
+  Matrix3<V> I;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) I(r, c) = scalar_value(I_in(r, c));
+  const V tol = scalar_value(tol_in);
   std::ostringstream os;
   if (!I.allFinite()) return "it has a non-finite entry (NaN or inf); expected a finite matrix";
-  const T asym = (I - I.transpose()).norm();
+  const V asym = (I - I.transpose()).norm();
   if (!(asym <= tol * I.norm())) {
     os << "it is not symmetric: |I - I^T| = " << asym << " exceeds tol |I| = " << tol * I.norm()
        << "; expected a symmetric matrix";
     return os.str();
   }
-  const Matrix3<T> s = (I + I.transpose()) / T(2);
-  Eigen::SelfAdjointEigenSolver<Matrix3<T>> es(s, Eigen::EigenvaluesOnly);
-  const Vector3<T> m = es.eigenvalues();  // ascending
+  const Matrix3<V> s = (I + I.transpose()) / V(2);
+  Eigen::SelfAdjointEigenSolver<Matrix3<V>> es(s, Eigen::EigenvaluesOnly);
+  const Vector3<V> m = es.eigenvalues();  // ascending
   if (!(m(0) > tol * m(2))) {
     os << "it is not positive definite: principal moments (" << m(0) << ", " << m(1) << ", " << m(2)
        << "); expected every principal moment > 0 (above tol times the largest)";

@@ -8,6 +8,8 @@
 
 #include <type_traits>
 
+#include "rigid/common.hpp"
+
 namespace rigid {
 template <class T>
 class SO3;
@@ -39,6 +41,34 @@ template <class G>
 inline constexpr bool is_se3 = is_se3_type<G>::value;
 template <class G>
 inline constexpr bool is_euler = is_euler_type<G>::value;
+
+template <class X, class = void>
+struct has_value_member : std::false_type {};
+template <class X>
+struct has_value_member<X, std::void_t<decltype(std::declval<const X&>().value())>>
+    : std::true_type {};
+template <class X, class = void>
+struct has_a_member : std::false_type {};
+template <class X>
+struct has_a_member<X, std::void_t<decltype(std::declval<const X&>().a)>> : std::true_type {};
+
+/// The value of the scalar x without its derivatives, in the builtin floating type of T's
+/// precision (literal_t<T>): x itself for float, double and long double; the value part of an
+/// autodiff number (ceres::Jet's `a`, Eigen::AutoDiffScalar's `value()`, recursively for
+/// nested ones); an explicit conversion otherwise. Validation that only looks at values
+/// (positive definiteness, ...) runs on it, so that it needs no algorithms (eigensolvers)
+/// instantiated for the autodiff type.
+template <class T>
+literal_t<T> scalar_value(const T& x) {
+  if constexpr (std::is_floating_point_v<T>)
+    return x;
+  else if constexpr (has_value_member<T>::value)
+    return static_cast<literal_t<T>>(scalar_value(x.value()));
+  else if constexpr (has_a_member<T>::value)
+    return static_cast<literal_t<T>>(scalar_value(x.a));
+  else
+    return static_cast<literal_t<T>>(x);
+}
 
 /// T itself, in a context where it is not deduced (the batch arrays take their scalar from
 /// the group named by the template argument).
