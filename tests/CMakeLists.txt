@@ -19,7 +19,8 @@ set(RIGID_TEST_SOURCES
     test_algorithms.cpp
     test_slerp.cpp
     test_migration.cpp
-    test_spline.cpp)
+    test_spline.cpp
+    test_io.cpp)
 
 # GoogleTest's TYPED_TEST_SUITE(Suite, Types) leaves its `...` empty, which clang's -Wpedantic
 # flags in C++17 (googletest issue #2271, left open: "turn the warning off"). The flag must come
@@ -86,6 +87,14 @@ int main() { return 0; }"
 endif()
 rigid_add_gtest_executable(rigid_tests unit "" ${_rigid_unit_sources})
 
+# rigid/fmt.hpp's formatters, where {fmt} is installed (Debian libfmt-dev): one more source in
+# the unit-test executable.
+find_package(fmt QUIET CONFIG)
+if(fmt_FOUND)
+  target_sources(rigid_tests PRIVATE test_fmt.cpp)
+  target_link_libraries(rigid_tests PRIVATE fmt::fmt)
+endif()
+
 # rigid with real autodiff scalars (ceres::Jet, Eigen::AutoDiffScalar) and rigid/ceres.hpp's
 # manifolds and cost functions: one executable, two translation units (Ceres headers compile
 # slowly), built when Ceres is found.
@@ -144,18 +153,39 @@ if(RIGID_INSTALL)
   if(TARGET rigid_ceres)
     set(_rigid_package_ceres ON)
   endif()
-  add_test(
-    NAME package
-    COMMAND
-      "${CMAKE_COMMAND}" "-DRIGID_BUILD_DIR=${PROJECT_BINARY_DIR}"
+  # pkg-config checks the installed rigid.pc where it is installed (Debian: pkg-config).
+  find_program(RIGID_PKG_CONFIG_EXECUTABLE NAMES pkg-config pkgconf)
+  if(NOT RIGID_PKG_CONFIG_EXECUTABLE)
+    set(RIGID_PKG_CONFIG_EXECUTABLE "")
+    message(STATUS "rigid: the package tests skip rigid.pc (no pkg-config: apt-get install pkg-config)")
+  endif()
+  set(_rigid_package_args
+      "-DRIGID_BUILD_DIR=${PROJECT_BINARY_DIR}"
       "-DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package"
-      "-DWORK_DIR=${PROJECT_BINARY_DIR}/package-test"
-      "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}" "-DBUILD_TYPE=${_rigid_package_config}"
-      "-DGENERATOR=${CMAKE_GENERATOR}" "-DGENERATOR_PLATFORM=${CMAKE_GENERATOR_PLATFORM}"
-      "-DGENERATOR_TOOLSET=${CMAKE_GENERATOR_TOOLSET}" "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}"
-      "-DEXECUTABLE_SUFFIX=${CMAKE_EXECUTABLE_SUFFIX}" "-DWITH_CERES=${_rigid_package_ceres}" -P
-      "${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.cmake")
+      "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+      "-DBUILD_TYPE=${_rigid_package_config}"
+      "-DGENERATOR=${CMAKE_GENERATOR}"
+      "-DGENERATOR_PLATFORM=${CMAKE_GENERATOR_PLATFORM}"
+      "-DGENERATOR_TOOLSET=${CMAKE_GENERATOR_TOOLSET}"
+      "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}"
+      "-DEXECUTABLE_SUFFIX=${CMAKE_EXECUTABLE_SUFFIX}"
+      "-DWITH_CERES=${_rigid_package_ceres}"
+      "-DPKG_CONFIG=${RIGID_PKG_CONFIG_EXECUTABLE}"
+      "-DVERSION=${PROJECT_VERSION}")
+  add_test(NAME package
+           COMMAND "${CMAKE_COMMAND}" ${_rigid_package_args}
+                   "-DWORK_DIR=${PROJECT_BINARY_DIR}/package-test" -DMODE=install -P
+                   "${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.cmake")
   set_tests_properties(package PROPERTIES LABELS package TIMEOUT 300)
+  # The Debian package (CPack's DEB generator), where dpkg-deb is there to inspect it.
+  find_program(RIGID_DPKG_DEB_EXECUTABLE dpkg-deb)
+  if(RIGID_DPKG_DEB_EXECUTABLE)
+    add_test(NAME package_deb
+             COMMAND "${CMAKE_COMMAND}" ${_rigid_package_args}
+                     "-DWORK_DIR=${PROJECT_BINARY_DIR}/package-deb-test" -DMODE=deb -P
+                     "${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.cmake")
+    set_tests_properties(package_deb PROPERTIES LABELS package TIMEOUT 300)
+  endif()
 endif()
 
 # ---------------------------------------------------------------------------------------------
@@ -174,6 +204,10 @@ if(RIGID_TEST_HEADERS)
   if(NOT TARGET rigid::ceres)
     list(FILTER _rigid_public_headers EXCLUDE REGEX "^rigid/ceres\\.hpp$")
   endif()
+  # rigid/fmt.hpp needs {fmt}: checked (with fmt::fmt) only when fmt is found.
+  if(NOT fmt_FOUND)
+    list(FILTER _rigid_public_headers EXCLUDE REGEX "^rigid/fmt\\.hpp$")
+  endif()
   set(_rigid_header_check_sources)
   foreach(_header IN LISTS _rigid_public_headers)
     # rigid/batch/so3.hpp -> header_check/batch_so3.cpp (unique per header).
@@ -187,6 +221,9 @@ if(RIGID_TEST_HEADERS)
   target_link_libraries(rigid_header_check PRIVATE rigid::rigid rigid_warnings)
   if(TARGET rigid::ceres)
     target_link_libraries(rigid_header_check PRIVATE rigid::ceres)
+  endif()
+  if(fmt_FOUND)
+    target_link_libraries(rigid_header_check PRIVATE fmt::fmt)
   endif()
 endif()
 
