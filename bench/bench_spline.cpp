@@ -56,7 +56,7 @@ void register_spline(const char* name) {
             benchmark::DoNotOptimize(e);
           }
         }
-        state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * ts.size()));
+        state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(ts.size()));
       },
       1.5);
   add(k + "/numdiff", [](benchmark::State& state) {
@@ -73,7 +73,7 @@ void register_spline(const char* name) {
         benchmark::DoNotOptimize(e);
       }
     }
-    state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * ts.size()));
+    state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(ts.size()));
   });
 }
 

@@ -74,22 +74,12 @@ TEST(Spline, RnMatchesTheUniformBSplineBasis) {
   EXPECT_LT((rigid::bspline_blending_matrix<double, 4>() - m / 6).cwiseAbs().maxCoeff(), 1e-16);
 }
 
-/// Random control points: each a small random step from the previous (angles up to `step`).
-template <class G, class Gen>
-std::vector<G> random_walk(Gen& g, int n, double step);
-
-template <>
-std::vector<rigid::SO3d> random_walk<rigid::SO3d>(std::mt19937_64& g, int n, double step) {
-  std::vector<rigid::SO3d> x{rigid::SO3d::random(g)};
+/// Random control points: each a random step from the previous (tangent entries up to `step`).
+template <class G>
+std::vector<G> random_walk(std::mt19937_64& g, int n, double step) {
+  std::vector<G> x{G::random(g)};
   for (int i = 1; i < n; ++i)
-    x.push_back(x.back() * rigid::SO3d::exp(rigid_test::random_vec<double, 3>(g, step)));
-  return x;
-}
-template <>
-std::vector<rigid::SE3d> random_walk<rigid::SE3d>(std::mt19937_64& g, int n, double step) {
-  std::vector<rigid::SE3d> x{rigid::SE3d::random(g)};
-  for (int i = 1; i < n; ++i)
-    x.push_back(x.back() * rigid::SE3d::exp(rigid_test::random_vec<double, 6>(g, step)));
+    x.push_back(x.back() * G::exp(rigid_test::random_vec<double, G::DoF>(g, step)));
   return x;
 }
 
