@@ -107,8 +107,10 @@ SO3<T> wahba_rotation(const Matrix3<T>& h, Vector3<T>& s, int& rank, Vector3<T>&
 /// wahba_rotation). The characteristic polynomial of N is l^4 - 2 |H|_F^2 l^2 - 8 det(H) l +
 /// det(N); Newton's method from the bound sqrt(3) |H|_F descends monotonically to its largest
 /// root, and q is the largest column of adj(N - l I) = prod_(j != 1) (l_j - l) q q^T. Returns
-/// false, leaving the case to wahba_rotation, when that product is below sqrt(eps) (2 l)^3: the
-/// eigenvalue is then (nearly) double, i.e. the rotation (nearly) not unique.
+/// false, leaving the case to wahba_rotation, when that product is below cbrt(eps) (2 l)^3: the
+/// relative gap 1/k is then below cbrt(eps), where one Rayleigh-quotient step no longer brings
+/// the eigenvector to eps k (the case includes a (nearly) double eigenvalue, a rotation that is
+/// (nearly) not unique).
 template <class T>
 bool horn_rotation(const Matrix3<T>& h, SO3<T>& r, T& l) noexcept {
   using std::abs;
