@@ -99,14 +99,15 @@ class SE23Base : public detail::LieGroupOps<Derived, SE23<typename detail::trait
     const T x = d[0], y = d[1], z = d[2], qw = d[3];
     const T n2 = x * x + y * y + z * z;
     const T sg = detail::canonical_sign(x, y, z, qw);
-    const T c = detail::unit_log_coefficient(n2, sg * qw);
+    const T aw = sg * qw;  // |qw|, with its derivative at the half turn (see SO3::log)
+    const T c = detail::unit_log_coefficient(n2, aw);
     const T k = T(2) * sg * c;
     const Vector3 w(k * x, k * y, k * z);
-    const T cinv = detail::inverse_jacobian_coefficient_from_cot<T>(w.squaredNorm(), c * sg * qw);
+    const T cinv = detail::inverse_jacobian_coefficient_from_cot<T>(w.squaredNorm(), c * aw);
     Tangent xi;
     for (int o = 0; o < 6; o += 3)
-      detail::so3_jacobian_form_apply(w(0), w(1), w(2), d[4 + o], d[5 + o], d[6 + o], T(-0.5), cinv,
-                                      xi(o), xi(o + 1), xi(o + 2));
+      detail::so3_jacobian_form_apply<T>(w(0), w(1), w(2), d[4 + o], d[5 + o], d[6 + o], T(-0.5),
+                                         cinv, xi(o), xi(o + 1), xi(o + 2));
     xi.template tail<3>() = w;
     if (J) *J = Plain::right_jacobian_inverse(xi);
     return xi;
@@ -126,10 +127,10 @@ class SE23Base : public detail::LieGroupOps<Derived, SE23<typename detail::trait
     const T* a = data();
     const T* b = o.data();
     T c[10];
-    detail::quat_product(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c[0], c[1], c[2], c[3]);
+    detail::quat_product<T>(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c[0], c[1], c[2], c[3]);
     for (int i = 4; i < 10; i += 3)
-      detail::pose_apply(a[0], a[1], a[2], a[3], b[i], b[i + 1], b[i + 2], a[i], a[i + 1], a[i + 2],
-                         c[i], c[i + 1], c[i + 2]);
+      detail::pose_apply<T>(a[0], a[1], a[2], a[3], b[i], b[i + 1], b[i + 2], a[i], a[i + 1],
+                            a[i + 2], c[i], c[i + 1], c[i + 2]);
     return Plain(c);
   }
 
@@ -140,8 +141,8 @@ class SE23Base : public detail::LieGroupOps<Derived, SE23<typename detail::trait
   Vector3 operator*(const Eigen::MatrixBase<OtherDerived>& x) const noexcept {
     const T* d = data();
     Vector3 r;
-    detail::pose_apply(d[0], d[1], d[2], d[3], T(x(0)), T(x(1)), T(x(2)), d[7], d[8], d[9], r(0),
-                       r(1), r(2));
+    detail::pose_apply<T>(d[0], d[1], d[2], d[3], T(x(0)), T(x(1)), T(x(2)), d[7], d[8], d[9], r(0),
+                          r(1), r(2));
     return r;
   }
 
@@ -349,8 +350,8 @@ class SE23 : public SE23MutableBase<SE23<T>> {
     c(2) = k * w(2);
     c(3) = cos_half;
     for (int o = 0; o < 6; o += 3)
-      detail::so3_jacobian_form_apply(w(0), w(1), w(2), x(o), x(o + 1), x(o + 2), a, b, c(4 + o),
-                                      c(5 + o), c(6 + o));
+      detail::so3_jacobian_form_apply<T>(w(0), w(1), w(2), x(o), x(o + 1), x(o + 2), a, b, c(4 + o),
+                                         c(5 + o), c(6 + o));
     if (J) *J = right_jacobian(x);
     return SE23(c);
   }

@@ -112,8 +112,8 @@ class Sim3Base : public detail::LieGroupOps<Derived, Sim3<typename detail::trait
     const T* d = data();
     const T si = T(1) / d[7];
     T t0, t1, t2;
-    detail::pose_apply(-d[0], -d[1], -d[2], d[3], -si * d[4], -si * d[5], -si * d[6], T(0), T(0),
-                       T(0), t0, t1, t2);
+    detail::pose_apply<T>(-d[0], -d[1], -d[2], d[3], -si * d[4], -si * d[5], -si * d[6], T(0), T(0),
+                          T(0), t0, t1, t2);
     if (J) *J = -adjoint();
     return Plain(-d[0], -d[1], -d[2], d[3], t0, t1, t2, si, -d[8]);
   }
@@ -126,10 +126,10 @@ class Sim3Base : public detail::LieGroupOps<Derived, Sim3<typename detail::trait
     const T* a = data();
     const T* b = o.data();
     T x, y, z, w;
-    detail::quat_product(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], x, y, z, w);
+    detail::quat_product<T>(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], x, y, z, w);
     T t0, t1, t2;
-    detail::pose_apply(a[0], a[1], a[2], a[3], a[7] * b[4], a[7] * b[5], a[7] * b[6], a[4], a[5],
-                       a[6], t0, t1, t2);
+    detail::pose_apply<T>(a[0], a[1], a[2], a[3], a[7] * b[4], a[7] * b[5], a[7] * b[6], a[4], a[5],
+                          a[6], t0, t1, t2);
     return Plain(x, y, z, w, t0, t1, t2, a[7] * b[7], a[8] + b[8]);
   }
 
@@ -140,8 +140,8 @@ class Sim3Base : public detail::LieGroupOps<Derived, Sim3<typename detail::trait
   Vector3 operator*(const Eigen::MatrixBase<OtherDerived>& p) const noexcept {
     const T* d = data();
     Vector3 r;
-    detail::pose_apply(d[0], d[1], d[2], d[3], d[7] * p(0), d[7] * p(1), d[7] * p(2), d[4], d[5],
-                       d[6], r(0), r(1), r(2));
+    detail::pose_apply<T>(d[0], d[1], d[2], d[3], d[7] * p(0), d[7] * p(1), d[7] * p(2), d[4], d[5],
+                          d[6], r(0), r(1), r(2));
     return r;
   }
 
@@ -154,8 +154,8 @@ class Sim3Base : public detail::LieGroupOps<Derived, Sim3<typename detail::trait
     const T* d = data();
     const T h = x(3);
     Vector3 r;
-    detail::pose_apply(d[0], d[1], d[2], d[3], d[7] * x(0), d[7] * x(1), d[7] * x(2), h * d[4],
-                       h * d[5], h * d[6], r(0), r(1), r(2));
+    detail::pose_apply<T>(d[0], d[1], d[2], d[3], d[7] * x(0), d[7] * x(1), d[7] * x(2), h * d[4],
+                          h * d[5], h * d[6], r(0), r(1), r(2));
     return Vector4(r(0), r(1), r(2), h);
   }
 

@@ -54,6 +54,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #if __has_include("rigid/batch.hpp")
@@ -64,7 +65,9 @@
 #endif
 #include "rigid/euler.hpp"
 #include "rigid/quaternion.hpp"
+#include "rigid/se23.hpp"
 #include "rigid/se3.hpp"
+#include "rigid/sim3.hpp"
 #include "rigid/so3.hpp"
 
 namespace {
@@ -894,6 +897,182 @@ void se3_rows(Table& tab, Rng& g) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Sim3: exp (rotation, translation (A W + B W^2 + C I) v, scale e^sigma) and log; SE23: exp
+// and log, two SE3 translations sharing w. The reference for Eade's coefficients is the Taylor
+// series of phi(z) = (e^z - 1)/z, z = sigma + i t, in 113 bits (A = Im phi(z)/t,
+// B = (phi(sigma) - Re phi(z))/t^2, C = phi(sigma), by the recurrences of z^k in sigma and t^2:
+// no cancellation and no division by t), summed for |z| <= 5 until the terms are below 2^-113.
+// Own generator: the rows above keep their samples.
+// ---------------------------------------------------------------------------------------------
+void ref_sim3_coefficients(const R& sigma, const R& t2, R& a, R& b, R& c) {
+  R ak = 1, bk = 0, ck = 0, pk = 1, f = 1;
+  a = 0;
+  b = 0;
+  c = 1;
+  for (int k = 0; k < 120; ++k) {
+    const R an = sigma * ak - t2 * bk, bn = ak + sigma * bk;
+    ck = sigma * ck + bk;
+    ak = an;
+    bk = bn;
+    pk = sigma * pk;
+    f = f / R(k + 2);
+    a += f * bk;
+    b += f * ck;
+    c += f * pk;
+  }
+}
+// C I + A hat(w) + B hat(w)^2.
+M3 ref_sim3_v(const V3& w, const R& sigma) {
+  R a, b, c;
+  ref_sim3_coefficients(sigma, sq(w[0]) + sq(w[1]) + sq(w[2]), a, b, c);
+  const M3 p = poly_hat(w, a, b);  // I + a W + b W^2
+  M3 m = p;
+  for (size_t i = 0; i < 3; ++i) m[4 * i] += c - 1;
+  return m;
+}
+
+const char* const kSim3Note =
+    "Sim3 (translation measured against max(|t|, C |v|), as SE3's): near |w| = pi as SE3::exp, "
+    "bound 6; with |sigma| <= 3 the closed forms of A and B (|z| >= 2) cancel by a small factor "
+    "(the terms e^sigma sigma sinc t against the result) and log's inverse coefficient "
+    "A^2 - C B + t^2 B^2 by up to ~3 (measured at most 5.7): bound 8";
+
+template <class T>
+void sim3_se23_rows(Table& tab) {
+  using Sim3 = rigid::Sim3<T>;
+  using SE23 = rigid::SE23<T>;
+  using SO3 = rigid::SO3<T>;
+  using Vec7 = Eigen::Matrix<T, 7, 1>;
+  using Vec9 = Eigen::Matrix<T, 9, 1>;
+  const char* s = scalar_name<T>();
+  const int n = 120;
+  Rng g(20261222);
+  auto random_v = [](Rng& r) {
+    return rigid::Vector3<T>(static_cast<T>(uniform(r, -1, 1)), static_cast<T>(uniform(r, -1, 1)),
+                             static_cast<T>(uniform(r, -1, 1)));
+  };
+  // Log-scale families: tiny (1e-300 .. 1e-4, either sign, with the angle region's angles:
+  // scale and angle small separately and together) and moderate |sigma| <= 3.
+  struct SigmaRegion {
+    std::string name;
+    std::function<double(Rng&)> sigma;
+  };
+  const std::vector<SigmaRegion> sigmas = {
+      {"sigma tiny",
+       [](Rng& r) {
+         const double m = log_uniform(r, std::is_same_v<T, float> ? 1e-37 : 1e-300, 1e-4);
+         return uniform(r, 0, 1) < 0.5 ? -m : m;
+       }},
+      {"|sigma| <= 3", [](Rng& r) { return uniform(r, -3, 3); }}};
+  const auto sim3_exp_err = [](const Vec7& xi) {
+    const Sim3 x = Sim3::exp(xi);
+    const V3 v = to_r(rigid::Vector3<T>(xi.template head<3>()));
+    const V3 w = to_r(rigid::Vector3<T>(xi.template segment<3>(3)));
+    const R sigma = R(xi(6));
+    const auto& c = x.coeffs();
+    const Q4 q = {R(c[0]), R(c[1]), R(c[2]), R(c[3])};
+    const V3 t = {R(c[4]), R(c[5]), R(c[6])};
+    const M3 m = ref_sim3_v(w, sigma);
+    const V3 tr = mulv(m, v);
+    using boost::multiprecision::abs;
+    R d = 0, sc = 0;
+    for (size_t i = 0; i < 3; ++i) {
+      d = std::max(d, R(abs(t[i] - tr[i])));
+      sc = std::max({sc, R(abs(tr[i])), R(abs(m[0] * v[i]))});
+    }
+    if (sc == 0) sc = 1;
+    const double et = static_cast<double>(d / (sc * eps_r<T>()));
+    const R sr = boost::multiprecision::exp(sigma);
+    const double es = static_cast<double>(abs(R(c[7]) - sr) / (sr * eps_r<T>()));
+    return std::max({ulp_err_q<T>(q, ref_exp(w)), std::isnan(et) ? kInf : et, es,
+                     R(c[8]) == sigma ? 0.0 : kInf});
+  };
+  for (const auto& reg : angle_regions<T>(true)) {
+    const bool near_pi = reg.name.rfind("|w| = pi", 0) == 0;
+    const bool exact_pi = reg.name == "|w| = pi (exactly)";
+    for (const auto& sr : sigmas) {
+      const bool moderate = sr.name != "sigma tiny";
+      const double bound = moderate ? 8 : near_pi ? 6 : 4;
+      tab.measure(
+          "Sim3::exp", s, reg.name + ", " + sr.name, n, g,
+          [&](Rng& r) {
+            Vec7 xi;
+            xi.template head<3>() = random_v(r);
+            xi.template segment<3>(3) = vector_of_norm<T>(r, reg.angle(r));
+            xi(6) = static_cast<T>(sr.sigma(r));
+            return xi;
+          },
+          sim3_exp_err,
+          [](const Vec7& xi) { return fmt_norm<T>(rigid::Vector3<T>(xi.template segment<3>(3))); },
+          bound, bound > 4 ? kSim3Note : "");
+      tab.measure(
+          "Sim3::log", s, reg.name + ", " + sr.name, n, g,
+          [&](Rng& r) {
+            auto q = quaternion_of_angle<T>(r, reg.angle(r));
+            if (exact_pi) q.w() = T(0);
+            return Sim3::from_log_scale(SO3::from_quaternion_unchecked(q), random_v(r),
+                                        static_cast<T>(sr.sigma(r)));
+          },
+          [](const Sim3& x) {
+            const auto& c = x.coeffs();
+            const Q4 q = {R(c[0]), R(c[1]), R(c[2]), R(c[3])};
+            const V3 t = {R(c[4]), R(c[5]), R(c[6])};
+            const Vec7 xi = x.log();
+            const V3 w = ref_log(q);
+            const V3 v = mulv(inverse3(ref_sim3_v(w, R(c[8]))), t);
+            return std::max({ulp_err<T>(to_r(rigid::Vector3<T>(xi.template segment<3>(3))), w),
+                             ulp_err<T>(to_r(rigid::Vector3<T>(xi.template head<3>())), v),
+                             xi(6) == c[8] ? 0.0 : kInf});
+          },
+          [](const Sim3& x) { return fmt_quat(x.quaternion()); }, bound,
+          bound > 4 ? kSim3Note : "");
+    }
+    tab.measure(
+        "SE23::exp", s, reg.name, n, g,
+        [&](Rng& r) {
+          Vec9 xi;
+          xi.template head<3>() = random_v(r);
+          xi.template segment<3>(3) = random_v(r) * T(1e3);
+          xi.template tail<3>() = vector_of_norm<T>(r, reg.angle(r));
+          return xi;
+        },
+        [](const Vec9& xi) {
+          const SE23 x = SE23::exp(xi);
+          const V3 w = to_r(rigid::Vector3<T>(xi.template tail<3>()));
+          const auto& c = x.coeffs();
+          const Q4 q = {R(c[0]), R(c[1]), R(c[2]), R(c[3])};
+          const V3 v = {R(c[4]), R(c[5]), R(c[6])}, p = {R(c[7]), R(c[8]), R(c[9])};
+          return std::max(
+              se3_exp_err<T>(q, v, to_r(rigid::Vector3<T>(xi.template head<3>())), w),
+              se3_exp_err<T>(q, p, to_r(rigid::Vector3<T>(xi.template segment<3>(3))), w));
+        },
+        [](const Vec9& xi) { return fmt_norm<T>(rigid::Vector3<T>(xi.template tail<3>())); },
+        near_pi ? 6 : 4, near_pi ? kSe3ExpNearPiNote : "");
+    tab.measure(
+        "SE23::log", s, reg.name, n, g,
+        [&](Rng& r) {
+          auto q = quaternion_of_angle<T>(r, reg.angle(r));
+          if (exact_pi) q.w() = T(0);
+          return SE23(SO3::from_quaternion_unchecked(q), random_v(r),
+                      rigid::Vector3<T>(random_v(r) * T(1e3)));
+        },
+        [](const SE23& x) {
+          const auto& c = x.coeffs();
+          const Q4 q = {R(c[0]), R(c[1]), R(c[2]), R(c[3])};
+          const V3 v = {R(c[4]), R(c[5]), R(c[6])}, p = {R(c[7]), R(c[8]), R(c[9])};
+          const Vec9 xi = x.log();
+          const V3 w = ref_log(q);
+          const M3 ji = ref_jl_inv(w);
+          return std::max(
+              {ulp_err<T>(to_r(rigid::Vector3<T>(xi.template tail<3>())), w),
+               ulp_err<T>(to_r(rigid::Vector3<T>(xi.template head<3>())), mulv(ji, v)),
+               ulp_err<T>(to_r(rigid::Vector3<T>(xi.template segment<3>(3))), mulv(ji, p))});
+        },
+        [](const SE23& x) { return fmt_quat(x.quaternion()); });
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
 // rigid::batch: exp and log over arrays (one call per region), against the same references.
 // ---------------------------------------------------------------------------------------------
 #if RIGID_ACCURACY_HAVE_BATCH
@@ -1407,6 +1586,8 @@ int main(int argc, char** argv) {
 #else
   std::printf("rigid/batch.hpp not found: the batch rows are left out.\n");
 #endif
+  sim3_se23_rows<double>(tab);
+  sim3_se23_rows<float>(tab);
   tab.group();
   return tab.print() == 0 ? 0 : 1;
 }

@@ -24,6 +24,20 @@ constexpr int sim3_series_terms() {
   return d <= 24 ? 16 : d <= 53 ? 26 : d <= 64 ? 30 : 44;
 }
 
+/// 1/(k+1)! for k = 0 .. 45, in long double (rounded once to T where used): the Taylor
+/// coefficients of phi(z) = (e^z - 1)/z, a table so that the series multiply instead of divide.
+struct InverseFactorials {
+  long double c[46];
+  constexpr InverseFactorials() : c() {
+    long double f = 1.0L;
+    for (int k = 0; k < 46; ++k) {
+      f /= static_cast<long double>(k + 1);
+      c[k] = f;
+    }
+  }
+};
+inline constexpr InverseFactorials kPhiCoefficients{};
+
 /// Eade's coefficients of Sim3's exp: with W = hat(w), t = |w| and z = sigma + i t,
 /// exp([[W + sigma I, v], [0, 0]]) has translation (A W + B W^2 + C I) v, where
 /// C = phi(sigma), A = Im phi(z)/t, B = (phi(sigma) - Re phi(z))/t^2, phi(z) = (e^z - 1)/z
@@ -49,7 +63,7 @@ void sim3_exp_coefficients(T sigma, T t2, T& a, T& b, T& c) {
   constexpr int K = sim3_series_terms<T>();
   const T r2 = sigma * sigma + t2;
   if (r2 < T(4)) {
-    T ak = T(1), bk = T(0), ck = T(0), pk = T(1), f = T(1);
+    T ak = T(1), bk = T(0), ck = T(0), pk = T(1);
     a = T(0);
     b = T(0);
     c = T(1);
@@ -60,7 +74,7 @@ void sim3_exp_coefficients(T sigma, T t2, T& a, T& b, T& c) {
       ak = an;
       bk = bn;
       pk = sigma * pk;
-      f = f / T(k + 2);
+      const T f = constant<T>(kPhiCoefficients.c[k + 1]);
       a += f * bk;
       b += f * ck;
       c += f * pk;
@@ -69,12 +83,11 @@ void sim3_exp_coefficients(T sigma, T t2, T& a, T& b, T& c) {
   }
   const T es = exp(sigma);
   if (abs(sigma) < T(2)) {
-    T pk = T(1), f = T(1);
+    T pk = T(1);
     c = T(1);
     for (int k = 0; k < K; ++k) {
       pk = sigma * pk;
-      f = f / T(k + 2);
-      c += f * pk;
+      c += constant<T>(kPhiCoefficients.c[k + 1]) * pk;
     }
   } else {
     c = (es - T(1)) / sigma;
