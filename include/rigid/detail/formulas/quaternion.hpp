@@ -63,13 +63,24 @@ EIGEN_ALWAYS_INLINE void quat_product(T ax, T ay, T az, T aw, T bx, T by, T bz, 
 /// +1 or -1: the sign that makes the quaternion (x, y, z, w) canonical (w >= 0). At w = 0 (a
 /// half turn, where q and -q are both canonical) the first non-zero of x, y, z is made
 /// positive, so that log and axis_angle depend on the rotation only, not on its storage.
-/// Selects on values: T is a scalar (SO3::log) or a lane type (the batch log).
+/// Selects on values: T is a scalar (SO3::log) or a lane type (the batch log). For a
+/// floating-point scalar the sign of w is taken by copysign, not by a branch: the sign of a
+/// stored w is random (q and -q are one rotation), so a branch on it mispredicts about half
+/// the time in a loop over stored rotations. The one branch left, on w = 0, is taken only at
+/// an exact half turn and so predicts well.
 template <class T>
 EIGEN_ALWAYS_INLINE T canonical_sign(T x, T y, T z, T w) noexcept {
   const T zero = splat_as(x, 0.0), one = splat_as(x, 1.0), minus_one = splat_as(x, -1.0);
-  const T first = x != zero ? x : (y != zero ? y : z);
-  const T s0 = first < zero ? minus_one : one;
-  return w > zero ? one : (w < zero ? minus_one : s0);
+  if constexpr (std::is_floating_point_v<T>) {
+    using std::copysign;
+    if (w != zero) return copysign(one, w);
+    const T first = x != zero ? x : (y != zero ? y : z);
+    return first < zero ? minus_one : one;
+  } else {
+    const T first = x != zero ? x : (y != zero ? y : z);
+    const T s0 = first < zero ? minus_one : one;
+    return w > zero ? one : (w < zero ? minus_one : s0);
+  }
 }
 
 }  // namespace rigid::detail
