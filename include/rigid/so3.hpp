@@ -201,17 +201,9 @@ class SO3Base {
   Plain operator*(const SO3Base<Other>& o) const noexcept {
     const auto& a = coeffs();
     const auto& b = o.coeffs();
-    // The product of detail::quat_product, written out here on the (x, y, z, w) coefficients
-    // (GCC 12 vectorises a loop over this form and not over the call), and the norm as
-    // scalar sums: through Quaternion temporaries or Eigen's squaredNorm (a horizontal vector
-    // reduction) GCC emits slower code.
-    const T x = a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1];
-    const T y = a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0];
-    const T z = a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3];
-    const T w = a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2];
-    const T k =
-        detail::unit_norm_correction<T>((x * x + y * y) + (z * z + w * w));  // tree: shorter chain
-    return Plain::from_quaternion_unchecked(Quaternion<T>::from_xyzw(x * k, y * k, z * k, w * k));
+    T x, y, z, w;  // the product of every batch tier, on the stored coefficients
+    detail::quat_product(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], x, y, z, w);
+    return Plain::from_quaternion_unchecked(Quaternion<T>::from_xyzw(x, y, z, w));
   }
 
   /// Rotates a vector (or point): R p, via the quaternion (15 multiplications).

@@ -45,10 +45,14 @@ EIGEN_ALWAYS_INLINE void pose_apply(T x, T y, T z, T w, T px, T py, T pz, T ox, 
 
 /// The Hamilton product o = a b of (x, y, z, w) quaternions, followed by one Newton step
 /// towards unit norm (unit_norm_correction of the squared norm summed as a tree): the product
-/// of SO3's and SE3's operator* and of every batch tier. T is a scalar or a lane type.
+/// of SO3's and SE3's operator* and of every batch tier. T is a scalar or a lane type. The
+/// inputs are references: GCC 12 then vectorises a caller's loop over stored rotations
+/// across products, as for the product written out on the stored coefficients (with the
+/// inputs taken by value it packs two products per register with lane-crossing permutes).
 template <class T>
-EIGEN_ALWAYS_INLINE void quat_product(T ax, T ay, T az, T aw, T bx, T by, T bz, T bw, T& ox, T& oy,
-                                      T& oz, T& ow) noexcept {
+EIGEN_ALWAYS_INLINE void quat_product(const T& ax, const T& ay, const T& az, const T& aw,
+                                      const T& bx, const T& by, const T& bz, const T& bw, T& ox,
+                                      T& oy, T& oz, T& ow) noexcept {
   const T x = aw * bx + ax * bw + ay * bz - az * by;
   const T y = aw * by - ax * bz + ay * bw + az * bx;
   const T z = aw * bz + ax * by - ay * bx + az * bw;
