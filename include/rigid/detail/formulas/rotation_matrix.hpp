@@ -8,6 +8,9 @@
 #endif
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
 
 #include "rigid/common.hpp"
 
@@ -51,10 +54,11 @@ EIGEN_ALWAYS_INLINE void quat_to_matrix_entries(T x, T y, T z, T w, T* e, T one 
   e[8] = one - (txx + tyy);
 }
 
-/// The compares, masks and select of shepperd_row on scalars; AvxRegs (batch.hpp) has the
-/// same members on SIMD lanes.
+/// The compares, masks and select of shepperd_row on scalars of any type (bool masks, which
+/// the compiler may turn into branches); AvxRegs (detail/arch/avx.hpp) has the same members
+/// on SIMD lanes.
 template <class T>
-struct ScalarMasks {
+struct BoolMasks {
   static bool gt(T a, T b) noexcept { return a > b; }
   static bool ge(T a, T b) noexcept { return a >= b; }
   static bool mask_and(bool a, bool b) noexcept { return a && b; }
@@ -62,6 +66,38 @@ struct ScalarMasks {
   static bool mask_andnot(bool a, bool b) noexcept { return !a && b; }
   static T select(bool m, T a, T b) noexcept { return m ? a : b; }
 };
+
+/// The members of BoolMasks on float or double without branches: a mask is an unsigned
+/// integer of the scalar's width, all ones or zero, combined by bitwise operations (no
+/// short circuit) and applied to the scalars' bits. Shepperd's pivot depends on the matrix,
+/// so on a stream of matrices a branch on it mispredicts often; these do not branch.
+template <class T>
+struct BitMasks {
+  static_assert(std::is_floating_point_v<T> && (sizeof(T) == 4 || sizeof(T) == 8),
+                "BitMasks is for float and double");
+  /// The unsigned integer of T's width that holds a mask.
+  using U = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;
+  static U gt(T a, T b) noexcept { return U(0) - static_cast<U>(a > b); }
+  static U ge(T a, T b) noexcept { return U(0) - static_cast<U>(a >= b); }
+  static U mask_and(U a, U b) noexcept { return a & b; }
+  static U mask_or(U a, U b) noexcept { return a | b; }
+  static U mask_andnot(U a, U b) noexcept { return ~a & b; }
+  static T select(U m, T a, T b) noexcept {
+    U ua, ub;
+    std::memcpy(&ua, &a, sizeof(T));
+    std::memcpy(&ub, &b, sizeof(T));
+    const U r = (ua & m) | (ub & ~m);
+    T out;
+    std::memcpy(&out, &r, sizeof(T));
+    return out;
+  }
+};
+
+/// The masks of shepperd_row on a scalar T: BitMasks for float and double, BoolMasks for
+/// any other scalar (long double, autodiff scalars).
+template <class T>
+using ScalarMasks = std::conditional_t<std::is_same_v<T, double> || std::is_same_v<T, float>,
+                                       BitMasks<T>, BoolMasks<T>>;
 
 /// Shepperd's largest pivot for R given as its 9 entries m in column-major order, the one
 /// formula of SO3::from_matrix (SO3::shepperd) and of the batch kernels (SoA lanes and AVX
@@ -72,8 +108,8 @@ struct ScalarMasks {
 /// The largest d (>= 1, as the four sum to 4; ties to w, then x, y) is the pivot, so no
 /// component comes from cancellation; the row is returned unnormalised in (x, y, z, w).
 /// Selects instead of branches: the pivot is unpredictable (on SIMD lanes they stay selects;
-/// on scalars the compiler may branch). M supplies the compares (ordered: false on NaN),
-/// masks and select over T (ScalarMasks, or batch's AvxRegs).
+/// on float and double scalars ScalarMasks is BitMasks, bitwise and branch-free). M supplies
+/// the compares (ordered: false on NaN), masks and select over T (ScalarMasks, or AvxRegs).
 template <class M, class T>
 EIGEN_ALWAYS_INLINE void shepperd_row(const T* m, T one, T& x, T& y, T& z, T& w) noexcept {
   const T dw = one + m[0] + m[4] + m[8];
