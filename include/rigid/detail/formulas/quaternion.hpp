@@ -45,10 +45,14 @@ EIGEN_ALWAYS_INLINE void pose_apply(T x, T y, T z, T w, T px, T py, T pz, T ox, 
 
 /// The Hamilton product o = a b of (x, y, z, w) quaternions, followed by one Newton step
 /// towards unit norm (unit_norm_correction of the squared norm summed as a tree): the product
-/// of SO3's and SE3's operator* and of every batch tier. T is a scalar or a lane type.
+/// of SO3's and SE3's operator* and of every batch tier. T is a scalar or a lane type. The
+/// inputs are references: GCC 12 then vectorises a caller's loop over stored rotations
+/// across products, as for the product written out on the stored coefficients (with the
+/// inputs taken by value it packs two products per register with lane-crossing permutes).
 template <class T>
-EIGEN_ALWAYS_INLINE void quat_product(T ax, T ay, T az, T aw, T bx, T by, T bz, T bw, T& ox, T& oy,
-                                      T& oz, T& ow) noexcept {
+EIGEN_ALWAYS_INLINE void quat_product(const T& ax, const T& ay, const T& az, const T& aw,
+                                      const T& bx, const T& by, const T& bz, const T& bw, T& ox,
+                                      T& oy, T& oz, T& ow) noexcept {
   const T x = aw * bx + ax * bw + ay * bz - az * by;
   const T y = aw * by - ax * bz + ay * bw + az * bx;
   const T z = aw * bz + ax * by - ay * bx + az * bw;
@@ -63,13 +67,24 @@ EIGEN_ALWAYS_INLINE void quat_product(T ax, T ay, T az, T aw, T bx, T by, T bz, 
 /// +1 or -1: the sign that makes the quaternion (x, y, z, w) canonical (w >= 0). At w = 0 (a
 /// half turn, where q and -q are both canonical) the first non-zero of x, y, z is made
 /// positive, so that log and axis_angle depend on the rotation only, not on its storage.
-/// Selects on values: T is a scalar (SO3::log) or a lane type (the batch log).
+/// Selects on values: T is a scalar (SO3::log) or a lane type (the batch log). For a
+/// floating-point scalar the sign of w is taken by copysign, not by a branch: the sign of a
+/// stored w is random (q and -q are one rotation), so a branch on it mispredicts about half
+/// the time in a loop over stored rotations. The one branch left, on w = 0, is taken only at
+/// an exact half turn and so predicts well.
 template <class T>
 EIGEN_ALWAYS_INLINE T canonical_sign(T x, T y, T z, T w) noexcept {
   const T zero = splat_as(x, 0.0), one = splat_as(x, 1.0), minus_one = splat_as(x, -1.0);
-  const T first = x != zero ? x : (y != zero ? y : z);
-  const T s0 = first < zero ? minus_one : one;
-  return w > zero ? one : (w < zero ? minus_one : s0);
+  if constexpr (std::is_floating_point_v<T>) {
+    using std::copysign;
+    if (w != zero) return copysign(one, w);
+    const T first = x != zero ? x : (y != zero ? y : z);
+    return first < zero ? minus_one : one;
+  } else {
+    const T first = x != zero ? x : (y != zero ? y : z);
+    const T s0 = first < zero ? minus_one : one;
+    return w > zero ? one : (w < zero ? minus_one : s0);
+  }
 }
 
 }  // namespace rigid::detail
