@@ -413,6 +413,12 @@ TEST(AlignPoints, MatchesEigenUmeyama) {
         EXPECT_LT((ours.topLeftCorner<3, 3>() - e.topLeftCorner<3, 3>()).cwiseAbs().maxCoeff(),
                   1e-12);
         EXPECT_LT((ours.col(3) - e.col(3)).cwiseAbs().maxCoeff(), 1e-12 * coord);
+        // The similarity member is the same transform as Eigen's.
+        const Eigen::Matrix4d sim = r.sim3.matrix();
+        EXPECT_LT((sim.topLeftCorner<3, 3>() - e.topLeftCorner<3, 3>()).cwiseAbs().maxCoeff(),
+                  1e-12);
+        EXPECT_LT((sim.col(3) - e.col(3)).cwiseAbs().maxCoeff(), 1e-12 * coord);
+        EXPECT_EQ(r.sim3.scale(), r.scale);
         EXPECT_GE(r.rank, 2);
         // The RMS from the residuals under Eigen's transform.
         double sum2 = 0;
