@@ -79,6 +79,24 @@ double exercise() {
   s += rigid::SE3<T>::left_jacobian(xi)(0, 4) + rigid::SE3<T>::left_jacobian_inverse(xi)(1, 5) +
        rigid::SE3<T>::right_jacobian(xi)(2, 3) + rigid::SE3<T>::right_jacobian_inverse(xi)(0, 5);
   s += rigid::SE3<T>::from_matrix(t.matrix()).coeffs()(6);
+  // Sim3 and SE23
+  Eigen::Matrix<T, 7, 1> x7;
+  x7 << T(0.1), T(0.2), T(0.3), T(0.4), T(-0.5), T(0.6), T(0.2);
+  Eigen::Matrix<T, 7, 7> J7;
+  const rigid::Sim3<T> sm = rigid::Sim3<T>::exp(x7, J7);
+  const rigid::Sim3<T> smi = sm.inverse(J7);
+  s += sm.log(J7)(6) + J7(1, 4) + (sm * smi).coeffs()(4) + sm.act(p)(1) + sm.minus(smi, J7, J7)(2) +
+       sm.between(smi, J7, J7).coeffs()(7) + rigid::Sim3<T>::from_matrix(sm.matrix()).scale() +
+       rigid::distance(sm, smi) + rigid::Sim3<T>::left_jacobian_inverse(x7)(0, 6);
+  Eigen::Matrix<T, 9, 1> x9;
+  x9 << T(0.1), T(0.2), T(0.3), T(1), T(2), T(3), T(0.4), T(-0.5), T(0.6);
+  Eigen::Matrix<T, 9, 9> J9;
+  const rigid::SE23<T> ex = rigid::SE23<T>::exp(x9, J9);
+  const rigid::SE23<T> exi = ex.inverse(J9);
+  s += ex.log(J9)(7) + J9(2, 8) + (ex * exi).coeffs()(5) + ex.act(p)(2) +
+       ex.lminus(exi, J9, J9)(4) + interpolate(ex, exi, T(0.3)).coeffs()(9) +
+       rigid::SE23<T>::from_matrix(ex.matrix()).coeffs()(8) +
+       rigid::SE23<T>::left_jacobian_inverse(x9)(1, 7);
   // All 12 Euler sequences.
   const auto euler = [&](auto tag) {
     using E = decltype(tag);
