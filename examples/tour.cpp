@@ -160,5 +160,12 @@ int main() {
       rigid::SE3d(SO3d(), Vec3(0, l2 + l3, l1 - l4)));
   show("M = T_03(0) =", chain.home().matrix());
   show("T_03 = exp(S1 q1) exp(S2 q2) M =", chain.forward(Eigen::Vector2d(q1, q2)).matrix());
+
+  heading("The plane: SO2 and SE2");
+  // Angles add and wrap into (-pi, pi]; a twist (v, w) moves along a circular arc.
+  show_scalar("SO2: log(exp(2.5) exp(1.5)) =",
+              (rigid::SO2d::exp(2.5) * rigid::SO2d::exp(1.5)).log());
+  show("SE2: (x, y, theta) of exp(1, 0, pi/2) =",
+       rigid::SE2d::exp(Vec3(1, 0, pi / 2)).x_y_theta().transpose());
   return 0;
 }

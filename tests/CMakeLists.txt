@@ -15,7 +15,9 @@ set(RIGID_TEST_SOURCES
     test_jacobians_se3.cpp
     test_batch.cpp
     test_algorithms.cpp
-    test_slerp.cpp)
+    test_slerp.cpp
+    test_so2.cpp
+    test_se2.cpp)
 
 # GoogleTest's TYPED_TEST_SUITE(Suite, Types) leaves its `...` empty, which clang's -Wpedantic
 # flags in C++17 (googletest issue #2271, left open: "turn the warning off"). The flag must come

@@ -41,9 +41,12 @@
 #include <random>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
+#include "rigid/se2.hpp"
 #include "rigid/se3.hpp"
+#include "rigid/so2.hpp"
 #include "rigid/so3.hpp"
 #include "test_util.hpp"
 
@@ -64,6 +67,13 @@ using rebind_t = typename rebind<G, U>::type;
 /// rotation angle, the hard elements. The one specialisation a new group writes.
 template <class G>
 struct GroupSampler;
+
+/// True when G has a static member hat(Tangent).
+template <class G, class = void>
+struct has_member_hat : std::false_type {};
+template <class G>
+struct has_member_hat<G, std::void_t<decltype(G::hat(std::declval<typename G::Tangent>()))>>
+    : std::true_type {};
 
 /// The view the suite has of a group: its tangent as a DoF-vector, its matrix form, and the
 /// calls that take or return a tangent, converted. It fits every group with rigid's member
@@ -104,8 +114,27 @@ struct LieGroupAdapter {
   }
   static G exp(const Vec& v) { return G::exp(from_vec(v)); }
   static Vec log(const G& x) { return to_vec(x.log()); }
-  static Mat hat(const Vec& v) { return rigid::hat(from_vec(v)); }
-  static Vec vee(const Mat& m) { return to_vec(rigid::vee(m)); }
+  /// hat and vee: the group's static members where it has them (SO2 and SE2, whose tangents
+  /// share their types with other groups'), else the free functions.
+  static Mat hat(const Vec& v) {
+    if constexpr (has_member_hat<G>::value) {
+      return G::hat(from_vec(v));
+    } else {
+      return rigid::hat(from_vec(v));
+    }
+  }
+  static Vec vee(const Mat& m) {
+    if constexpr (has_member_hat<G>::value) {
+      return to_vec(G::vee(m));
+    } else {
+      return to_vec(rigid::vee(m));
+    }
+  }
+  /// x.apply_adjoint(tau, J...) with tau converted (X may be a Map of G).
+  template <class X, class... J>
+  static Vec apply_adjoint(const X& x, const Vec& v, J&&... j) {
+    return to_vec(x.apply_adjoint(from_vec(v), std::forward<J>(j)...));
+  }
 };
 
 /// SO3: its tangent is the rotation vector w; random elements Haar-uniform.
@@ -177,6 +206,74 @@ struct GroupSampler<rigid::SE3<T>> {
     return out;
   }
   static T angle(const V& v) { return v.template tail<3>().norm(); }
+};
+
+/// SO2: its tangent is the angle (the suite's 1-vector); random elements Haar-uniform.
+template <class T>
+struct GroupSampler<rigid::SO2<T>> {
+  using G = rigid::SO2<T>;
+  using V = Eigen::Matrix<T, 1, 1>;
+  static constexpr const char* name() { return "SO2"; }
+  static constexpr int point_dim = 2;
+  template <class R>
+  static G random(R& g) {
+    return G::random(g);
+  }
+  /// The angle +-angle, the sign random.
+  template <class R>
+  static V tangent_with_angle(R& g, T angle) {
+    return V(std::bernoulli_distribution(0.5)(g) ? angle : T(-angle));
+  }
+  /// The half turn stored with +0 and with -0, a hair either side of it, quarter turns, and
+  /// tiny angles.
+  static std::vector<G> hard_elements() {
+    std::vector<G> out;
+    const auto z = [](double c, double s) {
+      const double n = std::sqrt(c * c + s * s);
+      return G::from_unit_complex_unchecked(T(c / n), T(s / n));
+    };
+    out.push_back(G::identity());
+    out.push_back(z(-1, 0));       // a half turn, exactly
+    out.push_back(z(-1, -0.0));    // the same, stored with -0
+    out.push_back(z(-1, 1e-12));   // a hair short of a half turn
+    out.push_back(z(-1, -1e-12));  // a hair past it
+    out.push_back(z(0, 1));        // quarter turns
+    out.push_back(z(0, -1));
+    out.push_back(z(1, 1e-300));  // tiny angles (1e-300 is 0 in float)
+    out.push_back(z(1, -1e-8));
+    out.push_back(G::exp(T(1e-5)));
+    return out;
+  }
+  static T angle(const V& v) { return std::abs(v(0)); }
+};
+
+/// SE2: tangent (vx, vy, w), linear first; random poses with translations in [-1, 1]^2.
+template <class T>
+struct GroupSampler<rigid::SE2<T>> {
+  using G = rigid::SE2<T>;
+  using V = Eigen::Matrix<T, 3, 1>;
+  static constexpr const char* name() { return "SE2"; }
+  static constexpr int point_dim = 2;
+  template <class R>
+  static G random(R& g) {
+    return G::random(g);
+  }
+  template <class R>
+  static V tangent_with_angle(R& g, T angle) {
+    const Eigen::Matrix<T, 2, 1> v = random_vec<T, 2>(g);
+    return V(v(0), v(1), GroupSampler<rigid::SO2<T>>::tangent_with_angle(g, angle)(0));
+  }
+  static std::vector<G> hard_elements() {
+    std::vector<G> out;
+    std::mt19937_64 g(78);
+    for (const auto& r : GroupSampler<rigid::SO2<T>>::hard_elements()) {
+      out.push_back(G::from_rotation(r));
+      out.push_back(G(r, random_vec<T, 2>(g)));
+    }
+    out.push_back(G::from_translation(Eigen::Matrix<T, 2, 1>(T(1), T(-3))));
+    return out;
+  }
+  static T angle(const V& v) { return std::abs(v(2)); }
 };
 
 /// Tolerances and the step of the reference differences, per scalar type.
@@ -395,7 +492,7 @@ struct LieGroupKit {
       EXPECT_LE(max_abs_diff(x.inverse().adjoint() * ad, Jac::Identity()), tol);
       EXPECT_LE(max_abs_diff(x.inverse().adjoint(), ad.inverse()), tol);
       // apply_adjoint is Ad_X tau without the matrix.
-      EXPECT_LE(max_abs_diff(x.apply_adjoint(tau), ad * tau), tol);
+      EXPECT_LE(max_abs_diff(A::apply_adjoint(x, tau), ad * tau), tol);
     }
   }
 
@@ -405,11 +502,12 @@ struct LieGroupKit {
     const Ref tol = Precision<T>::jacobian();
     for (const Vec& tau : jacobian_tangents(g)) {
       SCOPED_TRACE(::testing::Message() << "angle " << double(S::angle(tau)));
-      const G x = G::exp(tau);
+      const auto ta = A::from_vec(tau);
+      const G x = G::exp(ta);
       const GL xl = ref(x);
       const VecL taul = ref(tau);
       Jac j;
-      G::exp(tau, j);
+      G::exp(ta, j);
       EXPECT_LE(rel_err(j, num_jac<D, D>([](const VecL& v) { return AL::exp(v); }, taul)), tol)
           << "exp";
       x.log(j);
@@ -424,29 +522,28 @@ struct LieGroupKit {
           num_jac<D, D>([&](const VecL& v) { return AL::log(GL(e.inverse() * AL::exp(v))); }, taul);
       const auto jl =
           num_jac<D, D>([&](const VecL& v) { return AL::log(GL(AL::exp(v) * e.inverse())); }, taul);
-      EXPECT_LE(rel_err(G::right_jacobian(tau), jr), tol) << "right_jacobian";
-      EXPECT_LE(rel_err(G::left_jacobian(tau), jl), tol) << "left_jacobian";
+      EXPECT_LE(rel_err(G::right_jacobian(ta), jr), tol) << "right_jacobian";
+      EXPECT_LE(rel_err(G::left_jacobian(ta), jl), tol) << "left_jacobian";
       // J_r^-1(tau) = d log(exp(tau) exp(d)) / d d; J_l^-1(tau) = d log(exp(d) exp(tau)) / d d.
       const VecL zero = VecL::Zero();
       const auto jri =
           num_jac<D, D>([&](const VecL& d) { return AL::log(GL(e * AL::exp(d))); }, zero);
       const auto jli =
           num_jac<D, D>([&](const VecL& d) { return AL::log(GL(AL::exp(d) * e)); }, zero);
-      EXPECT_LE(rel_err(G::right_jacobian_inverse(tau), jri), tol) << "right_jacobian_inverse";
-      EXPECT_LE(rel_err(G::left_jacobian_inverse(tau), jli), tol) << "left_jacobian_inverse";
+      EXPECT_LE(rel_err(G::right_jacobian_inverse(ta), jri), tol) << "right_jacobian_inverse";
+      EXPECT_LE(rel_err(G::left_jacobian_inverse(ta), jli), tol) << "left_jacobian_inverse";
       // The analytic ones among themselves: J_r J_r^-1 = I, J_l = Ad_exp(tau) J_r, J_l(tau) =
       // J_r(-tau), and exp's and log's Jacobians are J_r and J_r^-1.
       EXPECT_LE(
-          max_abs_diff(G::right_jacobian(tau) * G::right_jacobian_inverse(tau), Jac::Identity()),
+          max_abs_diff(G::right_jacobian(ta) * G::right_jacobian_inverse(ta), Jac::Identity()),
           Precision<T>::ulp(64));
-      EXPECT_LE(
-          max_abs_diff(G::left_jacobian(tau) * G::left_jacobian_inverse(tau), Jac::Identity()),
-          Precision<T>::ulp(64));
-      EXPECT_LE(rel_err(G::left_jacobian(tau), x.adjoint() * G::right_jacobian(tau)),
+      EXPECT_LE(max_abs_diff(G::left_jacobian(ta) * G::left_jacobian_inverse(ta), Jac::Identity()),
                 Precision<T>::ulp(64));
-      EXPECT_EQ(G::left_jacobian(tau), G::right_jacobian(Vec(-tau)));
-      G::exp(tau, j);
-      EXPECT_LE(rel_err(j, G::right_jacobian(tau)), Precision<T>::ulp(64));
+      EXPECT_LE(rel_err(G::left_jacobian(ta), x.adjoint() * G::right_jacobian(ta)),
+                Precision<T>::ulp(64));
+      EXPECT_EQ(G::left_jacobian(ta), G::right_jacobian(A::from_vec(Vec(-tau))));
+      G::exp(ta, j);
+      EXPECT_LE(rel_err(j, G::right_jacobian(ta)), Precision<T>::ulp(64));
     }
   }
 
@@ -458,7 +555,7 @@ struct LieGroupKit {
       SCOPED_TRACE(::testing::Message() << "angle " << double(S::angle(tau)));
       // The operations are taken where their result's tangent is tau: B = A exp(tau),
       // C = exp(tau) A; compose and between at X = exp(tau) and a second element Y.
-      const G a = S::random(g), x = G::exp(tau), y = S::random(g);
+      const G a = S::random(g), x = A::exp(tau), y = S::random(g);
       const G b = a * x, c = x * a;
       const GL al = ref(a), bl = ref(b), cl = ref(c), xl = ref(x), yl = ref(y);
       const VecL taul = ref(tau);
@@ -538,7 +635,7 @@ struct LieGroupKit {
     const Ref tol = Precision<T>::jacobian();
     for (const Vec& tau : jacobian_tangents(g)) {
       SCOPED_TRACE(::testing::Message() << "angle " << double(S::angle(tau)));
-      const G x = G::exp(tau);
+      const G x = A::exp(tau);
       const GL xl = ref(x);
       const Point p = random_vec<T, P>(g, 2.0);
       const PointL pl = p.template cast<Ref>();
@@ -554,7 +651,7 @@ struct LieGroupKit {
       const Vec sigma = random_vec<T, D>(g);
       const VecL sigmal = ref(sigma);
       Jac j1, j2;
-      x.apply_adjoint(sigma, j1, j2);
+      A::apply_adjoint(x, sigma, j1, j2);
       EXPECT_LE(
           rel_err(j1, num_jac<D, D>([&](const GL& u) { return VecL(u.adjoint() * sigmal); }, xl)),
           tol)
@@ -570,7 +667,7 @@ struct LieGroupKit {
     constexpr int P = PointDim;
     auto g = make_rng(1908);
     for (const Vec& tau : jacobian_tangents(g)) {
-      const G a = S::random(g), x = G::exp(tau);
+      const G a = S::random(g), x = A::exp(tau);
       const Point p = random_vec<T, P>(g);
       const auto t = A::from_vec(tau);
       Jac j1, j2;
@@ -586,7 +683,7 @@ struct LieGroupKit {
       EXPECT_EQ(a.lplus(t, j1, j2).coeffs(), a.lplus(t).coeffs());
       EXPECT_EQ(x.lminus(a, j1, j2), x.lminus(a));
       EXPECT_EQ(x.act(p, jx, jp), x.act(p));
-      EXPECT_EQ(x.apply_adjoint(tau, j1, j2), x.apply_adjoint(tau));
+      EXPECT_EQ(A::apply_adjoint(x, tau, j1, j2), A::apply_adjoint(x, tau));
       EXPECT_EQ(interpolate(a, x, T(0.3), j1, j2).coeffs(), interpolate(a, x, T(0.3)).coeffs());
     }
   }
@@ -632,7 +729,7 @@ struct LieGroupKit {
       same(cm.minus(ym, j1, j2), x.minus(y, k1, k2));
       same(cm.lplus(t, j1, j2).coeffs(), x.lplus(t, k1, k2).coeffs());
       same(cm.lminus(ym, j1, j2), x.lminus(y, k1, k2));
-      same(cm.apply_adjoint(tau, j1, j2), x.apply_adjoint(tau, k1, k2));
+      same(A::apply_adjoint(cm, tau, j1, j2), A::apply_adjoint(x, tau, k1, k2));
       same(interpolate(cm, ym, T(0.3), j1, j2).coeffs(),
            interpolate(x, y, T(0.3), k1, k2).coeffs());
       // A Map as the other argument, const or mutable.

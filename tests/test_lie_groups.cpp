@@ -4,7 +4,8 @@
 
 namespace rigid_test {
 
-using LieGroups = ::testing::Types<rigid::SO3f, rigid::SO3d, rigid::SE3f, rigid::SE3d>;
+using LieGroups = ::testing::Types<rigid::SO3f, rigid::SO3d, rigid::SE3f, rigid::SE3d, rigid::SO2f,
+                                   rigid::SO2d, rigid::SE2f, rigid::SE2d>;
 INSTANTIATE_TYPED_TEST_SUITE_P(Rigid, LieGroupSuite, LieGroups, LieGroupNames);
 
 }  // namespace rigid_test

@@ -176,6 +176,12 @@ expect("Forward kinematics", "M = T_03(0) =",
 expect("Forward kinematics", "T_03 = exp(S1 q1) exp(S2 q2) M =",
        [[c1, -s1, 0, -s1 * L], [s1, c1, 0, c1 * L], [0, 0, 1, 0.4 + 0.25], [0, 0, 0, 1]])
 
+# The plane: 2.5 + 1.5 = 4 rad wraps to 4 - 2 pi; exp(v, w) for v = (1, 0), w = pi/2 ends at
+# V(w) v with V = [[sin w, -(1 - cos w)], [1 - cos w, sin w]] / w: (2/pi, 2/pi), heading pi/2.
+expect("The plane", "SO2: log(exp(2.5) exp(1.5)) =", 4 - 2 * math.pi)
+expect("The plane", "SE2: (x, y, theta) of exp(1, 0, pi/2) =",
+       [[2 / math.pi, 2 / math.pi, math.pi / 2]])
+
 for f in failures:
     print("FAIL:", f)
 print("%d failures, %d values parsed" % (len(failures), len(values)))

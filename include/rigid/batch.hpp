@@ -48,5 +48,7 @@
 
 #include "rigid/batch/common.hpp"
 #include "rigid/batch/euler.hpp"
+#include "rigid/batch/se2.hpp"
 #include "rigid/batch/se3.hpp"
+#include "rigid/batch/so2.hpp"
 #include "rigid/batch/so3.hpp"

@@ -1,5 +1,5 @@
-// rigid — internal: which kind of element a template argument is (SO3, SE3, Euler angles),
-// for the batch kernels' overloads.
+// rigid — internal: which kind of element a template argument is (SO3, SE3, SO2, SE2, Euler
+// angles), for the batch kernels' overloads.
 #pragma once
 
 #if !RIGID_DETAIL_INSIDE
@@ -13,6 +13,10 @@ template <class T>
 class SO3;
 template <class T>
 class SE3;
+template <class T>
+class SO2;
+template <class T>
+class SE2;
 template <class T, int A0, int A1, int A2>
 class Euler;
 }  // namespace rigid
@@ -28,6 +32,14 @@ struct is_se3_type : std::false_type {};
 template <class T>
 struct is_se3_type<SE3<T>> : std::true_type {};
 template <class G>
+struct is_so2_type : std::false_type {};
+template <class T>
+struct is_so2_type<SO2<T>> : std::true_type {};
+template <class G>
+struct is_se2_type : std::false_type {};
+template <class T>
+struct is_se2_type<SE2<T>> : std::true_type {};
+template <class G>
 struct is_euler_type : std::false_type {};
 template <class T, int A0, int A1, int A2>
 struct is_euler_type<Euler<T, A0, A1, A2>> : std::true_type {};
@@ -39,6 +51,11 @@ template <class G>
 inline constexpr bool is_se3 = is_se3_type<G>::value;
 template <class G>
 inline constexpr bool is_euler = is_euler_type<G>::value;
+/// True for SO2<T> and SE2<T> respectively.
+template <class G>
+inline constexpr bool is_so2 = is_so2_type<G>::value;
+template <class G>
+inline constexpr bool is_se2 = is_se2_type<G>::value;
 
 /// T itself, in a context where it is not deduced (the batch arrays take their scalar from
 /// the group named by the template argument).
