@@ -819,3 +819,182 @@ TYPED_TEST(BatchTest, EulerFromQuaternionValidates) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// SO2 and SE2
+// ---------------------------------------------------------------------------------------------
+
+namespace {
+
+/// n angles: first 0, +-1e-300 (0 in float), +-1e-9, +-pi, a hair short of pi either way,
+/// beyond 2 pi and beyond the polynomial's domain (1e6: the scalar path), then random in
+/// [-20, 20].
+template <class T>
+Mat<T, 1> planar_angles(int n, unsigned seed) {
+  auto g = rigid_test::make_rng(seed);
+  const double pi = 3.141592653589793;
+  const double special[] = {0,   1e-300,    -1e-300,      1e-9, -1e-9, pi,
+                            -pi, pi - 1e-7, -(pi - 1e-7), 7.0,  -9.5,  1e6};
+  std::uniform_real_distribution<double> u(-20.0, 20.0);
+  Mat<T, 1> m(1, n);
+  for (int i = 0; i < n; ++i)
+    m(0, i) = T(std::size_t(i) < std::size(special) ? special[std::size_t(i)] : u(g));
+  return m;
+}
+
+/// n unit complex numbers: the half turn stored with +0 and -0, then exp of planar_angles.
+template <class T>
+Mat<T, 2> unit_complex(int n, unsigned seed) {
+  const Mat<T, 1> t = planar_angles<T>(n, seed);
+  Mat<T, 2> m(2, n);
+  for (int i = 0; i < n; ++i) m.col(i) = rigid::SO2<T>::exp(t(0, i)).coeffs();
+  if (n > 1) m.col(0) << T(-1), T(0);
+  if (n > 2) m.col(1) << T(-1), T(-0.0);
+  return m;
+}
+
+template <class T>
+Mat<T, 4> planar_poses(int n, unsigned seed) {
+  auto g = rigid_test::make_rng(seed + 1);
+  Mat<T, 4> m(4, n);
+  m.topRows(2) = unit_complex<T>(n, seed);
+  for (int i = 0; i < n; ++i) m.col(i).template tail<2>() = rigid_test::random_vec<T, 2>(g, 5.0);
+  return m;
+}
+
+}  // namespace
+
+TYPED_TEST(BatchTest, SO2ExpLogComposeTransform) {
+  using T = TypeParam;
+  using R = rigid::SO2<T>;
+  // exp and log: the polynomials' sin, cos and atan2 against libm's (kTolLibmUlp; the angle
+  // relative to itself, so that tiny angles keep their relative accuracy).
+  for_counts(
+      "so2_exp_log",
+      [](int n) {
+        const Mat<T, 1> t = planar_angles<T>(n, 31);
+        Mat<T, 2> z(2, n);
+        rigid::batch::exp<R>(t, z);
+        const Mat<T, 2> zs = unit_complex<T>(n, 32);
+        Mat<T, 1> l(1, n);
+        rigid::batch::log<R>(zs, l);
+        double worst = 0;
+        for (int i = 0; i < n; ++i) {
+          worst = std::max(worst, ulp_diff(z.col(i), R::exp(t(0, i)).coeffs(), 1.0));
+          const T ref = Eigen::Map<const R>(zs.col(i).data()).log();
+          worst = std::max(worst, ulp_diff(l.col(i), Eigen::Matrix<T, 1, 1>(ref), 0.0));
+        }
+        return worst;
+      },
+      kTolLibmUlp);
+  // compose and transform: the scalar's own formulas.
+  for_counts("so2_compose_transform", [](int n) {
+    const Mat<T, 2> a = unit_complex<T>(n, 33), b = unit_complex<T>(n, 34);
+    const Mat<T, 3> p3 = points<T>(n, 35);
+    const Mat<T, 2> pts = p3.topRows(2);
+    const R one = R::exp(T(0.7));
+    Mat<T, 2> c(2, n), o(2, n);
+    rigid::batch::compose<R>(a, b, c);
+    rigid::batch::transform(one, pts, o);
+    double worst = 0;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Map<const R> x(a.col(i).data()), y(b.col(i).data());
+      worst = std::max(worst, ulp_diff(c.col(i), (x * y).coeffs(), 1.0));
+      const rigid::Vector2<T> pi = pts.col(i);
+      worst = std::max(worst, ulp_diff(o.col(i), one * pi, double(pi.norm())));
+    }
+    return worst;
+  });
+  // In place, and a 1xN row of angles that is a block of a larger matrix.
+  Mat<T, 2> z = unit_complex<T>(50, 36);
+  const Mat<T, 2> z0 = z;
+  rigid::batch::compose<R>(z, z0, z);
+  for (int i = 0; i < 50; ++i) {
+    const Eigen::Map<const R> x(z0.col(i).data());
+    EXPECT_LE(ulp_diff(z.col(i), (x * x).coeffs(), 1.0), kTolSameUlp) << i;
+  }
+  Mat<T, 3> wide = points<T>(50, 37);
+  Mat<T, 2> zw(2, 50);
+  rigid::batch::exp<R>(wide.row(1), zw);
+  for (int i = 0; i < 50; ++i)
+    EXPECT_LE(ulp_diff(zw.col(i), R::exp(wide(1, i)).coeffs(), 1.0), kTolLibmUlp) << i;
+  std::vector<R> v(9, R::exp(T(0.25)));
+  rigid::batch::compose<R>(rigid::batch::as_matrix(v), rigid::batch::as_matrix(v),
+                           rigid::batch::as_matrix(v));
+  EXPECT_LE(ulp_diff(v[8].coeffs(), R::exp(T(0.5)).coeffs(), 1.0), 4.0);
+  Mat<T, 1> bad(1, 3);
+  Mat<T, 2> out(2, 4);
+  rigid_test::expect_throws_with<std::invalid_argument>(
+      [&] { rigid::batch::exp<R>(bad, out); }, "rigid::batch::exp: the arrays have 3 and 4");
+}
+
+TYPED_TEST(BatchTest, SE2ExpLogComposeTransform) {
+  using T = TypeParam;
+  using P = rigid::SE2<T>;
+  for_counts(
+      "se2_exp_log",
+      [](int n) {
+        const Mat<T, 1> w = planar_angles<T>(n, 41);
+        Mat<T, 3> xi(3, n);
+        xi.row(2) = w;
+        xi.topRows(2) = points<T>(n, 42).topRows(2);
+        Mat<T, 4> e(4, n);
+        rigid::batch::exp<P>(xi, e);
+        const Mat<T, 4> p = planar_poses<T>(n, 43);
+        Mat<T, 3> l(3, n);
+        rigid::batch::log<P>(p, l);
+        double worst = 0;
+        for (int i = 0; i < n; ++i) {
+          const P ref = P::exp(rigid::Vector3<T>(xi.col(i)));
+          worst = std::max(
+              worst, ulp_diff(e.col(i).template head<2>(), ref.coeffs().template head<2>(), 1.0));
+          // t = V v: both terms of each component are at most |v| (|a|, |b| <= 1), so the
+          // roundings are relative to |v| where the sum cancels.
+          worst =
+              std::max(worst, ulp_diff(e.col(i).template tail<2>(), ref.coeffs().template tail<2>(),
+                                       double(xi.col(i).template head<2>().norm())));
+          const rigid::Vector3<T> lr = Eigen::Map<const P>(p.col(i).data()).log();
+          worst = std::max(worst, ulp_diff(l.row(2).col(i), lr.template tail<1>(), 0.0));
+          // v = V^-1 t: terms up to (pi/2) |t|.
+          worst = std::max(worst, ulp_diff(l.col(i).template head<2>(), lr.template head<2>(),
+                                           double(p.col(i).template tail<2>().norm())));
+        }
+        return worst;
+      },
+      kTolLibmUlp);
+  for_counts("se2_compose_transform", [](int n) {
+    const Mat<T, 4> a = planar_poses<T>(n, 44), b = planar_poses<T>(n, 45);
+    const Mat<T, 2> pts = points<T>(n, 46).topRows(2);
+    const P one = P::exp(rigid::Vector3<T>(T(1), T(-2), T(0.4)));
+    Mat<T, 4> c(4, n);
+    Mat<T, 2> o(2, n);
+    rigid::batch::compose<P>(a, b, c);
+    rigid::batch::transform(one, pts, o);
+    double worst = 0;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Map<const P> x(a.col(i).data()), y(b.col(i).data());
+      const P xy = x * y;
+      worst = std::max(worst,
+                       ulp_diff(c.col(i).template head<2>(), xy.coeffs().template head<2>(), 1.0));
+      const double ta = double(a.col(i).template tail<2>().norm());
+      const double tb = double(b.col(i).template tail<2>().norm());
+      worst = std::max(worst, ulp_diff(c.col(i).template tail<2>(), xy.coeffs().template tail<2>(),
+                                       std::max(ta, tb)));
+      const rigid::Vector2<T> pi = pts.col(i);
+      worst =
+          std::max(worst, ulp_diff(o.col(i), one * pi,
+                                   std::max(double(one.translation().norm()), double(pi.norm()))));
+    }
+    return worst;
+  });
+  // A std::vector<SE2> in place.
+  std::vector<P> v(19, P::exp(rigid::Vector3<T>(T(0.5), T(0.25), T(0.125))));
+  const P v0 = v[0];
+  rigid::batch::compose<P>(rigid::batch::as_matrix(v), rigid::batch::as_matrix(v),
+                           rigid::batch::as_matrix(v));
+  EXPECT_LE(ulp_diff(v[18].coeffs(), (v0 * v0).coeffs(), 1.0), kTolSameUlp);
+  Mat<T, 3> bad(3, 3);
+  Mat<T, 4> out(4, 2);
+  rigid_test::expect_throws_with<std::invalid_argument>(
+      [&] { rigid::batch::exp<P>(bad, out); }, "rigid::batch::exp: the arrays have 3 and 2");
+}
