@@ -10,8 +10,8 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(RIGID_FUZZ_SANITIZERS "-fsanitize=fuzzer,address,undefined;-fno-sanitize-recover=all")
-set(RIGID_FUZZERS fuzz_so3_from_matrix fuzz_so3_from_quaternion fuzz_se3_from_matrix fuzz_euler
-                  fuzz_parse_numbers)
+set(RIGID_FUZZERS fuzz_so3_from_matrix fuzz_so3_from_quaternion fuzz_se3_from_matrix
+                  fuzz_se2_from_matrix fuzz_euler fuzz_parse_numbers)
 foreach(name IN LISTS RIGID_FUZZERS)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE rigid::rigid rigid_warnings)

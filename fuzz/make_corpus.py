@@ -102,6 +102,27 @@ def se3_from_matrix():
         write(h, f"nan_translation_{t}", bytes([ty, 0]) + scalars(nan, fl))
 
 
+def se2_from_matrix():
+    h = "fuzz_se2_from_matrix"
+    for ty, fl in ((0, False), (1, True)):
+        t = "float" if fl else "double"
+        cols = [1, 0, 0, 1, 2, 3]
+        write(h, f"identity_translation_{t}", bytes([ty, 0]) + scalars(cols, fl))
+        write(h, f"half_turn_{t}", bytes([ty, 0]) + scalars([-1, 0, 0, -1, 0.5, -0.5], fl))
+        write(h, f"reflection_{t}", bytes([ty, 0]) + scalars([1, 0, 0, -1, 0, 0], fl))
+        write(h, f"scaled_{t}", bytes([ty, 0x20]) + scalars([1.0005, 0, 0, 1.0005, 0, 0], fl))
+        write(h, f"angle_pi_huge_translation_{t}", bytes([ty, 1]) + special(T_PI)
+              + special(T_MAX) + special(NEG + T_DENORM))
+        write(h, f"angle_tiny_{t}", bytes([ty, 1]) + special(T_DENORM) + scalars([1, 2], fl))
+        write(h, f"bad_bottom_row_{t}", bytes([ty, 0x11]) + scalars([0.3, 1, 1], fl) + bytes([1])
+              + scalars([1.5], fl))
+        write(h, f"bottom_row_in_tol_{t}", bytes([ty, 0x31]) + scalars([0.3, 1, 1], fl)
+              + bytes([2]) + scalars([1 + (5e-4 if fl else 1e-9)], fl))
+        nan = list(cols)
+        nan[4] = math.nan
+        write(h, f"nan_translation_{t}", bytes([ty, 0]) + scalars(nan, fl))
+
+
 def euler():
     h = "fuzz_euler"
     names = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"]
@@ -141,6 +162,7 @@ if __name__ == "__main__":
     so3_from_matrix()
     so3_from_quaternion()
     se3_from_matrix()
+    se2_from_matrix()
     euler()
     parse_numbers()
     for d in sorted(os.listdir(ROOT)):
