@@ -31,8 +31,10 @@ constexpr const char* conventions = R"(Conventions (those of rigid, see docs/con
     (three distinct axes) or [0, pi] (e.g. ZXZ); at gimbal lock the third (intrinsic) angle
     is 0. The headline sequence is euler:ZXY = Rz(yaw) Rx(roll) Ry(pitch).
   twist: (v, w), linear part first; T = exp(hat(xi)).
+  pose2: planar pose (x, y, theta): translation (x, y, 0), rotation by theta about z (GTSAM
+    Pose2's order); output theta in (-pi, pi]; a pose that is not planar is an error.
   Rotation representations of a pose describe its rotation part.
-  Angles are radians unless --degrees (axis-angle angle, rotvec and Euler angles).
+  Angles are radians unless --degrees (axis-angle angle, rotvec, Euler angles, pose2 theta).
 Input: VALUES on the command line, or one value per line on standard input (numbers
   separated by spaces or commas; blank lines are skipped). Text output: numbers separated by
   single spaces, %.17g (round trip). Bad input: exit status 2 and one line on stderr.)";

@@ -23,7 +23,8 @@ enum class Kind {
   mrp,
   euler,
   pose_matrix,
-  twist
+  twist,
+  pose2
 };
 
 /// A representation: its kind and, for Euler angles, the intrinsic sequence (index into
@@ -88,6 +89,8 @@ inline Rep parse_rep(const std::string& s) {
     r.kind = Kind::mrp;
   else if (s == "pose-matrix")
     r.kind = Kind::pose_matrix;
+  else if (s == "pose2")
+    r.kind = Kind::pose2;
   else if (s == "twist")
     r.kind = Kind::twist;
   else if (s.rfind("euler:", 0) == 0) {
@@ -116,7 +119,7 @@ inline Rep parse_rep(const std::string& s) {
     throw InputError(
         "unknown representation '" + s +
         "': expected quat-wxyz, quat-xyzw, matrix, axis-angle, rotvec, mrp, euler:SEQ, "
-        "pose-matrix or twist");
+        "pose-matrix, twist or pose2");
   }
   return r;
 }
@@ -133,6 +136,7 @@ inline std::string expected_count(const Rep& r) {
     case Kind::rotvec:
     case Kind::mrp:
     case Kind::euler:
+    case Kind::pose2:
       return "3";
     case Kind::pose_matrix:
       return "12 or 16";
@@ -221,6 +225,8 @@ inline rigid::SE3d to_pose_raw(const Rep& r, const std::vector<double>& v, const
       xi << v[0], v[1], v[2], v[3], v[4], v[5];
       return rigid::SE3d::exp(xi);
     }
+    case Kind::pose2:
+      return rigid::SE2d::from_xy_theta(v[0], v[1], v[2] * a).to_se3();
   }
   throw InputError("unknown representation");
 }
@@ -293,6 +299,20 @@ inline void from_pose_raw(const Rep& r, const rigid::SE3d& t, const Options& o,
     case Kind::twist: {
       const Eigen::Matrix<double, 6, 1> xi = t.log();
       for (int i = 0; i < 6; ++i) out.push_back(xi[i]);
+      return;
+    }
+    case Kind::pose2: {
+      // Planar: a rotation about z (its z axis within the default tolerance of the world's)
+      // and no z translation (within that tolerance of the translation's size).
+      const Eigen::Matrix3d m = rot.matrix();
+      const Eigen::Vector3d p = t.translation();
+      const double tol = rigid::default_tolerance<double>();
+      if (!(std::hypot(m(0, 2), m(1, 2)) <= tol && std::abs(p[2]) <= tol * (1 + p.norm())))
+        throw InputError("not a planar pose: pose2 needs a rotation about z and z = 0");
+      const rigid::SE2d planar(rigid::SO2d::from_complex(m(0, 0) + m(1, 1), m(1, 0) - m(0, 1)),
+                               Eigen::Vector2d(p[0], p[1]));
+      const Eigen::Vector3d x = planar.x_y_theta();
+      out = {x[0], x[1], x[2] * a};
       return;
     }
   }

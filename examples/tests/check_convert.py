@@ -158,6 +158,17 @@ check(max(abs(a - b) for a, b in zip(got, (0, -1, 0, 1, 1, 0, 0, 2, 0, 0, 1, 3))
 # Twist of a pure translation is (t, 0).
 check(convert("pose-matrix", "twist", (1, 0, 0, 1, 0, 1, 0, 2, 0, 0, 1, 3)) == [1, 2, 3, 0, 0, 0],
       "twist of translation")
+# pose2 (x, y, theta): Rot(z, theta) and translation (x, y, 0); back within a few ulp; theta
+# in (-pi, pi] (3 pi/2 wraps to -pi/2); degrees with --degrees.
+got = convert("pose2", "pose-matrix", (1, 2, pi / 2))
+check(max(abs(a - b) for a, b in zip(got, (0, -1, 0, 1, 1, 0, 0, 2, 0, 0, 1, 0))) < 1e-15,
+      "pose2 -> pose-matrix %s" % got)
+got = convert("pose-matrix", "pose2", (0, 1, 0, 3, -1, 0, 0, -4, 0, 0, 1, 0))
+check(max(abs(a - b) for a, b in zip(got, (3, -4, -pi / 2))) < 1e-15, "pose-matrix -> pose2 %s" % got)
+got = convert("pose2", "pose2", (0.5, -0.25, 270), ["--degrees"])
+check(max(abs(a - b) for a, b in zip(got, (0.5, -0.25, -90))) < 1e-12, "pose2 wraps %s" % got)
+got = convert("pose2", "pose2", (0, 0, pi))
+check(got == [0, 0, pi], "pose2 at the half turn %s" % got)
 # --project: diag(1, 1, 2) projects to the identity.
 check(convert("matrix", "quat-wxyz", (1, 0, 0, 0, 1, 0, 0, 0, 2), ["--project"]) == [1, 0, 0, 0],
       "--project")
@@ -191,6 +202,9 @@ bad = [
     (["--from", "euler:Zxy", "--to", "matrix", "1", "2", "3"], "unknown Euler sequence"),
     (["--from", "rotvec", "--to", "euler:xx", "1", "2", "3"], "unknown Euler sequence"),
     (["--from", "bogus", "--to", "matrix", "1", "2", "3"], "unknown representation"),
+    (["--from", "rotvec", "--to", "pose2", "0.1", "0", "0"], "not a planar pose"),
+    (["--from", "pose-matrix", "--to", "pose2"] + "1 0 0 0 0 1 0 0 0 0 1 1".split(),
+     "not a planar pose"),
     (["--from", "axis-angle", "--to", "matrix", "0", "0", "0", "1"], "the axis of axis-angle is zero"),
     # exp of this twist rotates 1e308 translations: J_l(w) v overflows.
     (["--from", "twist", "--to", "matrix", "1e308", "1e308", "0", "0", "0", "3"], "too large"),
