@@ -64,7 +64,9 @@
 #endif
 #include "rigid/euler.hpp"
 #include "rigid/quaternion.hpp"
+#include "rigid/se2.hpp"
 #include "rigid/se3.hpp"
+#include "rigid/so2.hpp"
 #include "rigid/so3.hpp"
 
 namespace {
@@ -894,6 +896,186 @@ void se3_rows(Table& tab, Rng& g) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// SO2 and SE2: exp (cos w, sin w; translation V(w) v) and log (w = atan2(s, c), v = V(w)^-1 t),
+// the angle with a random sign. References in R: V(w) = [[a, -b], [b, a]] with a = sin w / w,
+// b = 2 sin(w/2)^2 / w (no cancellation at tiny w); V^-1 = [[k, w/2], [-w/2, k]] with
+// k = (w/2) cos(w/2) / sin(w/2). Blocks: the rotation (c, s) normwise, the angle relative to
+// itself, translations and v normwise (|V v| >= (2/pi) |v| for |w| <= pi and |V^-1 t| >= |t|,
+// so neither cancels as a vector).
+// ---------------------------------------------------------------------------------------------
+using V2R = std::array<R, 2>;
+V2R ref_se2_v(const R& w, const V2R& v) {
+  using boost::multiprecision::sin;
+  const R a = w == 0 ? R(1) : R(sin(w) / w);
+  const R b = w == 0 ? R(0) : R(2 * sq(sin(w / 2)) / w);
+  return {a * v[0] - b * v[1], b * v[0] + a * v[1]};
+}
+V2R ref_se2_v_inv(const R& w, const V2R& t) {
+  using boost::multiprecision::cos;
+  using boost::multiprecision::sin;
+  const R h = w / 2;
+  const R k = w == 0 ? R(1) : R(h * cos(h) / sin(h));
+  return {k * t[0] + h * t[1], k * t[1] - h * t[0]};
+}
+
+// A 2-vector with entries uniform in [-1, 1], in T.
+template <class T>
+Eigen::Matrix<T, 2, 1> random_v_planar(Rng& r) {
+  return Eigen::Matrix<T, 2, 1>(static_cast<T>(uniform(r, -1, 1)),
+                                static_cast<T>(uniform(r, -1, 1)));
+}
+
+// Angles of the planar rows: the |w| of angle_regions (tiny, generic, near and at pi) with a
+// random sign; at exactly pi the stored rotation is (-1, +-0), whose log is +pi.
+template <class T>
+void planar_rows(Table& tab, Rng& g) {
+  using boost::multiprecision::atan2;
+  using boost::multiprecision::cos;
+  using boost::multiprecision::sin;
+  using SO2 = rigid::SO2<T>;
+  using SE2 = rigid::SE2<T>;
+  using Vec3 = rigid::Vector3<T>;
+  using Vec4 = Eigen::Matrix<T, 4, 1>;
+  const char* s = scalar_name<T>();
+  const int n = 200;
+  auto sign = [](Rng& r) { return uniform(r, 0, 1) < 0.5 ? R(-1) : R(1); };
+  // The rotation of the angle w rounded to T, and the stored pair's exact angle.
+  auto complex_of = [](const R& w) {
+    return Eigen::Matrix<T, 2, 1>(to_t<T>(cos(w)), to_t<T>(sin(w)));
+  };
+  auto angle_err = [](const T& y, const R& r) {
+    return ulp_err<T>(std::array<R, 1>{R(y)}, std::array<R, 1>{r});
+  };
+  auto fmt_w = [](const T& w) { return "w=" + fmt_angle(double(w)); };
+  struct Region {
+    std::string name;
+    std::function<R(Rng&)> angle;
+    bool exact_pi;
+  };
+  std::vector<Region> regs;
+  for (const auto& reg : angle_regions<T>(true))
+    regs.push_back({reg.name, reg.angle, reg.name == "|w| = pi (exactly)"});
+  for (const auto& reg : regs) {
+    tab.measure(
+        "SO2::exp", s, reg.name, n, g, [&](Rng& r) { return to_t<T>(sign(r) * reg.angle(r)); },
+        [](const T& w) {
+          const auto z = SO2::exp(w).coeffs();
+          const R wr = R(w);
+          return ulp_err<T>(V2R{R(z[0]), R(z[1])}, V2R{cos(wr), sin(wr)});
+        },
+        fmt_w);
+    auto zgen = [&](Rng& r) {
+      Eigen::Matrix<T, 2, 1> z = complex_of(sign(r) * reg.angle(r));
+      if (reg.exact_pi) z << T(-1), uniform(r, 0, 1) < 0.5 ? T(0) : T(-0.0);
+      return z;
+    };
+    auto fmt_z = [](const Eigen::Matrix<T, 2, 1>& z) {
+      return "z=(" + fmt(double(z[0])) + ", " + fmt(double(z[1])) + ")";
+    };
+    // The reference angle of the stored pair; at the half turn +pi whatever the zero's sign.
+    auto ref_angle = [](const T& c, const T& sn) {
+      return sn == T(0) && c < T(0) ? pi_r() : R(atan2(R(sn), R(c)));
+    };
+    tab.measure(
+        "SO2::log", s, reg.name, n, g, zgen,
+        [&](const Eigen::Matrix<T, 2, 1>& z) {
+          return angle_err(SO2::from_unit_complex_unchecked(z[0], z[1]).log(),
+                           ref_angle(z[0], z[1]));
+        },
+        fmt_z);
+    auto random_v = [](Rng& r) { return random_v_planar<T>(r); };
+    auto se2_exp_err = [](const Vec3& xi, const Vec4& c) {
+      const R w = R(xi(2));
+      const V2R t = ref_se2_v(w, V2R{R(xi(0)), R(xi(1))});
+      return std::max(ulp_err<T>(V2R{R(c[0]), R(c[1])}, V2R{cos(w), sin(w)}),
+                      ulp_err<T>(V2R{R(c[2]), R(c[3])}, t));
+    };
+    auto se2_log_err = [&](const Vec4& c, const Vec3& xi) {
+      const R w = ref_angle(c[0], c[1]);
+      const V2R v = ref_se2_v_inv(w, V2R{R(c[2]), R(c[3])});
+      return std::max(angle_err(xi(2), w), ulp_err<T>(V2R{R(xi(0)), R(xi(1))}, v));
+    };
+    for (const double scale : {1.0, 1e6}) {
+      const std::string region = scale == 1.0 ? reg.name : reg.name + ", |t| ~ 1e6";
+      tab.measure(
+          "SE2::exp", s, region, n, g,
+          [&](Rng& r) {
+            const Eigen::Matrix<T, 2, 1> v = random_v(r) * T(scale);
+            return Vec3(v(0), v(1), to_t<T>(sign(r) * reg.angle(r)));
+          },
+          [&](const Vec3& xi) { return se2_exp_err(xi, SE2::exp(xi).coeffs()); },
+          [&](const Vec3& xi) { return fmt_w(xi(2)); });
+      tab.measure(
+          "SE2::log", s, region, n, g,
+          [&](Rng& r) {
+            Vec4 c;
+            c << zgen(r), random_v(r) * T(scale);
+            return c;
+          },
+          [&](const Vec4& c) { return se2_log_err(c, Eigen::Map<const SE2>(c.data()).log()); },
+          [&](const Vec4& c) { return fmt_z(Eigen::Matrix<T, 2, 1>(c.template head<2>())); });
+#if RIGID_ACCURACY_HAVE_BATCH
+      using Mat = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+      tab.measure_batch(
+          "batch::exp<SE2>", s, region, n, g,
+          [&](Rng& r) {
+            const Eigen::Matrix<T, 2, 1> v = random_v(r) * T(scale);
+            return Vec3(v(0), v(1), to_t<T>(sign(r) * reg.angle(r)));
+          },
+          [&](const std::vector<Vec3>& in) {
+            Mat xi(3, Eigen::Index(in.size())), x(4, Eigen::Index(in.size()));
+            for (size_t i = 0; i < in.size(); ++i) xi.col(Eigen::Index(i)) = in[i];
+            rigid::batch::exp<SE2>(xi, x);
+            std::vector<double> e;
+            for (size_t i = 0; i < in.size(); ++i)
+              e.push_back(se2_exp_err(in[i], Vec4(x.col(Eigen::Index(i)))));
+            return e;
+          },
+          [&](const Vec3& xi) { return fmt_w(xi(2)); });
+      tab.measure_batch(
+          "batch::log<SE2>", s, region, n, g,
+          [&](Rng& r) {
+            Vec4 c;
+            c << zgen(r), random_v(r) * T(scale);
+            return c;
+          },
+          [&](const std::vector<Vec4>& in) {
+            Mat x(4, Eigen::Index(in.size())), xi(3, Eigen::Index(in.size()));
+            for (size_t i = 0; i < in.size(); ++i) x.col(Eigen::Index(i)) = in[i];
+            rigid::batch::log<SE2>(x, xi);
+            std::vector<double> e;
+            for (size_t i = 0; i < in.size(); ++i)
+              e.push_back(se2_log_err(in[i], Vec3(xi.col(Eigen::Index(i)))));
+            return e;
+          },
+          [&](const Vec4& c) { return fmt_z(Eigen::Matrix<T, 2, 1>(c.template head<2>())); });
+#endif
+    }
+  }
+  tab.measure(
+      "SE2::exp", s, "large |w| in [pi, 30]", n, g,
+      [&](Rng& r) {
+        const Eigen::Matrix<T, 2, 1> v = random_v_planar<T>(r);
+        return Vec3(v(0), v(1), to_t<T>(sign(r) * R(uniform(r, 3.1416, 30))));
+      },
+      [](const Vec3& xi) {
+        const auto c = SE2::exp(xi).coeffs();
+        const R w = R(xi(2));
+        // |V v| shrinks to 0 at w = 2 pi k: the translation against max(|t|, |v|), as SE3's.
+        const V2R t = ref_se2_v(w, V2R{R(xi(0)), R(xi(1))});
+        R d = 0, sc = 0;
+        for (size_t i = 0; i < 2; ++i) {
+          d = std::max(d, R(boost::multiprecision::abs(R(c[2 + Eigen::Index(i)]) - t[i])));
+          sc = std::max({sc, R(boost::multiprecision::abs(t[i])),
+                         R(boost::multiprecision::abs(R(xi(Eigen::Index(i)))))});
+        }
+        const double et = static_cast<double>(d / (sc * eps_r<T>()));
+        return std::max(ulp_err<T>(V2R{R(c[0]), R(c[1])}, V2R{cos(w), sin(w)}), et);
+      },
+      [&](const Vec3& xi) { return fmt_w(xi(2)); });
+}
+
+// ---------------------------------------------------------------------------------------------
 // rigid::batch: exp and log over arrays (one call per region), against the same references.
 // ---------------------------------------------------------------------------------------------
 #if RIGID_ACCURACY_HAVE_BATCH
@@ -1399,6 +1581,12 @@ int main(int argc, char** argv) {
   so3_rows<float>(tab, g);
   se3_rows<double>(tab, g);
   se3_rows<float>(tab, g);
+  {
+    // Their own generator: the planar rows leave every other row's samples as they are.
+    Rng gp(20261222);
+    planar_rows<double>(tab, gp);
+    planar_rows<float>(tab, gp);
+  }
   all_euler_rows<double>(tab, g);
   all_euler_rows<float>(tab, g);
 #if RIGID_ACCURACY_HAVE_BATCH
