@@ -9,7 +9,8 @@ set(RIGID_BENCH_SOURCES
     bench_jacobians_so3.cpp
     bench_jacobians_se3.cpp
     bench_batch.cpp
-    bench_algorithms.cpp)
+    bench_algorithms.cpp
+    bench_planar.cpp)
 
 set(RIGID_BENCH_MIN_TIME
     "0.2"

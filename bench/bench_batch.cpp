@@ -5,7 +5,7 @@
 // required throughput ratios; kernels without a requirement carry none. Where Eigen has no such
 // kernel (SE3 exp and log) the baseline is the documented stand-in of bench_se3.cpp: Eigen's
 // SO3 part of the job alone (`eigen_so3_exp`, `eigen_so3_log`), a lower bound on what a full
-// SE3 exp or log would cost.
+// SE3 exp or log would cost; for SE2 the Isometry2 stand-ins of planar.hpp.
 // GCC 12 with AVX-512 (-march=native here) flags _mm512_undefined_ps() inside the intrinsics
 // that Eigen's float AngleAxis baselines inline as -Wmaybe-uninitialized (GCC bug 105593, fixed
 // in GCC 13); before any include so that it covers the intrinsic headers.
@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "planar.hpp"
 #include "rigid/batch.hpp"
 
 namespace {
@@ -472,9 +473,104 @@ void register_batch() {
   });
 }
 
+/// Planar twists (vx, vy, w): w uniform in (-pi, pi), |v| up to 5; and their exps as 4xN poses.
+template <class T>
+const Mat<T, 3>& planar_twists() {
+  static const Mat<T, 3> m = [] {
+    Mat<T, 3> r(3, kN);
+    std::mt19937_64 g(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (Eigen::Index i = 0; i < kN; ++i) r.col(i) << T(5 * u(g)), T(5 * u(g)), T(3.14159 * u(g));
+    return r;
+  }();
+  return m;
+}
+template <class T>
+const Mat<T, 4>& planar_poses() {
+  static const Mat<T, 4> m = [] {
+    Mat<T, 4> r(4, kN);
+    rigid::batch::exp<rigid::SE2<T>>(planar_twists<T>(), r);
+    return r;
+  }();
+  return m;
+}
+
+// SO2 and SE2: the batch kernels against the scalar loops an Eigen user writes (Rotation2D's
+// sine and cosine, its atan2; the Isometry2 stand-ins of planar.hpp for SE2 exp and log).
+template <class T>
+void register_planar_batch() {
+  using R = rigid::SO2<T>;
+  using P = rigid::SE2<T>;
+  const std::string so2 = group<T>("so2"), se2 = group<T>("se2");
+  add(
+      so2 + "/exp_batch/rigid",
+      [](benchmark::State& s) {
+        Mat<T, 2> out(2, kN);
+        run_batch(s, out, [&] { rigid::batch::exp<R>(planar_twists<T>().row(2), out); });
+      },
+      target_for<T>(3.0));
+  add(so2 + "/exp_batch/eigen", [](benchmark::State& s) {
+    const Mat<T, 3>& w = planar_twists<T>();
+    Mat<T, 2> out(2, kN);
+    run_batch(s, out, [&] {
+      for (Eigen::Index i = 0; i < kN; ++i)
+        out.col(i) = Eigen::Rotation2D<T>(w(2, i)).toRotationMatrix().col(0);
+    });
+  });
+  add(
+      so2 + "/log_batch/rigid",
+      [](benchmark::State& s) {
+        Mat<T, 1> out(1, kN);
+        run_batch(s, out, [&] { rigid::batch::log<R>(planar_poses<T>().topRows(2), out); });
+      },
+      target_for<T>(3.0));
+  add(so2 + "/log_batch/eigen", [](benchmark::State& s) {
+    const Mat<T, 4>& p = planar_poses<T>();
+    Mat<T, 1> out(1, kN);
+    run_batch(s, out, [&] {
+      for (Eigen::Index i = 0; i < kN; ++i) out(0, i) = std::atan2(p(1, i), p(0, i));
+    });
+  });
+  add(
+      se2 + "/exp_batch/rigid",
+      [](benchmark::State& s) {
+        Mat<T, 4> out(4, kN);
+        run_batch(s, out, [&] { rigid::batch::exp<P>(planar_twists<T>(), out); });
+      },
+      target_for<T>(3.0));
+  add(se2 + "/exp_batch/eigen", [](benchmark::State& s) {
+    const Mat<T, 3>& xi = planar_twists<T>();
+    std::vector<rigid_bench::Iso2<T>> out(kBatch);
+    run_batch(s, out, [&] {
+      for (Eigen::Index i = 0; i < kN; ++i)
+        out[std::size_t(i)] = rigid_bench::eigen_se2_exp<T>(xi.col(i));
+    });
+  });
+  add(
+      se2 + "/log_batch/rigid",
+      [](benchmark::State& s) {
+        Mat<T, 3> out(3, kN);
+        run_batch(s, out, [&] { rigid::batch::log<P>(planar_poses<T>(), out); });
+      },
+      target_for<T>(3.0));
+  add(se2 + "/log_batch/eigen", [](benchmark::State& s) {
+    const Mat<T, 4>& p = planar_poses<T>();
+    std::vector<rigid_bench::Iso2<T>> iso(kBatch);
+    for (Eigen::Index i = 0; i < kN; ++i)
+      iso[std::size_t(i)] = Eigen::Map<const P>(p.col(i).data()).to_isometry();
+    Mat<T, 3> out(3, kN);
+    run_batch(s, out, [&] {
+      for (Eigen::Index i = 0; i < kN; ++i)
+        out.col(i) = rigid_bench::eigen_se2_log<T>(iso[std::size_t(i)]);
+    });
+  });
+}
+
 const bool registered = [] {
   register_batch<double>();
   register_batch<float>();
+  register_planar_batch<double>();
+  register_planar_batch<float>();
   return true;
 }();
 
