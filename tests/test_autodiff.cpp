@@ -79,6 +79,23 @@ double exercise() {
   s += rigid::SE3<T>::left_jacobian(xi)(0, 4) + rigid::SE3<T>::left_jacobian_inverse(xi)(1, 5) +
        rigid::SE3<T>::right_jacobian(xi)(2, 3) + rigid::SE3<T>::right_jacobian_inverse(xi)(0, 5);
   s += rigid::SE3<T>::from_matrix(t.matrix()).coeffs()(6);
+  // SO2 and SE2
+  Eigen::Matrix<T, 1, 1> J1;
+  const rigid::SO2<T> r2 = rigid::SO2<T>::exp(T(0.4), J1);
+  const rigid::Vector2<T> p2(T(1), T(-2));
+  s += r2.log(J1) + (r2 * r2.inverse()).coeffs()(0) + (r2 * p2)(1) + r2.minus(r2.inverse(), J1, J1);
+  s += rigid::distance(r2, rigid::SO2<T>::exp(T(-2))) + r2.to_so3().coeffs()(2) +
+       rigid::SO2<T>::from_matrix(r2.matrix()).coeffs()(1) +
+       rigid::interpolate(r2, rigid::SO2<T>::exp(T(1)), T(0.3)).coeffs()(1);
+  const V3 xi2(T(0.3), T(-0.7), T(0.9));
+  const rigid::SE2<T> t2 = rigid::SE2<T>::exp(xi2, J);
+  s += t2.log(J)(0) + J(1, 2) + (t2 * t2.inverse(J)).coeffs()(2) + (t2 * p2)(0);
+  Eigen::Matrix<T, 2, 3> J23;
+  s += t2.act(p2, J23)(1) + J23(0, 2) + t2.plus(xi2, J, J).coeffs()(3) +
+       t2.minus(t2.inverse(), J, J)(2) + t2.lminus(t2.inverse(), J, J)(1) + t2.adjoint()(0, 2);
+  s += rigid::SE2<T>::left_jacobian(xi2)(0, 2) + rigid::SE2<T>::right_jacobian_inverse(xi2)(1, 2) +
+       rigid::SE2<T>::from_matrix(t2.matrix()).coeffs()(3) + t2.to_se3().coeffs()(4) +
+       rigid::interpolate(t2, t2.inverse(), T(0.3), J, J).coeffs()(2) + rigid::distance(t2, t2);
   // All 12 Euler sequences.
   const auto euler = [&](auto tag) {
     using E = decltype(tag);
