@@ -179,5 +179,11 @@ int main() {
   show_vec("Sim3: S p = 2 Rot(z, pi/2) p + (1,0,0) =", sim * p);
   const rigid::SE23d nav(SO3d::rot_z(pi / 2), Vec3(1, 0, 0), Vec3(0, 0, 1));
   show_vec("SE23: (X X) velocity = R v + v =", (nav * nav).velocity());
+  heading("The plane: SO2 and SE2");
+  // Angles add and wrap into (-pi, pi]; a twist (v, w) moves along a circular arc.
+  show_scalar("SO2: log(exp(2.5) exp(1.5)) =",
+              (rigid::SO2d::exp(2.5) * rigid::SO2d::exp(1.5)).log());
+  show("SE2: (x, y, theta) of exp(1, 0, pi/2) =",
+       rigid::SE2d::exp(Vec3(1, 0, pi / 2)).x_y_theta().transpose());
   return 0;
 }

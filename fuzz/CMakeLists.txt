@@ -14,6 +14,7 @@ set(RIGID_FUZZERS
     fuzz_so3_from_matrix
     fuzz_so3_from_quaternion
     fuzz_se3_from_matrix
+    fuzz_se2_from_matrix
     fuzz_sim3_se23_from_matrix
     fuzz_euler
     fuzz_parse_numbers)

@@ -4,6 +4,7 @@ include(GoogleTest)
 # All unit-test sources, compiled into one executable. To add a test file, append it here.
 set(RIGID_TEST_SOURCES
     test_lie_groups.cpp
+    test_lie_groups_extended.cpp
     test_quaternion.cpp
     test_so3.cpp
     test_euler.cpp
@@ -20,7 +21,9 @@ set(RIGID_TEST_SOURCES
     test_slerp.cpp
     test_migration.cpp
     test_spline.cpp
-    test_io.cpp)
+    test_io.cpp
+    test_so2.cpp
+    test_se2.cpp)
 
 # GoogleTest's TYPED_TEST_SUITE(Suite, Types) leaves its `...` empty, which clang's -Wpedantic
 # flags in C++17 (googletest issue #2271, left open: "turn the warning off"). The flag must come

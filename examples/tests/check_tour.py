@@ -191,6 +191,11 @@ expect("B-spline", "dw_b/dt (rad/s^2) =", (0, 0, sum(x * y for x, y in zip(ddb, 
 # (Rot(z, 90 deg), v = (1, 0, 0), p = (0, 0, 1)) composed with itself: velocity R v + v.
 expect("More groups", "Sim3: S p = 2 Rot(z, pi/2) p + (1,0,0) =", (-3, 2, 2))
 expect("More groups", "SE23: (X X) velocity = R v + v =", (1, 1, 0))
+# The plane: 2.5 + 1.5 = 4 rad wraps to 4 - 2 pi; exp(v, w) for v = (1, 0), w = pi/2 ends at
+# V(w) v with V = [[sin w, -(1 - cos w)], [1 - cos w, sin w]] / w: (2/pi, 2/pi), heading pi/2.
+expect("The plane", "SO2: log(exp(2.5) exp(1.5)) =", 4 - 2 * math.pi)
+expect("The plane", "SE2: (x, y, theta) of exp(1, 0, pi/2) =",
+       [[2 / math.pi, 2 / math.pi, math.pi / 2]])
 
 for f in failures:
     print("FAIL:", f)
