@@ -1,11 +1,12 @@
-// rigid — {fmt} formatters (optional: needs the fmt library, e.g. Debian's libfmt-dev; not
-// included by rigid/rigid.hpp). Every type that prints through operator<< (Quaternion, SO3,
-// SE3, AxisAngle, the Euler types, and the Maps of the groups) formats in the same text form,
-// "Name(label: value, ...)" (rigid/io.hpp), with the format spec applied to each scalar:
-//   fmt::format("{}", R)      // SO3(w: 0.8775825618903728, x: 0, y: 0, z: 0.479425538604203)
-//   fmt::format("{:.3f}", R)  // SO3(w: 0.878, x: 0.000, y: 0.000, z: 0.479)
-// The empty spec writes fmt's shortest round-trip form of each scalar, which
-// rigid::from_string reads back bit for bit.
+/// @file
+/// rigid — {fmt} formatters (optional: needs the fmt library, e.g. Debian's libfmt-dev; not
+/// included by rigid/rigid.hpp). Every type that prints through operator<< (Quaternion, SO3,
+/// SE3, AxisAngle, the Euler types, and the Maps of the groups) formats in the same text form,
+/// "Name(label: value, ...)" (rigid/io.hpp), with the format spec applied to each scalar:
+///   fmt::format("{}", R)      // SO3(w: 0.8775825618903728, x: 0, y: 0, z: 0.479425538604203)
+///   fmt::format("{:.3f}", R)  // SO3(w: 0.878, x: 0.000, y: 0.000, z: 0.479)
+/// The empty spec writes fmt's shortest round-trip form of each scalar, which
+/// rigid::from_string reads back bit for bit.
 #pragma once
 
 #include <fmt/format.h>
@@ -18,10 +19,15 @@
 #include "rigid/se3.hpp"
 #include "rigid/so3.hpp"
 
+namespace fmt {
+
+/// @addtogroup common
+/// @{
+
 /// The fmt::formatter of every rigid type with a text form (see this header's comment): the
 /// format spec is parsed by the scalar's own formatter and applied to every value.
 template <class X>
-struct fmt::formatter<X, char, std::enable_if_t<rigid::detail::has_text_form_v<X>>> {
+struct formatter<X, char, std::enable_if_t<rigid::detail::has_text_form_v<X>>> {
   /// The text form of X (of its plain group for a Map).
   using Form = rigid::detail::text_form<rigid::detail::text_plain_t<X>>;
 
@@ -47,3 +53,7 @@ struct fmt::formatter<X, char, std::enable_if_t<rigid::detail::has_text_form_v<X
  private:
   fmt::formatter<typename Form::Scalar, char> scalar_;
 };
+
+/// @}
+
+}  // namespace fmt

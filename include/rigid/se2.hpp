@@ -1,4 +1,5 @@
-// rigid::SE2 — rigid motions of the plane, stored as a unit complex number then a translation.
+/// @file
+/// rigid::SE2 — rigid motions of the plane, stored as a unit complex number then a translation.
 #pragma once
 
 #include <Eigen/Core>
@@ -20,11 +21,17 @@
 
 namespace rigid {
 
+/// @addtogroup lie_groups
+/// @{
+
 template <class T>
 class SE2;
 
+/// SE2 over double and over float.
+///@{
 using SE2d = SE2<double>;
 using SE2f = SE2<float>;
+///@}
 
 namespace detail {
 template <class T>
@@ -73,18 +80,27 @@ Matrix3<T> se2_right_jacobian_inverse(T v1, T v2, T w, T alpha) noexcept {
 template <class Derived>
 class SE2Base {
  public:
+  /// The scalar type (float, double, an autodiff scalar).
   using Scalar = typename detail::traits<Derived>::Scalar;
+  /// Short for Scalar.
   using T = Scalar;
+  /// A 2-vector over T (points, free vectors and translations of the plane).
   using Vector2 = rigid::Vector2<T>;
+  /// A 3-vector over T (tangents (vx, vy, w), homogeneous points).
   using Vector3 = rigid::Vector3<T>;
+  /// A 2x2 matrix over T (the rotation matrix).
   using Matrix2 = rigid::Matrix2<T>;
+  /// A 3x3 matrix over T: the homogeneous form [[R, t], [0, 1]], adjoints and Jacobians.
   using Matrix3 = rigid::Matrix3<T>;
+  /// Eigen's planar isometry, the same motion x -> R x + t.
   using Isometry = Eigen::Transform<T, 2, Eigen::Isometry>;
   /// The tangent (vx, vy, w): linear velocity first, then the angular rate.
   using Tangent = Vector3;
+  /// The owning type SE2<T> that every operation returns (also for a Map).
   using Plain = SE2<T>;
-  /// Degrees of freedom (tangent dimension) and number of stored scalars.
+  /// Degrees of freedom: the tangent dimension (vx, vy, w).
   static constexpr int DoF = 3;
+  /// Number of stored scalars: (cos t, sin t), then the translation (x, y).
   static constexpr int num_parameters = 4;
 
   /// The 4 stored scalars: (cos t, sin t), then the translation (x, y).
@@ -330,6 +346,7 @@ class SE2Base {
   }
 
  protected:
+  /// This object as its storage type Derived (the CRTP downcast).
   const Derived& derived() const noexcept { return static_cast<const Derived&>(*this); }
 };
 
@@ -371,11 +388,17 @@ class SE2MutableBase : public SE2Base<Derived> {
 template <class T>
 class SE2 : public SE2MutableBase<SE2<T>> {
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// A 2-vector over T (points, translations).
   using Vector2 = rigid::Vector2<T>;
+  /// A 3-vector over T (tangents).
   using Vector3 = rigid::Vector3<T>;
+  /// A 2x2 matrix over T (the rotation matrix).
   using Matrix2 = rigid::Matrix2<T>;
+  /// A 3x3 matrix over T: the homogeneous form, adjoints and Jacobians.
   using Matrix3 = rigid::Matrix3<T>;
+  /// The tangent (vx, vy, w): linear velocity first, then the angular rate.
   using Tangent = Vector3;
   /// The stored scalars (cos t, sin t, x, y).
   using Coeffs = Vector4<T>;
@@ -625,6 +648,8 @@ SE2<typename DerivedA::Scalar> interpolate(
   return a * e;
 }
 
+/// @}
+
 }  // namespace rigid
 
 namespace rigid::detail {
@@ -640,16 +665,21 @@ struct traits<Eigen::Map<const rigid::SE2<T>, Options>> {
 
 namespace Eigen {
 
+/// @addtogroup lie_groups
+/// @{
+
 /// An SE2 view over 4 scalars (cos t, sin t, x, y) in memory whose complex number must be
 /// unit; writes through the Map (and through its so2() and translation()) edit that memory.
 template <class T, int Options>
 class Map<rigid::SE2<T>, Options> : public rigid::SE2MutableBase<Map<rigid::SE2<T>, Options>> {
  public:
+  /// The scalar type.
   using Scalar = T;
-  /// The mapped storage.
+  /// The mapped storage: (cos t, sin t, x, y).
   using Coeffs = Eigen::Map<Eigen::Matrix<T, 4, 1>, Options>;
-  /// Wraps the 4 scalars at data.
+  /// Views the 4 scalars (cos t, sin t, x, y) at data; the memory must outlive the Map.
   explicit Map(T* data) noexcept : coeffs_(data) {}
+  /// Another view of the same memory (copies the pointer, not the values).
   Map(const Map&) = default;
   /// Copies the motion into the mapped memory.
   template <class Other>
@@ -675,10 +705,11 @@ class Map<rigid::SE2<T>, Options> : public rigid::SE2MutableBase<Map<rigid::SE2<
 template <class T, int Options>
 class Map<const rigid::SE2<T>, Options> : public rigid::SE2Base<Map<const rigid::SE2<T>, Options>> {
  public:
+  /// The scalar type.
   using Scalar = T;
-  /// The mapped storage.
+  /// The mapped storage: (cos t, sin t, x, y).
   using Coeffs = Eigen::Map<const Eigen::Matrix<T, 4, 1>, Options>;
-  /// Wraps the 4 scalars at data.
+  /// Views the 4 scalars (cos t, sin t, x, y) at data; the memory must outlive the Map.
   explicit Map(const T* data) noexcept : coeffs_(data) {}
   /// The mapped scalars (cos t, sin t, x, y).
   const Coeffs& coeffs() const noexcept { return coeffs_; }
@@ -686,5 +717,7 @@ class Map<const rigid::SE2<T>, Options> : public rigid::SE2Base<Map<const rigid:
  private:
   Coeffs coeffs_;
 };
+
+/// @}
 
 }  // namespace Eigen

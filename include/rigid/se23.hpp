@@ -1,5 +1,6 @@
-// rigid::SE23 — extended poses SE_2(3) (attitude, velocity, position), stored as a unit
-// quaternion, then the velocity, then the position.
+/// @file
+/// rigid::SE23 — extended poses SE_2(3) (attitude, velocity, position), stored as a unit
+/// quaternion, then the velocity, then the position.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,12 +24,17 @@
 
 namespace rigid {
 
+/// @addtogroup lie_groups
+/// @{
+
 template <class T>
 class SE23;
 
 /// Extended poses in double and float.
+///@{
 using SE23d = SE23<double>;
 using SE23f = SE23<float>;
+///@}
 
 namespace detail {
 template <class T>
@@ -48,17 +54,26 @@ template <class Derived>
 class SE23Base : public detail::LieGroupOps<Derived, SE23<typename detail::traits<Derived>::Scalar>,
                                             typename detail::traits<Derived>::Scalar, 9> {
  public:
+  /// The scalar type (float, double, an autodiff scalar).
   using Scalar = typename detail::traits<Derived>::Scalar;
+  /// Short for Scalar.
   using T = Scalar;
+  /// A 3-vector over T (velocity, position, rotation vectors).
   using Vector3 = rigid::Vector3<T>;
+  /// A 3x3 matrix over T (the attitude matrix R).
   using Matrix3 = rigid::Matrix3<T>;
-  /// The 5x5 homogeneous form, the tangent (rho_v, rho_p, w) and the 9x9 Jacobians.
+  /// A 5x5 matrix over T: the homogeneous form [[R, v, p], [0, 1, 0], [0, 0, 1]].
   using Matrix5 = Eigen::Matrix<T, 5, 5>;
+  /// The tangent (rho_v, rho_p, w): the two linear parts in storage order, then the rotation
+  /// vector.
   using Tangent = Eigen::Matrix<T, 9, 1>;
+  /// A 9x9 matrix over T: adjoints and Jacobians on the tangent (rho_v, rho_p, w).
   using Matrix9 = Eigen::Matrix<T, 9, 9>;
+  /// The owning type SE23<T> that every operation returns (also for a Map).
   using Plain = SE23<T>;
-  /// Degrees of freedom (tangent dimension) and number of stored scalars.
+  /// Degrees of freedom: the tangent dimension (rho_v, rho_p, w).
   static constexpr int DoF = 9;
+  /// Number of stored scalars: quaternion (x, y, z, w), velocity v, position p.
   static constexpr int num_parameters = 10;
 
   /// The 10 stored scalars: quaternion (x, y, z, w), velocity (x, y, z), position (x, y, z).
@@ -210,6 +225,7 @@ class SE23Base : public detail::LieGroupOps<Derived, SE23<typename detail::trait
   }
 
  protected:
+  /// This object as its storage type Derived (the CRTP downcast).
   const Derived& derived() const noexcept { return static_cast<const Derived&>(*this); }
 };
 
@@ -252,12 +268,19 @@ class SE23MutableBase : public SE23Base<Derived> {
 template <class T>
 class SE23 : public SE23MutableBase<SE23<T>> {
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// A 3-vector over T (velocity, position).
   using Vector3 = rigid::Vector3<T>;
+  /// A 3x3 matrix over T (the attitude matrix).
   using Matrix3 = rigid::Matrix3<T>;
+  /// A 5x5 matrix over T: the homogeneous form [[R, v, p], [0, 1, 0], [0, 0, 1]].
   using Matrix5 = Eigen::Matrix<T, 5, 5>;
+  /// The tangent (rho_v, rho_p, w).
   using Tangent = Eigen::Matrix<T, 9, 1>;
+  /// A 9x9 matrix over T: adjoints and Jacobians.
   using Matrix9 = Eigen::Matrix<T, 9, 9>;
+  /// The storage: 10 scalars (qx, qy, qz, qw, vx, vy, vz, px, py, pz).
   using Coeffs = Eigen::Matrix<T, 10, 1>;
 
   /// The identity (R = I, v = 0, p = 0).
@@ -284,9 +307,12 @@ class SE23 : public SE23MutableBase<SE23<T>> {
   }
   /// The pose (R, t) with velocity v: (R, v, t). With v = 0 the embedding SE3 -> SE23, a
   /// group homomorphism (exp((v, w)) maps to exp((0, v, w))).
+  // Doxygen misreads a delegating constructor whose line starts `noexcept :`.
+  // clang-format off
   template <class Other, class DerivedV>
-  SE23(const SE3Base<Other>& pose, const Eigen::MatrixBase<DerivedV>& v)
-  noexcept : SE23(pose.rotation(), v, pose.translation()) {}
+  SE23(const SE3Base<Other>& pose, const Eigen::MatrixBase<DerivedV>& v) noexcept
+      : SE23(pose.rotation(), v, pose.translation()) {}
+  // clang-format on
 
   /// The identity extended pose.
   static SE23 identity() noexcept { return SE23(); }
@@ -515,6 +541,8 @@ typename DerivedA::Scalar distance(const SE23Base<DerivedA>& a,
   return (a.inverse() * b).log().norm();
 }
 
+/// @}
+
 }  // namespace rigid
 
 namespace rigid::detail {
@@ -530,14 +558,21 @@ struct traits<Eigen::Map<const rigid::SE23<T>, Options>> {
 
 namespace Eigen {
 
+/// @addtogroup lie_groups
+/// @{
+
 /// An SE23 view over 10 scalars (qx, qy, qz, qw, vx, vy, vz, px, py, pz) in memory (unit
 /// quaternion); writes through the Map edit that memory.
 template <class T, int Options>
 class Map<rigid::SE23<T>, Options> : public rigid::SE23MutableBase<Map<rigid::SE23<T>, Options>> {
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// The mapped storage: 10 scalars (qx, qy, qz, qw, vx, vy, vz, px, py, pz).
   using Coeffs = Eigen::Map<Eigen::Matrix<T, 10, 1>, Options>;
+  /// Views the 10 scalars at data; the memory must outlive the Map.
   explicit Map(T* data) noexcept : coeffs_(data) {}
+  /// Another view of the same memory (copies the pointer, not the values).
   Map(const Map&) = default;
   /// Copies the extended pose into the mapped memory.
   template <class Other>
@@ -564,8 +599,11 @@ template <class T, int Options>
 class Map<const rigid::SE23<T>, Options>
     : public rigid::SE23Base<Map<const rigid::SE23<T>, Options>> {
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// The mapped read-only storage: 10 scalars (qx, qy, qz, qw, vx, vy, vz, px, py, pz).
   using Coeffs = Eigen::Map<const Eigen::Matrix<T, 10, 1>, Options>;
+  /// Views the 10 scalars at data; the memory must outlive the Map.
   explicit Map(const T* data) noexcept : coeffs_(data) {}
   /// The mapped scalars.
   const Coeffs& coeffs() const noexcept { return coeffs_; }
@@ -573,5 +611,7 @@ class Map<const rigid::SE23<T>, Options>
  private:
   Coeffs coeffs_;
 };
+
+/// @}
 
 }  // namespace Eigen

@@ -1,5 +1,6 @@
-// rigid::Sim3 — similarities of 3-space p -> s R p + t, stored as a unit quaternion, a
-// translation and the scale.
+/// @file
+/// rigid::Sim3 — similarities of 3-space p -> s R p + t, stored as a unit quaternion, a
+/// translation and the scale.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,12 +24,17 @@
 
 namespace rigid {
 
+/// @addtogroup lie_groups
+/// @{
+
 template <class T>
 class Sim3;
 
 /// Similarities in double and float.
+///@{
 using Sim3d = Sim3<double>;
 using Sim3f = Sim3<float>;
+///@}
 
 namespace detail {
 template <class T>
@@ -48,18 +54,27 @@ template <class Derived>
 class Sim3Base : public detail::LieGroupOps<Derived, Sim3<typename detail::traits<Derived>::Scalar>,
                                             typename detail::traits<Derived>::Scalar, 7> {
  public:
+  /// The scalar type (float, double, an autodiff scalar).
   using Scalar = typename detail::traits<Derived>::Scalar;
+  /// Short for Scalar.
   using T = Scalar;
+  /// A 3-vector over T (points, translations, rotation vectors).
   using Vector3 = rigid::Vector3<T>;
+  /// A 4-vector over T (homogeneous points).
   using Vector4 = rigid::Vector4<T>;
+  /// A 3x3 matrix over T (rotation matrices, s R).
   using Matrix3 = rigid::Matrix3<T>;
+  /// A 4x4 matrix over T: the homogeneous form [[s R, t], [0, 1]].
   using Matrix4 = rigid::Matrix4<T>;
-  /// The tangent (v, w, sigma) and the 7x7 Jacobians.
+  /// The tangent (v, w, sigma): linear part, rotation vector, log-scale.
   using Tangent = Eigen::Matrix<T, 7, 1>;
+  /// A 7x7 matrix over T: adjoints and Jacobians on the tangent (v, w, sigma).
   using Matrix7 = Eigen::Matrix<T, 7, 7>;
+  /// The owning type Sim3<T> that every operation returns (also for a Map).
   using Plain = Sim3<T>;
-  /// Degrees of freedom (tangent dimension) and number of stored scalars.
+  /// Degrees of freedom: the tangent dimension (v, w, sigma).
   static constexpr int DoF = 7;
+  /// Number of stored scalars: quaternion (x, y, z, w), translation (x, y, z), s, sigma.
   static constexpr int num_parameters = 9;
 
   /// The 9 stored scalars: quaternion (x, y, z, w), translation (x, y, z), s, log s.
@@ -226,6 +241,7 @@ class Sim3Base : public detail::LieGroupOps<Derived, Sim3<typename detail::trait
   }
 
  protected:
+  /// This object as its storage type Derived (the CRTP downcast).
   const Derived& derived() const noexcept { return static_cast<const Derived&>(*this); }
 };
 
@@ -271,12 +287,19 @@ class Sim3MutableBase : public Sim3Base<Derived> {
 template <class T>
 class Sim3 : public Sim3MutableBase<Sim3<T>> {
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// A 3-vector over T (points, translations).
   using Vector3 = rigid::Vector3<T>;
+  /// A 3x3 matrix over T.
   using Matrix3 = rigid::Matrix3<T>;
+  /// A 4x4 matrix over T: the homogeneous form [[s R, t], [0, 1]].
   using Matrix4 = rigid::Matrix4<T>;
+  /// The tangent (v, w, sigma).
   using Tangent = Eigen::Matrix<T, 7, 1>;
+  /// A 7x7 matrix over T: adjoints and Jacobians.
   using Matrix7 = Eigen::Matrix<T, 7, 7>;
+  /// The storage: 9 scalars (qx, qy, qz, qw, tx, ty, tz, s, sigma).
   using Coeffs = Eigen::Matrix<T, 9, 1>;
 
   /// The identity similarity.
@@ -545,6 +568,8 @@ typename DerivedA::Scalar distance(const Sim3Base<DerivedA>& a,
   return (a.inverse() * b).log().norm();
 }
 
+/// @}
+
 }  // namespace rigid
 
 namespace rigid::detail {
@@ -560,14 +585,21 @@ struct traits<Eigen::Map<const rigid::Sim3<T>, Options>> {
 
 namespace Eigen {
 
+/// @addtogroup lie_groups
+/// @{
+
 /// A Sim3 view over 9 scalars (qx, qy, qz, qw, tx, ty, tz, s, sigma) in memory (unit
 /// quaternion, s = exp(sigma) > 0); writes through the Map edit that memory.
 template <class T, int Options>
 class Map<rigid::Sim3<T>, Options> : public rigid::Sim3MutableBase<Map<rigid::Sim3<T>, Options>> {
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// The mapped storage: 9 scalars (qx, qy, qz, qw, tx, ty, tz, s, sigma).
   using Coeffs = Eigen::Map<Eigen::Matrix<T, 9, 1>, Options>;
+  /// Views the 9 scalars at data; the memory must outlive the Map.
   explicit Map(T* data) noexcept : coeffs_(data) {}
+  /// Another view of the same memory (copies the pointer, not the values).
   Map(const Map&) = default;
   /// Copies the similarity into the mapped memory.
   template <class Other>
@@ -594,8 +626,11 @@ template <class T, int Options>
 class Map<const rigid::Sim3<T>, Options>
     : public rigid::Sim3Base<Map<const rigid::Sim3<T>, Options>> {
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// The mapped read-only storage: 9 scalars (qx, qy, qz, qw, tx, ty, tz, s, sigma).
   using Coeffs = Eigen::Map<const Eigen::Matrix<T, 9, 1>, Options>;
+  /// Views the 9 scalars at data; the memory must outlive the Map.
   explicit Map(const T* data) noexcept : coeffs_(data) {}
   /// The mapped scalars.
   const Coeffs& coeffs() const noexcept { return coeffs_; }
@@ -603,5 +638,7 @@ class Map<const rigid::Sim3<T>, Options>
  private:
   Coeffs coeffs_;
 };
+
+/// @}
 
 }  // namespace Eigen

@@ -1,4 +1,5 @@
-// rigid::SO2 — rotations of the plane, stored as a unit complex number (cos t, sin t).
+/// @file
+/// rigid::SO2 — rotations of the plane, stored as a unit complex number (cos t, sin t).
 #pragma once
 
 #include <Eigen/Core>
@@ -18,11 +19,17 @@
 
 namespace rigid {
 
+/// @addtogroup lie_groups
+/// @{
+
 template <class T>
 class SO2;
 
+/// SO2 over double and over float.
+///@{
 using SO2d = SO2<double>;
 using SO2f = SO2<float>;
+///@}
 
 /// Column 2-vector over the scalar T.
 template <class T>
@@ -104,17 +111,23 @@ inline constexpr bool can_be_size = (Derived::RowsAtCompileTime == Eigen::Dynami
 template <class Derived>
 class SO2Base {
  public:
+  /// The scalar type (float, double, an autodiff scalar).
   using Scalar = typename detail::traits<Derived>::Scalar;
+  /// Short for Scalar.
   using T = Scalar;
+  /// A 2-vector over T (points and free vectors of the plane).
   using Vector2 = rigid::Vector2<T>;
+  /// A 2x2 matrix over T (the rotation matrix [[c, -s], [s, c]]).
   using Matrix2 = rigid::Matrix2<T>;
   /// The tangent: the rotation angle, a plain scalar.
   using Tangent = T;
   /// A 1x1 Jacobian (the derivative with respect to the angle).
   using Jacobian = Eigen::Matrix<T, 1, 1>;
+  /// The owning type SO2<T> that every operation returns (also for a Map).
   using Plain = SO2<T>;
-  /// Degrees of freedom (tangent dimension) and number of stored scalars.
+  /// Degrees of freedom: the tangent dimension (the angle).
   static constexpr int DoF = 1;
+  /// Number of stored scalars: the unit complex number (cos t, sin t).
   static constexpr int num_parameters = 2;
 
   /// The unit complex number (cos t, sin t) as stored.
@@ -287,6 +300,7 @@ class SO2Base {
   }
 
  protected:
+  /// This object as its storage type Derived (the CRTP downcast).
   const Derived& derived() const noexcept { return static_cast<const Derived&>(*this); }
 };
 
@@ -324,9 +338,13 @@ class SO2MutableBase : public SO2Base<Derived> {
 template <class T>
 class SO2 : public SO2MutableBase<SO2<T>> {
  public:
+  /// The scalar type.
   using Scalar = T;
+  /// A 2-vector over T.
   using Vector2 = rigid::Vector2<T>;
+  /// A 2x2 matrix over T (the rotation matrix).
   using Matrix2 = rigid::Matrix2<T>;
+  /// The tangent: the rotation angle t in radians, counter-clockwise.
   using Tangent = T;
 
   /// The identity rotation.
@@ -485,6 +503,8 @@ SO2<typename DerivedA::Scalar> interpolate(
   return a * SO2<S>::exp(t * (a.inverse() * b).log());
 }
 
+/// @}
+
 }  // namespace rigid
 
 namespace rigid::detail {
@@ -500,14 +520,19 @@ struct traits<Eigen::Map<const rigid::SO2<T>, Options>> {
 
 namespace Eigen {
 
+/// @addtogroup lie_groups
+/// @{
+
 /// An SO2 view over 2 scalars (cos t, sin t) in memory that must hold a unit complex number;
 /// writes through the Map edit that memory.
 template <class T, int Options>
 class Map<rigid::SO2<T>, Options> : public rigid::SO2MutableBase<Map<rigid::SO2<T>, Options>> {
  public:
+  /// The scalar type.
   using Scalar = T;
-  /// Wraps the 2 scalars at data.
+  /// Views the 2 scalars (cos t, sin t) at data; the memory must outlive the Map.
   explicit Map(T* data) noexcept : z_(data) {}
+  /// Another view of the same memory (copies the pointer, not the values).
   Map(const Map&) = default;
   /// Copies the rotation into the mapped memory.
   template <class Other>
@@ -533,8 +558,9 @@ class Map<rigid::SO2<T>, Options> : public rigid::SO2MutableBase<Map<rigid::SO2<
 template <class T, int Options>
 class Map<const rigid::SO2<T>, Options> : public rigid::SO2Base<Map<const rigid::SO2<T>, Options>> {
  public:
+  /// The scalar type.
   using Scalar = T;
-  /// Wraps the 2 scalars at data.
+  /// Views the 2 scalars (cos t, sin t) at data; the memory must outlive the Map.
   explicit Map(const T* data) noexcept : z_(data) {}
   /// The mapped unit complex number (cos t, sin t).
   const Eigen::Map<const rigid::Vector2<T>, Options>& coeffs() const noexcept { return z_; }
@@ -542,5 +568,7 @@ class Map<const rigid::SO2<T>, Options> : public rigid::SO2Base<Map<const rigid:
  private:
   Eigen::Map<const rigid::Vector2<T>, Options> z_;
 };
+
+/// @}
 
 }  // namespace Eigen
