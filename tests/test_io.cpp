@@ -15,7 +15,11 @@
 #include "rigid/euler.hpp"
 #include "rigid/io.hpp"
 #include "rigid/quaternion.hpp"
+#include "rigid/se2.hpp"
+#include "rigid/se23.hpp"
 #include "rigid/se3.hpp"
+#include "rigid/sim3.hpp"
+#include "rigid/so2.hpp"
 #include "rigid/so3.hpp"
 #include "test_util.hpp"
 
@@ -263,6 +267,185 @@ TEST(Io, StreamExtractionReadsOneFormAndFailsOnBadText) {
   EXPECT_EQ(r.coeffs(), before.coeffs());
   std::istringstream empty("   ");
   EXPECT_FALSE(empty >> r);
+}
+
+TEST(Io, PrintsTheStoredFieldsOfThePlanarAndExtendedGroups) {
+  std::ostringstream os;
+  os << rigid::SO2d() << "\n"
+     << rigid::SO2d::from_unit_complex_unchecked(-0.0, -1.0) << "\n"
+     << rigid::SE2d(rigid::SO2d(), Eigen::Vector2d(1, -2.5)) << "\n"
+     << rigid::Sim3d(rigid::SO3d(), Eigen::Vector3d(1, 2, 3), 1.0) << "\n"
+     << rigid::SE23d(rigid::SO3d(), Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(4, 5, -6));
+  EXPECT_EQ(os.str(),
+            "SO2(c: 1, s: 0)\n"
+            "SO2(c: -0, s: -1)\n"
+            "SE2(c: 1, s: 0, tx: 1, ty: -2.5)\n"
+            "Sim3(qw: 1, qx: 0, qy: 0, qz: 0, tx: 1, ty: 2, tz: 3, s: 1, sigma: 0)\n"
+            "SE23(qw: 1, qx: 0, qy: 0, qz: 0, vx: 1, vy: 2, vz: 3, px: 4, py: 5, pz: -6)");
+  // s = 2, sigma = log 2 = 0.693147180559945...; six significant digits by default.
+  std::ostringstream scaled;
+  scaled << rigid::Sim3d(rigid::SO3d(), Eigen::Vector3d::Zero(), 2.0);
+  EXPECT_EQ(scaled.str(),
+            "Sim3(qw: 1, qx: 0, qy: 0, qz: 0, tx: 0, ty: 0, tz: 0, s: 2, sigma: 0.693147)");
+  // exp(0.5) = (cos 0.5, sin 0.5) = (0.8775825619, 0.4794255386).
+  EXPECT_EQ(to_string(rigid::SO2d::exp(0.5), 4), "SO2(c: 0.8776, s: 0.4794)");
+}
+
+TEST(Io, MapsOfTheNewGroupsPrintAsTheirGroup) {
+  const rigid::SE2d a(rigid::SO2d::exp(0.5), Eigen::Vector2d(1, 2));
+  Eigen::Vector4d sa = a.coeffs();
+  EXPECT_EQ(to_string(Eigen::Map<const rigid::SE2d>(sa.data())), to_string(a));
+  EXPECT_EQ(to_string(Eigen::Map<rigid::SO2d>(sa.data())), to_string(a.so2()));
+  const rigid::Sim3d b(rigid::SO3d::rot_x(0.3), Eigen::Vector3d(1, 2, 3), 1.5);
+  Eigen::Matrix<double, 9, 1> sb = b.coeffs();
+  EXPECT_EQ(to_string(Eigen::Map<rigid::Sim3d>(sb.data())), to_string(b));
+  const rigid::SE23d c(rigid::SO3d::rot_y(0.3), Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(4, 5, 6));
+  Eigen::Matrix<double, 10, 1> sc = c.coeffs();
+  std::ostringstream x, y;
+  x << Eigen::Map<const rigid::SE23d>(sc.data());
+  y << c;
+  EXPECT_EQ(x.str(), y.str());
+}
+
+TYPED_TEST(IoTest, RandomNewGroupsRoundTripBitForBit) {
+  using T = TypeParam;
+  std::mt19937 gen(7);
+  rigid::SO2<T> so2_chain;
+  rigid::SE2<T> se2_chain;
+  rigid::Sim3<T> sim3_chain;
+  rigid::SE23<T> se23_chain;
+  int scale_fields_differ = 0;
+  for (int i = 0; i < 500; ++i) {
+    const auto r = rigid::SO2<T>::random(gen);
+    const auto g = rigid::SE2<T>::random(gen, T(100));
+    const auto s = rigid::Sim3<T>::random(gen, T(10), T(3));
+    const auto x = rigid::SE23<T>::random(gen, T(10));
+    expect_round_trip(r);
+    expect_round_trip(g);
+    expect_round_trip(s);
+    expect_round_trip(x);
+    expect_round_trip(s.inverse());
+    // Long products: the stored norms drift by a few epsilon, and Sim3's s and sigma are each
+    // rounded on their own, so exp(sigma) need not give the bits of s. Both read back exactly.
+    so2_chain = so2_chain * r;
+    se2_chain = se2_chain * g;
+    // Steps with |sigma| <= 0.1 keep the product's scale within float's range.
+    const auto step = rigid::Sim3<T>::random(gen, T(1), T(0.1));
+    sim3_chain = sim3_chain * step.inverse() * step * step;
+    se23_chain = se23_chain * x;
+    expect_round_trip(so2_chain);
+    expect_round_trip(se2_chain);
+    expect_round_trip(sim3_chain);
+    expect_round_trip(se23_chain);
+    using std::exp;
+    const auto c = sim3_chain.coeffs();
+    if (!same_bits(T(exp(c[8])), c[7])) ++scale_fields_differ;
+  }
+  EXPECT_GT(scale_fields_differ, 0) << "the chain never exercised an s that exp(sigma) misses";
+}
+
+TYPED_TEST(IoTest, NewGroupsEdgeValuesRoundTripBitForBit) {
+  using T = TypeParam;
+  const T zero = T(0);
+  const T den = std::numeric_limits<T>::denorm_min();
+  const T tiny = std::numeric_limits<T>::min() / T(3);  // subnormal
+  const T max = std::numeric_limits<T>::max();
+  const T big = std::is_same_v<T, float> ? T(1e30f) : T(1e300);
+  using SO2 = rigid::SO2<T>;
+  expect_round_trip(SO2::from_unit_complex_unchecked(-zero, T(-1)));
+  expect_round_trip(SO2::from_unit_complex_unchecked(T(-1), -zero));
+  expect_round_trip(SO2::from_unit_complex_unchecked(T(1), den));
+  expect_round_trip(SO2::from_unit_complex_unchecked(-tiny, T(1)));
+  expect_round_trip(
+      rigid::SE2<T>(SO2::from_unit_complex_unchecked(T(1), -zero), rigid::Vector2<T>(max, -den)));
+  expect_round_trip(rigid::SE2<T>(SO2::exp(T(3)), rigid::Vector2<T>(-zero, -big)));
+  // Scales from e^-80 to e^80 (within float's range), with a subnormal translation.
+  for (const T sigma : {T(-80), T(-1e-30), -zero, T(1e-30), T(80)})
+    expect_round_trip(rigid::Sim3<T>::from_log_scale(rigid::SO3<T>::rot_z(T(3)),
+                                                     rigid::Vector3<T>(tiny, -zero, big), sigma));
+  expect_round_trip(rigid::SE23<T>(unchecked_so3(-zero, -zero, T(1), -zero),
+                                   rigid::Vector3<T>(max, std::numeric_limits<T>::lowest(), den),
+                                   rigid::Vector3<T>(-zero, tiny, -big)));
+}
+
+TEST(Io, NewGroupsNormaliseNearUnitAndRejectWhatTheirFactoriesReject) {
+  // |(c, s)| = 1 + 2e-9: inside default_tolerance (1.5e-8), so normalised.
+  EXPECT_EQ(from_string<rigid::SO2d>("SO2(c: 1.000000002, s: 0)").coeffs(), Eigen::Vector2d(1, 0));
+  EXPECT_NEAR(
+      from_string<rigid::SE2d>("SE2(c: 0.6, s: 0.8000000001, tx: 0, ty: 0)").so2().coeffs().norm(),
+      1.0, 1e-16);
+  // Four digits are too few for a unit complex number: 2 * 0.7071^2 = 0.99998.
+  EXPECT_FALSE(try_from_string<rigid::SO2d>("SO2(c: 0.7071, s: 0.7071)"));
+  EXPECT_TRUE(try_from_string<rigid::SO2f>("SO2(c: 0.7071, s: 0.7071)"));
+  expect_contains(error_of<rigid::SO2d>("SO2(c: 0, s: 0)"),
+                  "rigid::SO2: the complex number (c, s) has norm 0; expected a unit complex");
+  expect_contains(error_of<rigid::SE2d>("SE2(c: 0, s: 2, tx: 0, ty: 0)"),
+                  "rigid::SE2: the complex number (c, s) has norm 2");
+  expect_contains(error_of<rigid::Sim3d>("Sim3(qw: 2, qx: 0, qy: 0, qz: 0, tx: 0, ty: 0, tz: 0, "
+                                         "s: 1, sigma: 0)"),
+                  "rigid::Sim3: the quaternion has norm 2");
+  expect_contains(error_of<rigid::SE23d>("SE23(qw: 0, qx: 0, qy: 0, qz: 0, vx: 0, vy: 0, vz: 0, "
+                                         "px: 0, py: 0, pz: 0)"),
+                  "rigid::SE23: the quaternion has norm 0");
+  for (const std::string v : {"inf", "-inf", "nan"}) {
+    expect_contains(error_of<rigid::SO2d>("SO2(c: 1, s: " + v + ")"),
+                    "rigid::SO2: a non-finite complex component");
+    expect_contains(
+        error_of<rigid::SE2d>("SE2(c: 1, s: 0, tx: " + v + ", ty: 0)"),
+        "rigid::SE2: a non-finite translation component; expected a finite translation");
+    const std::string q = "qw: 1, qx: 0, qy: 0, qz: 0, ";
+    expect_contains(
+        error_of<rigid::Sim3d>("Sim3(" + q + "tx: 0, ty: 0, tz: " + v + ", s: 1, sigma: 0)"),
+        "rigid::Sim3: a non-finite translation component");
+    expect_contains(
+        error_of<rigid::Sim3d>("Sim3(" + q + "tx: 0, ty: 0, tz: 0, s: " + v + ", sigma: 0)"),
+        "rigid::Sim3: the scale s is");
+    expect_contains(
+        error_of<rigid::Sim3d>("Sim3(" + q + "tx: 0, ty: 0, tz: 0, s: 1, sigma: " + v + ")"),
+        "rigid::Sim3: the log-scale sigma is");
+    expect_contains(
+        error_of<rigid::SE23d>("SE23(" + q + "vx: 0, vy: " + v + ", vz: 0, px: 0, py: 0, pz: 0)"),
+        "rigid::SE23: a non-finite velocity component; expected a finite velocity");
+    expect_contains(
+        error_of<rigid::SE23d>("SE23(" + q + "vx: 0, vy: 0, vz: 0, px: 0, py: 0, pz: " + v + ")"),
+        "rigid::SE23: a non-finite position component; expected a finite position");
+  }
+  const std::string q = "Sim3(qw: 1, qx: 0, qy: 0, qz: 0, tx: 0, ty: 0, tz: 0, ";
+  for (const char* s : {"0", "-0", "-2"})
+    expect_contains(error_of<rigid::Sim3d>(q + "s: " + s + ", sigma: 0)"),
+                    "; expected a finite s > 0");
+  // sigma must be log s: log 2 = 0.69314718055994531 to 1.5e-8; four digits are too few.
+  expect_contains(error_of<rigid::Sim3d>(q + "s: 2, sigma: 0.6931)"),
+                  "rigid::Sim3: log s - sigma is 4.7");
+  expect_contains(error_of<rigid::Sim3d>(q + "s: 2, sigma: 0)"), "expected sigma = log s");
+  // Within the tolerance both fields are kept as written.
+  const auto k = from_string<rigid::Sim3d>(q + "s: 2, sigma: 0.693147181)");
+  EXPECT_EQ(k.coeffs()[7], 2.0);
+  EXPECT_EQ(k.coeffs()[8], 0.693147181);
+  // The name is matched whole: SE2 text is not SE23's and the reverse.
+  expect_contains(error_of<rigid::SE2d>("SE23(c: 1, s: 0, tx: 0, ty: 0)"), "no '(' after the name");
+  expect_contains(error_of<rigid::SE23d>("SE2(qw: 1)"), "no 'SE23' at offset 0");
+  expect_contains(error_of<rigid::SO2d>("SO2(s: 0, c: 1)"),
+                  "expected SO2(c: <number>, s: <number>)");
+}
+
+TEST(Io, StreamExtractionReadsTheNewGroups) {
+  std::istringstream in(
+      "SO2(c: 0, s: 1) SE2(c: -1, s: 0, tx: 2, ty: 3)\n"
+      "Sim3(qw: 1, qx: 0, qy: 0, qz: 0, tx: 1, ty: 2, tz: 3, s: 1, sigma: 0) "
+      "SE23(qw: 0, qx: 1, qy: 0, qz: 0, vx: 1, vy: 2, vz: 3, px: 4, py: 5, pz: 6) SO2(c: 2, s: 0)");
+  rigid::SO2d r;
+  rigid::SE2d g;
+  rigid::Sim3d s;
+  rigid::SE23d x;
+  ASSERT_TRUE(in >> r >> g >> s >> x);
+  EXPECT_EQ(r.coeffs(), Eigen::Vector2d(0, 1));
+  EXPECT_EQ(g.coeffs(), Eigen::Vector4d(-1, 0, 2, 3));
+  EXPECT_EQ(s.translation(), Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(x.coeffs()[0], 1.0);
+  EXPECT_EQ(x.coeffs()[9], 6.0);
+  EXPECT_FALSE(in >> r);
+  EXPECT_EQ(r.coeffs(), Eigen::Vector2d(0, 1));
 }
 
 }  // namespace

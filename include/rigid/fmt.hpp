@@ -1,7 +1,8 @@
 /// @file
 /// rigid — {fmt} formatters (optional: needs the fmt library, e.g. Debian's libfmt-dev; not
 /// included by rigid/rigid.hpp). Every type that prints through operator<< (Quaternion, SO3,
-/// SE3, AxisAngle, the Euler types, and the Maps of the groups) formats in the same text form,
+/// SE3, AxisAngle, the Euler types, SO2, SE2, Sim3 and SE23 when their headers are included,
+/// and the Maps of the groups) formats in the same text form,
 /// "Name(label: value, ...)" (rigid/io.hpp), with the format spec applied to each scalar:
 ///   fmt::format("{}", R)      // SO3(w: 0.8775825618903728, x: 0, y: 0, z: 0.479425538604203)
 ///   fmt::format("{:.3f}", R)  // SO3(w: 0.878, x: 0.000, y: 0.000, z: 0.479)

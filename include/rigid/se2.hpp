@@ -15,6 +15,7 @@
 
 #include "rigid/common.hpp"
 #include "rigid/detail/formulas/planar.hpp"
+#include "rigid/detail/io.hpp"
 #include "rigid/detail/math.hpp"
 #include "rigid/se3.hpp"
 #include "rigid/so2.hpp"
@@ -107,6 +108,12 @@ class SE2Base {
   decltype(auto) coeffs() const noexcept { return derived().coeffs(); }
   /// Pointer to the 4 stored scalars in memory order (cos t, sin t, x, y).
   const T* data() const noexcept { return coeffs().data(); }
+  /// Prints "SE2(c: .., s: .., tx: .., ty: ..)", the stored (cos t, sin t) of R, then t, with the
+  /// stream's precision; at std::numeric_limits<T>::max_digits10 digits rigid::from_string reads
+  /// back the same bits (rigid/io.hpp).
+  friend std::ostream& operator<<(std::ostream& os, const SE2Base& g) {
+    return detail::write_text(os, g.derived());
+  }
 
   /// The rotation: a read-only view into this pose's storage; copy it into an SO2<T> to keep
   /// it beyond the pose's lifetime.
@@ -721,3 +728,25 @@ class Map<const rigid::SE2<T>, Options> : public rigid::SE2Base<Map<const rigid:
 /// @}
 
 }  // namespace Eigen
+
+namespace rigid::detail {
+/// The text form "SE2(c: .., s: .., tx: .., ty: ..)" (see detail/io.hpp): the complex number
+/// validated as SO2's, the translation finite.
+template <class T>
+struct text_form<SE2<T>> {
+  using Scalar = T;
+  static constexpr const char* name = "SE2";
+  static constexpr std::array<const char*, 4> labels{"c", "s", "tx", "ty"};
+  template <class X>
+  static std::array<T, 4> values(const X& g) {
+    const auto& c = g.coeffs();
+    return {c[0], c[1], c[2], c[3]};
+  }
+  static std::optional<SE2<T>> make(const std::array<T, 4>& v, std::string& why) {
+    const auto z = text_unit_complex(v[0], v[1], "SE2", why);
+    if (!z || !text_finite_vector(std::array<T, 2>{v[2], v[3]}, "SE2", "translation", why))
+      return std::nullopt;
+    return SE2<T>(SO2<T>::from_unit_complex_unchecked((*z)[0], (*z)[1]), Vector2<T>(v[2], v[3]));
+  }
+};
+}  // namespace rigid::detail

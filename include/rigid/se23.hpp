@@ -16,6 +16,7 @@
 #include "rigid/common.hpp"
 #include "rigid/detail/errors.hpp"
 #include "rigid/detail/formulas/quaternion.hpp"
+#include "rigid/detail/io.hpp"
 #include "rigid/detail/lie_group_ops.hpp"
 #include "rigid/detail/math.hpp"
 #include "rigid/quaternion.hpp"
@@ -80,6 +81,13 @@ class SE23Base : public detail::LieGroupOps<Derived, SE23<typename detail::trait
   decltype(auto) coeffs() const noexcept { return derived().coeffs(); }
   /// Pointer to the 10 stored scalars in memory order (qx, qy, qz, qw, vx, vy, vz, px, py, pz).
   const T* data() const noexcept { return coeffs().data(); }
+  /// Prints "SE23(qw: .., qx: .., qy: .., qz: .., vx: .., vy: .., vz: .., px: .., py: .., pz: ..)",
+  /// the stored quaternion of R, the velocity v and the position p, with the stream's precision; at
+  /// std::numeric_limits<T>::max_digits10 digits rigid::from_string reads back the same bits
+  /// (rigid/io.hpp).
+  friend std::ostream& operator<<(std::ostream& os, const SE23Base& g) {
+    return detail::write_text(os, g.derived());
+  }
 
   /// The attitude R: a read-only view into the storage.
   Eigen::Map<const SO3<T>> rotation() const noexcept { return Eigen::Map<const SO3<T>>(data()); }
@@ -615,3 +623,30 @@ class Map<const rigid::SE23<T>, Options>
 /// @}
 
 }  // namespace Eigen
+
+namespace rigid::detail {
+/// The text form
+/// "SE23(qw: .., qx: .., qy: .., qz: .., vx: .., vy: .., vz: .., px: .., py: .., pz: ..)"
+/// (see detail/io.hpp): the quaternion validated as SO3's, velocity and position finite.
+template <class T>
+struct text_form<SE23<T>> {
+  using Scalar = T;
+  static constexpr const char* name = "SE23";
+  static constexpr std::array<const char*, 10> labels{"qw", "qx", "qy", "qz", "vx",
+                                                      "vy", "vz", "px", "py", "pz"};
+  template <class X>
+  static std::array<T, 10> values(const X& g) {
+    const auto& c = g.coeffs();
+    return {c[3], c[0], c[1], c[2], c[4], c[5], c[6], c[7], c[8], c[9]};
+  }
+  static std::optional<SE23<T>> make(const std::array<T, 10>& v, std::string& why) {
+    const auto q = text_unit_quaternion(v[1], v[2], v[3], v[0], "SE23", why);
+    if (!q || !text_finite_vector(std::array<T, 3>{v[4], v[5], v[6]}, "SE23", "velocity", why) ||
+        !text_finite_vector(std::array<T, 3>{v[7], v[8], v[9]}, "SE23", "position", why))
+      return std::nullopt;
+    return SE23<T>(SO3<T>::from_quaternion_unchecked(
+                       Quaternion<T>::from_xyzw((*q)[0], (*q)[1], (*q)[2], (*q)[3])),
+                   Vector3<T>(v[4], v[5], v[6]), Vector3<T>(v[7], v[8], v[9]));
+  }
+};
+}  // namespace rigid::detail

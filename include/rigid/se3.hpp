@@ -923,11 +923,8 @@ struct text_form<SE3<T>> {
   }
   static std::optional<SE3<T>> make(const std::array<T, 7>& v, std::string& why) {
     const auto q = text_unit_quaternion(v[1], v[2], v[3], v[0], "SE3", why);
-    if (!q) return std::nullopt;
-    if (!all_finite(std::array<T, 3>{v[4], v[5], v[6]})) {
-      why = "rigid::SE3: a non-finite translation component; expected a finite translation";
+    if (!q || !text_finite_vector(std::array<T, 3>{v[4], v[5], v[6]}, "SE3", "translation", why))
       return std::nullopt;
-    }
     return SE3<T>(SO3<T>::from_quaternion_unchecked(
                       Quaternion<T>::from_xyzw((*q)[0], (*q)[1], (*q)[2], (*q)[3])),
                   Vector3<T>(v[4], v[5], v[6]));

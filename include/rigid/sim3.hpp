@@ -17,6 +17,7 @@
 #include "rigid/common.hpp"
 #include "rigid/detail/errors.hpp"
 #include "rigid/detail/formulas/sim3.hpp"
+#include "rigid/detail/io.hpp"
 #include "rigid/detail/lie_group_ops.hpp"
 #include "rigid/quaternion.hpp"
 #include "rigid/se3.hpp"
@@ -81,6 +82,14 @@ class Sim3Base : public detail::LieGroupOps<Derived, Sim3<typename detail::trait
   decltype(auto) coeffs() const noexcept { return derived().coeffs(); }
   /// Pointer to the 9 stored scalars in memory order (qx, qy, qz, qw, tx, ty, tz, s, sigma).
   const T* data() const noexcept { return coeffs().data(); }
+  /// Prints "Sim3(qw: .., qx: .., qy: .., qz: .., tx: .., ty: .., tz: .., s: .., sigma: ..)",
+  /// the stored quaternion of R, t, and both the scale s and its logarithm sigma (each is
+  /// stored, and exp(sigma) need not give the bits of s), with the stream's precision; at
+  /// std::numeric_limits<T>::max_digits10 digits rigid::from_string reads back the same bits
+  /// (rigid/io.hpp).
+  friend std::ostream& operator<<(std::ostream& os, const Sim3Base& g) {
+    return detail::write_text(os, g.derived());
+  }
 
   /// The rotation R: a read-only view into the storage.
   Eigen::Map<const SO3<T>> rotation() const noexcept { return Eigen::Map<const SO3<T>>(data()); }
@@ -642,3 +651,52 @@ class Map<const rigid::Sim3<T>, Options>
 /// @}
 
 }  // namespace Eigen
+
+namespace rigid::detail {
+/// The text form "Sim3(qw: .., qx: .., qy: .., qz: .., tx: .., ty: .., tz: .., s: .., sigma: ..)"
+/// (see detail/io.hpp). Both stored scale fields are printed, so that the text reads back bit
+/// for bit: s and sigma = log s are each the result of their own arithmetic (products multiply
+/// s and add sigma), and exp(sigma) may differ from s in the last bits. On reading, the
+/// quaternion is validated as SO3's, t must be finite, s finite and > 0, sigma finite, and
+/// |log s - sigma| <= default_tolerance (a relative error of s); both are then kept as written.
+template <class T>
+struct text_form<Sim3<T>> {
+  using Scalar = T;
+  static constexpr const char* name = "Sim3";
+  static constexpr std::array<const char*, 9> labels{"qw", "qx", "qy", "qz",   "tx",
+                                                     "ty", "tz", "s",  "sigma"};
+  template <class X>
+  static std::array<T, 9> values(const X& g) {
+    const auto& c = g.coeffs();
+    return {c[3], c[0], c[1], c[2], c[4], c[5], c[6], c[7], c[8]};
+  }
+  static std::optional<Sim3<T>> make(const std::array<T, 9>& v, std::string& why) {
+    using std::abs;
+    using std::isfinite;
+    using std::log;
+    const auto q = text_unit_quaternion(v[1], v[2], v[3], v[0], "Sim3", why);
+    if (!q || !text_finite_vector(std::array<T, 3>{v[4], v[5], v[6]}, "Sim3", "translation", why))
+      return std::nullopt;
+    const T s = v[7], sigma = v[8];
+    if (!isfinite(s) || !(s > T(0)) || !isfinite(sigma) ||
+        !(abs(log(s) - sigma) <= default_tolerance<T>())) {
+      std::ostringstream os;
+      os << "rigid::Sim3: ";
+      if (!isfinite(s) || !(s > T(0)))
+        os << "the scale s is " << s << "; expected a finite s > 0";
+      else if (!isfinite(sigma))
+        os << "the log-scale sigma is " << sigma << "; expected a finite sigma";
+      else
+        os << "log s - sigma is " << (log(s) - sigma) << "; expected sigma = log s to within "
+           << default_tolerance<T>();
+      why = os.str();
+      return std::nullopt;
+    }
+    Sim3<T> g;
+    T* d = g.data();
+    for (int i = 0; i < 4; ++i) d[i] = (*q)[static_cast<std::size_t>(i)];
+    for (int i = 4; i < 9; ++i) d[i] = v[static_cast<std::size_t>(i)];
+    return g;
+  }
+};
+}  // namespace rigid::detail

@@ -14,6 +14,7 @@
 
 #include "rigid/common.hpp"
 #include "rigid/detail/formulas/planar.hpp"
+#include "rigid/detail/io.hpp"
 #include "rigid/detail/math.hpp"
 #include "rigid/so3.hpp"
 
@@ -134,6 +135,12 @@ class SO2Base {
   decltype(auto) coeffs() const noexcept { return derived().coeffs(); }
   /// Pointer to the 2 stored scalars in memory order (cos t, sin t).
   const T* data() const noexcept { return coeffs().data(); }
+  /// Prints "SO2(c: .., s: ..)", the stored unit complex number (cos t, sin t), with the stream's
+  /// precision; at std::numeric_limits<T>::max_digits10 digits rigid::from_string reads back the
+  /// same bits (rigid/io.hpp).
+  friend std::ostream& operator<<(std::ostream& os, const SO2Base& g) {
+    return detail::write_text(os, g.derived());
+  }
   /// cos t, the real part of the stored unit complex number.
   T cos_angle() const noexcept { return coeffs()[0]; }
   /// sin t, the imaginary part of the stored unit complex number.
@@ -431,12 +438,12 @@ class SO2 : public SO2MutableBase<SO2<T>> {
   }
 
   /// A rotation drawn uniformly (Haar measure: the angle uniform in [-pi, pi)) with the
-  /// caller's generator.
+  /// caller's generator. The angle is drawn in double; cos and sin are taken in T, so the
+  /// complex number is unit to T's precision (also for long double).
   template <class URBG>
   static SO2 random(URBG& gen) {
     std::uniform_real_distribution<double> u(-pi<double>(), pi<double>());
-    const double t = u(gen);
-    return SO2(T(std::cos(t)), T(std::sin(t)));
+    return exp(T(u(gen)));
   }
 
   /// hat(t) = [[0, -t], [t, 0]]: the element of so(2) of the angle t.
@@ -572,3 +579,25 @@ class Map<const rigid::SO2<T>, Options> : public rigid::SO2Base<Map<const rigid:
 /// @}
 
 }  // namespace Eigen
+
+namespace rigid::detail {
+/// The text form "SO2(c: .., s: ..)" (see detail/io.hpp): the stored (cos t, sin t), printed
+/// rather than the angle so that the text reads back bit for bit; validated as the unit
+/// quaternion of SO3 (text_unit_complex).
+template <class T>
+struct text_form<SO2<T>> {
+  using Scalar = T;
+  static constexpr const char* name = "SO2";
+  static constexpr std::array<const char*, 2> labels{"c", "s"};
+  template <class X>
+  static std::array<T, 2> values(const X& r) {
+    const auto& c = r.coeffs();
+    return {c[0], c[1]};
+  }
+  static std::optional<SO2<T>> make(const std::array<T, 2>& v, std::string& why) {
+    if (auto z = text_unit_complex(v[0], v[1], "SO2", why))
+      return SO2<T>::from_unit_complex_unchecked((*z)[0], (*z)[1]);
+    return std::nullopt;
+  }
+};
+}  // namespace rigid::detail

@@ -195,34 +195,64 @@ bool all_finite(const std::array<T, N>& v) noexcept {
   return true;
 }
 
-/// The unit quaternion (x, y, z, w) of a group's text form (SO3, SE3), validated as
-/// SO3::from_quaternion with the tolerance of SO3::from_matrix: finite, and |q| within
-/// default_tolerance of 1 (a quaternion printed with too few digits falls outside). Kept bit for
-/// bit when |q|^2 is within 8 epsilon of 1, as every quaternion a group holds is (normalised,
-/// or corrected to first order by the products); divided by |q| otherwise. Empty, with `why`
-/// naming `group`, when invalid.
-template <class T>
-std::optional<std::array<T, 4>> text_unit_quaternion(T x, T y, T z, T w, const char* group,
-                                                     std::string& why) {
+/// The unit vector v of a group's text form (a quaternion, a complex number), validated with
+/// the tolerance of the group's from_matrix: finite, and |v| within default_tolerance of 1 (a
+/// value printed with too few digits falls outside). Kept bit for bit when |v|^2 is within 8
+/// epsilon of 1, as every unit vector a group holds is (normalised, or corrected to first order
+/// by the products); divided by |v| otherwise. Empty, with `why` set to
+/// "rigid::<group>: a non-finite <part> component" or "...: the <whole> has norm |v|", then
+/// "; expected <expected> (norm 1 to within ...)", when invalid.
+template <class T, std::size_t N>
+std::optional<std::array<T, N>> text_unit_vector(std::array<T, N> v, const char* group,
+                                                 const char* part, const char* whole,
+                                                 const char* expected, std::string& why) {
   using std::abs;
-  using std::isfinite;
   using std::sqrt;
-  const std::array<T, 4> q{x, y, z, w};
-  const T n2 = x * x + y * y + z * z + w * w;
+  T n2 = v[0] * v[0];
+  for (std::size_t i = 1; i < N; ++i) n2 += v[i] * v[i];
   const T n = sqrt(n2);
-  if (!all_finite(q) || !(abs(n - T(1)) <= default_tolerance<T>())) {
+  if (!all_finite(v) || !(abs(n - T(1)) <= default_tolerance<T>())) {
     std::ostringstream os;
     os << "rigid::" << group << ": ";
-    if (!all_finite(q))
-      os << "a non-finite quaternion component";
+    if (!all_finite(v))
+      os << "a non-finite " << part << " component";
     else
-      os << "the quaternion has norm " << n;
-    os << "; expected a unit quaternion (norm 1 to within " << default_tolerance<T>() << ")";
+      os << "the " << whole << " has norm " << n;
+    os << "; expected " << expected << " (norm 1 to within " << default_tolerance<T>() << ")";
     why = os.str();
     return std::nullopt;
   }
-  if (abs(n2 - T(1)) <= T(8) * epsilon<T>()) return q;
-  return std::array<T, 4>{x / n, y / n, z / n, w / n};
+  if (abs(n2 - T(1)) <= T(8) * epsilon<T>()) return v;
+  for (T& x : v) x /= n;
+  return v;
+}
+
+/// The unit quaternion (x, y, z, w) of a group's text form (SO3, SE3, Sim3, SE23), validated as
+/// SO3::from_quaternion with the tolerance of SO3::from_matrix (text_unit_vector).
+template <class T>
+std::optional<std::array<T, 4>> text_unit_quaternion(T x, T y, T z, T w, const char* group,
+                                                     std::string& why) {
+  return text_unit_vector(std::array<T, 4>{x, y, z, w}, group, "quaternion", "quaternion",
+                          "a unit quaternion", why);
+}
+
+/// The unit complex number (c, s) = (cos t, sin t) of a planar group's text form (SO2, SE2),
+/// validated as a quaternion is (text_unit_vector).
+template <class T>
+std::optional<std::array<T, 2>> text_unit_complex(T c, T s, const char* group, std::string& why) {
+  return text_unit_vector(std::array<T, 2>{c, s}, group, "complex", "complex number (c, s)",
+                          "a unit complex number (cos t, sin t)", why);
+}
+
+/// A finite vector field of a text form (a translation, velocity, position): true, or false
+/// with `why` set to "rigid::<group>: a non-finite <what> component; expected a finite <what>".
+template <class T, std::size_t N>
+bool text_finite_vector(const std::array<T, N>& v, const char* group, const char* what,
+                        std::string& why) {
+  if (all_finite(v)) return true;
+  why = std::string("rigid::") + group + ": a non-finite " + what +
+        " component; expected a finite " + what;
+  return false;
 }
 
 }  // namespace rigid::detail
