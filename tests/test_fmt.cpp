@@ -10,6 +10,10 @@
 
 #include "rigid/fmt.hpp"
 #include "rigid/io.hpp"
+#include "rigid/se2.hpp"
+#include "rigid/se23.hpp"
+#include "rigid/sim3.hpp"
+#include "rigid/so2.hpp"
 
 namespace {
 
@@ -43,6 +47,23 @@ TEST(Fmt, AgreesWithTheStreamAndReadsBackBitForBit) {
     const rigid::SO3f f = rigid::SO3f::random(gen);
     const rigid::SO3f fb = rigid::from_string<rigid::SO3f>(fmt::format("{}", f));
     EXPECT_EQ(std::memcmp(fb.data(), f.data(), 4 * sizeof(float)), 0) << fmt::format("{}", f);
+  }
+}
+
+TEST(Fmt, FormatsAndReadsBackThePlanarAndExtendedGroups) {
+  // exp(0.5) = (cos 0.5, sin 0.5) = (0.8775825619, 0.4794255386); log 2 = 0.6931471806.
+  EXPECT_EQ(fmt::format("{:.3f}", rigid::SO2d::exp(0.5)), "SO2(c: 0.878, s: 0.479)");
+  EXPECT_EQ(fmt::format("{:.4f}", rigid::Sim3d(rigid::SO3d(), Eigen::Vector3d(1, 2, 3), 2.0)),
+            "Sim3(qw: 1.0000, qx: 0.0000, qy: 0.0000, qz: 0.0000, tx: 1.0000, ty: 2.0000, "
+            "tz: 3.0000, s: 2.0000, sigma: 0.6931)");
+  std::mt19937 gen(11);
+  for (int i = 0; i < 100; ++i) {
+    const rigid::SE2d a = rigid::SE2d::random(gen, 10.0);
+    const rigid::Sim3d b = rigid::Sim3d::random(gen, 10.0, 3.0);
+    const rigid::SE23d c = rigid::SE23d::random(gen, 10.0);
+    EXPECT_EQ(rigid::from_string<rigid::SE2d>(fmt::format("{}", a)).coeffs(), a.coeffs());
+    EXPECT_EQ(rigid::from_string<rigid::Sim3d>(fmt::format("{}", b)).coeffs(), b.coeffs());
+    EXPECT_EQ(rigid::from_string<rigid::SE23d>(fmt::format("{}", c)).coeffs(), c.coeffs());
   }
 }
 
