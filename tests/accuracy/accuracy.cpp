@@ -1072,670 +1072,671 @@ void sim3_se23_rows(Table& tab) {
         },
         [](const SE23& x) { return fmt_quat(x.quaternion()); });
   }
-  // SO2 and SE2: exp (cos w, sin w; translation V(w) v) and log (w = atan2(s, c), v = V(w)^-1 t),
-  // the angle with a random sign. References in R: V(w) = [[a, -b], [b, a]] with a = sin w / w,
-  // b = 2 sin(w/2)^2 / w (no cancellation at tiny w); V^-1 = [[k, w/2], [-w/2, k]] with
-  // k = (w/2) cos(w/2) / sin(w/2). Blocks: the rotation (c, s) normwise, the angle relative to
-  // itself, translations and v normwise (|V v| >= (2/pi) |v| for |w| <= pi and |V^-1 t| >= |t|,
-  // so neither cancels as a vector).
-  // ---------------------------------------------------------------------------------------------
-  using V2R = std::array<R, 2>;
-  V2R ref_se2_v(const R& w, const V2R& v) {
-    using boost::multiprecision::sin;
-    const R a = w == 0 ? R(1) : R(sin(w) / w);
-    const R b = w == 0 ? R(0) : R(2 * sq(sin(w / 2)) / w);
-    return {a * v[0] - b * v[1], b * v[0] + a * v[1]};
-  }
-  V2R ref_se2_v_inv(const R& w, const V2R& t) {
-    using boost::multiprecision::cos;
-    using boost::multiprecision::sin;
-    const R h = w / 2;
-    const R k = w == 0 ? R(1) : R(h * cos(h) / sin(h));
-    return {k * t[0] + h * t[1], k * t[1] - h * t[0]};
-  }
+}
 
-  // A 2-vector with entries uniform in [-1, 1], in T.
-  template <class T>
-  Eigen::Matrix<T, 2, 1> random_v_planar(Rng & r) {
-    return Eigen::Matrix<T, 2, 1>(static_cast<T>(uniform(r, -1, 1)),
-                                  static_cast<T>(uniform(r, -1, 1)));
-  }
+// ---------------------------------------------------------------------------------------------
+// SO2 and SE2: exp (cos w, sin w; translation V(w) v) and log (w = atan2(s, c), v = V(w)^-1 t),
+// the angle with a random sign. References in R: V(w) = [[a, -b], [b, a]] with a = sin w / w,
+// b = 2 sin(w/2)^2 / w (no cancellation at tiny w); V^-1 = [[k, w/2], [-w/2, k]] with
+// k = (w/2) cos(w/2) / sin(w/2). Blocks: the rotation (c, s) normwise, the angle relative to
+// itself, translations and v normwise (|V v| >= (2/pi) |v| for |w| <= pi and |V^-1 t| >= |t|,
+// so neither cancels as a vector).
+// ---------------------------------------------------------------------------------------------
+using V2R = std::array<R, 2>;
+V2R ref_se2_v(const R& w, const V2R& v) {
+  using boost::multiprecision::sin;
+  const R a = w == 0 ? R(1) : R(sin(w) / w);
+  const R b = w == 0 ? R(0) : R(2 * sq(sin(w / 2)) / w);
+  return {a * v[0] - b * v[1], b * v[0] + a * v[1]};
+}
+V2R ref_se2_v_inv(const R& w, const V2R& t) {
+  using boost::multiprecision::cos;
+  using boost::multiprecision::sin;
+  const R h = w / 2;
+  const R k = w == 0 ? R(1) : R(h * cos(h) / sin(h));
+  return {k * t[0] + h * t[1], k * t[1] - h * t[0]};
+}
 
-  // Angles of the planar rows: the |w| of angle_regions (tiny, generic, near and at pi) with a
-  // random sign; at exactly pi the stored rotation is (-1, +-0), whose log is +pi.
-  template <class T>
-  void planar_rows(Table & tab, Rng & g) {
-    using boost::multiprecision::atan2;
-    using boost::multiprecision::cos;
-    using boost::multiprecision::sin;
-    using SO2 = rigid::SO2<T>;
-    using SE2 = rigid::SE2<T>;
-    using Vec3 = rigid::Vector3<T>;
-    using Vec4 = Eigen::Matrix<T, 4, 1>;
-    const char* s = scalar_name<T>();
-    const int n = 200;
-    auto sign = [](Rng& r) { return uniform(r, 0, 1) < 0.5 ? R(-1) : R(1); };
-    // The rotation of the angle w rounded to T, and the stored pair's exact angle.
-    auto complex_of = [](const R& w) {
-      return Eigen::Matrix<T, 2, 1>(to_t<T>(cos(w)), to_t<T>(sin(w)));
-    };
-    auto angle_err = [](const T& y, const R& r) {
-      return ulp_err<T>(std::array<R, 1>{R(y)}, std::array<R, 1>{r});
-    };
-    auto fmt_w = [](const T& w) { return "w=" + fmt_angle(double(w)); };
-    struct Region {
-      std::string name;
-      std::function<R(Rng&)> angle;
-      bool exact_pi;
-    };
-    std::vector<Region> regs;
-    for (const auto& reg : angle_regions<T>(true))
-      regs.push_back({reg.name, reg.angle, reg.name == "|w| = pi (exactly)"});
-    for (const auto& reg : regs) {
-      tab.measure(
-          "SO2::exp", s, reg.name, n, g, [&](Rng& r) { return to_t<T>(sign(r) * reg.angle(r)); },
-          [](const T& w) {
-            const auto z = SO2::exp(w).coeffs();
-            const R wr = R(w);
-            return ulp_err<T>(V2R{R(z[0]), R(z[1])}, V2R{cos(wr), sin(wr)});
-          },
-          fmt_w);
-      auto zgen = [&](Rng& r) {
-        Eigen::Matrix<T, 2, 1> z = complex_of(sign(r) * reg.angle(r));
-        if (reg.exact_pi) z << T(-1), uniform(r, 0, 1) < 0.5 ? T(0) : T(-0.0);
-        return z;
-      };
-      auto fmt_z = [](const Eigen::Matrix<T, 2, 1>& z) {
-        return "z=(" + fmt(double(z[0])) + ", " + fmt(double(z[1])) + ")";
-      };
-      // The reference angle of the stored pair; at the half turn +pi whatever the zero's sign.
-      auto ref_angle = [](const T& c, const T& sn) {
-        return sn == T(0) && c < T(0) ? pi_r() : R(atan2(R(sn), R(c)));
-      };
-      tab.measure(
-          "SO2::log", s, reg.name, n, g, zgen,
-          [&](const Eigen::Matrix<T, 2, 1>& z) {
-            return angle_err(SO2::from_unit_complex_unchecked(z[0], z[1]).log(),
-                             ref_angle(z[0], z[1]));
-          },
-          fmt_z);
-      auto random_v = [](Rng& r) { return random_v_planar<T>(r); };
-      auto se2_exp_err = [](const Vec3& xi, const Vec4& c) {
-        const R w = R(xi(2));
-        const V2R t = ref_se2_v(w, V2R{R(xi(0)), R(xi(1))});
-        return std::max(ulp_err<T>(V2R{R(c[0]), R(c[1])}, V2R{cos(w), sin(w)}),
-                        ulp_err<T>(V2R{R(c[2]), R(c[3])}, t));
-      };
-      auto se2_log_err = [&](const Vec4& c, const Vec3& xi) {
-        const R w = ref_angle(c[0], c[1]);
-        const V2R v = ref_se2_v_inv(w, V2R{R(c[2]), R(c[3])});
-        return std::max(angle_err(xi(2), w), ulp_err<T>(V2R{R(xi(0)), R(xi(1))}, v));
-      };
-      for (const double scale : {1.0, 1e6}) {
-        const std::string region = scale == 1.0 ? reg.name : reg.name + ", |t| ~ 1e6";
-        tab.measure(
-            "SE2::exp", s, region, n, g,
-            [&](Rng& r) {
-              const Eigen::Matrix<T, 2, 1> v = random_v(r) * T(scale);
-              return Vec3(v(0), v(1), to_t<T>(sign(r) * reg.angle(r)));
-            },
-            [&](const Vec3& xi) { return se2_exp_err(xi, SE2::exp(xi).coeffs()); },
-            [&](const Vec3& xi) { return fmt_w(xi(2)); });
-        tab.measure(
-            "SE2::log", s, region, n, g,
-            [&](Rng& r) {
-              Vec4 c;
-              c << zgen(r), random_v(r) * T(scale);
-              return c;
-            },
-            [&](const Vec4& c) { return se2_log_err(c, Eigen::Map<const SE2>(c.data()).log()); },
-            [&](const Vec4& c) { return fmt_z(Eigen::Matrix<T, 2, 1>(c.template head<2>())); });
-#if RIGID_ACCURACY_HAVE_BATCH
-        using Mat = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
-        tab.measure_batch(
-            "batch::exp<SE2>", s, region, n, g,
-            [&](Rng& r) {
-              const Eigen::Matrix<T, 2, 1> v = random_v(r) * T(scale);
-              return Vec3(v(0), v(1), to_t<T>(sign(r) * reg.angle(r)));
-            },
-            [&](const std::vector<Vec3>& in) {
-              Mat xi(3, Eigen::Index(in.size())), x(4, Eigen::Index(in.size()));
-              for (size_t i = 0; i < in.size(); ++i) xi.col(Eigen::Index(i)) = in[i];
-              rigid::batch::exp<SE2>(xi, x);
-              std::vector<double> e;
-              for (size_t i = 0; i < in.size(); ++i)
-                e.push_back(se2_exp_err(in[i], Vec4(x.col(Eigen::Index(i)))));
-              return e;
-            },
-            [&](const Vec3& xi) { return fmt_w(xi(2)); });
-        tab.measure_batch(
-            "batch::log<SE2>", s, region, n, g,
-            [&](Rng& r) {
-              Vec4 c;
-              c << zgen(r), random_v(r) * T(scale);
-              return c;
-            },
-            [&](const std::vector<Vec4>& in) {
-              Mat x(4, Eigen::Index(in.size())), xi(3, Eigen::Index(in.size()));
-              for (size_t i = 0; i < in.size(); ++i) x.col(Eigen::Index(i)) = in[i];
-              rigid::batch::log<SE2>(x, xi);
-              std::vector<double> e;
-              for (size_t i = 0; i < in.size(); ++i)
-                e.push_back(se2_log_err(in[i], Vec3(xi.col(Eigen::Index(i)))));
-              return e;
-            },
-            [&](const Vec4& c) { return fmt_z(Eigen::Matrix<T, 2, 1>(c.template head<2>())); });
-#endif
-      }
-    }
+// A 2-vector with entries uniform in [-1, 1], in T.
+template <class T>
+Eigen::Matrix<T, 2, 1> random_v_planar(Rng& r) {
+  return Eigen::Matrix<T, 2, 1>(static_cast<T>(uniform(r, -1, 1)),
+                                static_cast<T>(uniform(r, -1, 1)));
+}
+
+// Angles of the planar rows: the |w| of angle_regions (tiny, generic, near and at pi) with a
+// random sign; at exactly pi the stored rotation is (-1, +-0), whose log is +pi.
+template <class T>
+void planar_rows(Table& tab, Rng& g) {
+  using boost::multiprecision::atan2;
+  using boost::multiprecision::cos;
+  using boost::multiprecision::sin;
+  using SO2 = rigid::SO2<T>;
+  using SE2 = rigid::SE2<T>;
+  using Vec3 = rigid::Vector3<T>;
+  using Vec4 = Eigen::Matrix<T, 4, 1>;
+  const char* s = scalar_name<T>();
+  const int n = 200;
+  auto sign = [](Rng& r) { return uniform(r, 0, 1) < 0.5 ? R(-1) : R(1); };
+  // The rotation of the angle w rounded to T, and the stored pair's exact angle.
+  auto complex_of = [](const R& w) {
+    return Eigen::Matrix<T, 2, 1>(to_t<T>(cos(w)), to_t<T>(sin(w)));
+  };
+  auto angle_err = [](const T& y, const R& r) {
+    return ulp_err<T>(std::array<R, 1>{R(y)}, std::array<R, 1>{r});
+  };
+  auto fmt_w = [](const T& w) { return "w=" + fmt_angle(double(w)); };
+  struct Region {
+    std::string name;
+    std::function<R(Rng&)> angle;
+    bool exact_pi;
+  };
+  std::vector<Region> regs;
+  for (const auto& reg : angle_regions<T>(true))
+    regs.push_back({reg.name, reg.angle, reg.name == "|w| = pi (exactly)"});
+  for (const auto& reg : regs) {
     tab.measure(
-        "SE2::exp", s, "large |w| in [pi, 30]", n, g,
-        [&](Rng& r) {
-          const Eigen::Matrix<T, 2, 1> v = random_v_planar<T>(r);
-          return Vec3(v(0), v(1), to_t<T>(sign(r) * R(uniform(r, 3.1416, 30))));
+        "SO2::exp", s, reg.name, n, g, [&](Rng& r) { return to_t<T>(sign(r) * reg.angle(r)); },
+        [](const T& w) {
+          const auto z = SO2::exp(w).coeffs();
+          const R wr = R(w);
+          return ulp_err<T>(V2R{R(z[0]), R(z[1])}, V2R{cos(wr), sin(wr)});
         },
-        [](const Vec3& xi) {
-          const auto c = SE2::exp(xi).coeffs();
-          const R w = R(xi(2));
-          // |V v| shrinks to 0 at w = 2 pi k: the translation against max(|t|, |v|), as SE3's.
-          const V2R t = ref_se2_v(w, V2R{R(xi(0)), R(xi(1))});
-          R d = 0, sc = 0;
-          for (size_t i = 0; i < 2; ++i) {
-            d = std::max(d, R(boost::multiprecision::abs(R(c[2 + Eigen::Index(i)]) - t[i])));
-            sc = std::max({sc, R(boost::multiprecision::abs(t[i])),
-                           R(boost::multiprecision::abs(R(xi(Eigen::Index(i)))))});
-          }
-          const double et = static_cast<double>(d / (sc * eps_r<T>()));
-          return std::max(ulp_err<T>(V2R{R(c[0]), R(c[1])}, V2R{cos(w), sin(w)}), et);
+        fmt_w);
+    auto zgen = [&](Rng& r) {
+      Eigen::Matrix<T, 2, 1> z = complex_of(sign(r) * reg.angle(r));
+      if (reg.exact_pi) z << T(-1), uniform(r, 0, 1) < 0.5 ? T(0) : T(-0.0);
+      return z;
+    };
+    auto fmt_z = [](const Eigen::Matrix<T, 2, 1>& z) {
+      return "z=(" + fmt(double(z[0])) + ", " + fmt(double(z[1])) + ")";
+    };
+    // The reference angle of the stored pair; at the half turn +pi whatever the zero's sign.
+    auto ref_angle = [](const T& c, const T& sn) {
+      return sn == T(0) && c < T(0) ? pi_r() : R(atan2(R(sn), R(c)));
+    };
+    tab.measure(
+        "SO2::log", s, reg.name, n, g, zgen,
+        [&](const Eigen::Matrix<T, 2, 1>& z) {
+          return angle_err(SO2::from_unit_complex_unchecked(z[0], z[1]).log(),
+                           ref_angle(z[0], z[1]));
         },
-        [&](const Vec3& xi) { return fmt_w(xi(2)); });
+        fmt_z);
+    auto random_v = [](Rng& r) { return random_v_planar<T>(r); };
+    auto se2_exp_err = [](const Vec3& xi, const Vec4& c) {
+      const R w = R(xi(2));
+      const V2R t = ref_se2_v(w, V2R{R(xi(0)), R(xi(1))});
+      return std::max(ulp_err<T>(V2R{R(c[0]), R(c[1])}, V2R{cos(w), sin(w)}),
+                      ulp_err<T>(V2R{R(c[2]), R(c[3])}, t));
+    };
+    auto se2_log_err = [&](const Vec4& c, const Vec3& xi) {
+      const R w = ref_angle(c[0], c[1]);
+      const V2R v = ref_se2_v_inv(w, V2R{R(c[2]), R(c[3])});
+      return std::max(angle_err(xi(2), w), ulp_err<T>(V2R{R(xi(0)), R(xi(1))}, v));
+    };
+    for (const double scale : {1.0, 1e6}) {
+      const std::string region = scale == 1.0 ? reg.name : reg.name + ", |t| ~ 1e6";
+      tab.measure(
+          "SE2::exp", s, region, n, g,
+          [&](Rng& r) {
+            const Eigen::Matrix<T, 2, 1> v = random_v(r) * T(scale);
+            return Vec3(v(0), v(1), to_t<T>(sign(r) * reg.angle(r)));
+          },
+          [&](const Vec3& xi) { return se2_exp_err(xi, SE2::exp(xi).coeffs()); },
+          [&](const Vec3& xi) { return fmt_w(xi(2)); });
+      tab.measure(
+          "SE2::log", s, region, n, g,
+          [&](Rng& r) {
+            Vec4 c;
+            c << zgen(r), random_v(r) * T(scale);
+            return c;
+          },
+          [&](const Vec4& c) { return se2_log_err(c, Eigen::Map<const SE2>(c.data()).log()); },
+          [&](const Vec4& c) { return fmt_z(Eigen::Matrix<T, 2, 1>(c.template head<2>())); });
+#if RIGID_ACCURACY_HAVE_BATCH
+      using Mat = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+      tab.measure_batch(
+          "batch::exp<SE2>", s, region, n, g,
+          [&](Rng& r) {
+            const Eigen::Matrix<T, 2, 1> v = random_v(r) * T(scale);
+            return Vec3(v(0), v(1), to_t<T>(sign(r) * reg.angle(r)));
+          },
+          [&](const std::vector<Vec3>& in) {
+            Mat xi(3, Eigen::Index(in.size())), x(4, Eigen::Index(in.size()));
+            for (size_t i = 0; i < in.size(); ++i) xi.col(Eigen::Index(i)) = in[i];
+            rigid::batch::exp<SE2>(xi, x);
+            std::vector<double> e;
+            for (size_t i = 0; i < in.size(); ++i)
+              e.push_back(se2_exp_err(in[i], Vec4(x.col(Eigen::Index(i)))));
+            return e;
+          },
+          [&](const Vec3& xi) { return fmt_w(xi(2)); });
+      tab.measure_batch(
+          "batch::log<SE2>", s, region, n, g,
+          [&](Rng& r) {
+            Vec4 c;
+            c << zgen(r), random_v(r) * T(scale);
+            return c;
+          },
+          [&](const std::vector<Vec4>& in) {
+            Mat x(4, Eigen::Index(in.size())), xi(3, Eigen::Index(in.size()));
+            for (size_t i = 0; i < in.size(); ++i) x.col(Eigen::Index(i)) = in[i];
+            rigid::batch::log<SE2>(x, xi);
+            std::vector<double> e;
+            for (size_t i = 0; i < in.size(); ++i)
+              e.push_back(se2_log_err(in[i], Vec3(xi.col(Eigen::Index(i)))));
+            return e;
+          },
+          [&](const Vec4& c) { return fmt_z(Eigen::Matrix<T, 2, 1>(c.template head<2>())); });
+#endif
+    }
   }
+  tab.measure(
+      "SE2::exp", s, "large |w| in [pi, 30]", n, g,
+      [&](Rng& r) {
+        const Eigen::Matrix<T, 2, 1> v = random_v_planar<T>(r);
+        return Vec3(v(0), v(1), to_t<T>(sign(r) * R(uniform(r, 3.1416, 30))));
+      },
+      [](const Vec3& xi) {
+        const auto c = SE2::exp(xi).coeffs();
+        const R w = R(xi(2));
+        // |V v| shrinks to 0 at w = 2 pi k: the translation against max(|t|, |v|), as SE3's.
+        const V2R t = ref_se2_v(w, V2R{R(xi(0)), R(xi(1))});
+        R d = 0, sc = 0;
+        for (size_t i = 0; i < 2; ++i) {
+          d = std::max(d, R(boost::multiprecision::abs(R(c[2 + Eigen::Index(i)]) - t[i])));
+          sc = std::max({sc, R(boost::multiprecision::abs(t[i])),
+                         R(boost::multiprecision::abs(R(xi(Eigen::Index(i)))))});
+        }
+        const double et = static_cast<double>(d / (sc * eps_r<T>()));
+        return std::max(ulp_err<T>(V2R{R(c[0]), R(c[1])}, V2R{cos(w), sin(w)}), et);
+      },
+      [&](const Vec3& xi) { return fmt_w(xi(2)); });
+}
 
 // ---------------------------------------------------------------------------------------------
 // rigid::batch: exp and log over arrays (one call per region), against the same references.
 // ---------------------------------------------------------------------------------------------
 #if RIGID_ACCURACY_HAVE_BATCH
-  template <class T>
-  void batch_rows(Table & tab, Rng & g) {
-    using Mat = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
-    using Vec = rigid::Vector3<T>;
-    using Quat = rigid::Quaternion<T>;
-    using Vec6 = rigid::Vector6<T>;
-    const char* s = scalar_name<T>();
-    const int n = 160;
-    auto regions = angle_regions<T>(true);
-    regions.push_back({"large |w| in [pi, 30]", [](Rng& r) { return R(uniform(r, 3.1416, 30)); }});
-    auto random_v = [](Rng& r) {
-      return Vec(static_cast<T>(uniform(r, -1, 1)), static_cast<T>(uniform(r, -1, 1)),
-                 static_cast<T>(uniform(r, -1, 1)));
+template <class T>
+void batch_rows(Table& tab, Rng& g) {
+  using Mat = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vec = rigid::Vector3<T>;
+  using Quat = rigid::Quaternion<T>;
+  using Vec6 = rigid::Vector6<T>;
+  const char* s = scalar_name<T>();
+  const int n = 160;
+  auto regions = angle_regions<T>(true);
+  regions.push_back({"large |w| in [pi, 30]", [](Rng& r) { return R(uniform(r, 3.1416, 30)); }});
+  auto random_v = [](Rng& r) {
+    return Vec(static_cast<T>(uniform(r, -1, 1)), static_cast<T>(uniform(r, -1, 1)),
+               static_cast<T>(uniform(r, -1, 1)));
+  };
+  for (const auto& reg : regions) {
+    const bool exact_pi = reg.name == "|w| = pi (exactly)";
+    const bool large = reg.name.rfind("large", 0) == 0;
+    // Bounds and reasons as the scalar rows.
+    const bool near_pi = reg.name.rfind("|w| = pi", 0) == 0;
+    const double exp_bound = large ? 24 : 4;
+    const char* exp_note = large ? "|w| > pi: as SO3::exp (the rounding of |w| in T shifts the "
+                                   "half angle by up to 0.63 eps |w|)"
+                                 : "";
+    tab.measure_batch(
+        "batch::exp<SO3>", s, reg.name, n, g,
+        [&](Rng& r) { return vector_of_norm<T>(r, reg.angle(r)); },
+        [](const std::vector<Vec>& in) {
+          Mat w(3, Eigen::Index(in.size())), q(4, Eigen::Index(in.size()));
+          for (size_t i = 0; i < in.size(); ++i) w.col(Eigen::Index(i)) = in[i];
+          rigid::batch::exp<rigid::SO3<T>>(w, q);
+          std::vector<double> e;
+          for (size_t i = 0; i < in.size(); ++i)
+            e.push_back(ulp_err_q<T>(to_r(rigid::Vector4<T>(q.col(Eigen::Index(i)))),
+                                     ref_exp(to_r(in[i]))));
+          return e;
+        },
+        [](const Vec& w) { return fmt_norm<T>(w); }, exp_bound, exp_note);
+    tab.measure_batch(
+        "batch::exp<SE3>", s, reg.name, n, g,
+        [&](Rng& r) {
+          Vec6 xi;  // by halves: the comma initializer trips GCC 12's -Warray-bounds at -O3
+          xi.template head<3>() = random_v(r);
+          xi.template tail<3>() = vector_of_norm<T>(r, reg.angle(r));
+          return xi;
+        },
+        [](const std::vector<Vec6>& in) {
+          Mat xi(6, Eigen::Index(in.size())), x(7, Eigen::Index(in.size()));
+          for (size_t i = 0; i < in.size(); ++i) xi.col(Eigen::Index(i)) = in[i];
+          rigid::batch::exp<rigid::SE3<T>>(xi, x);
+          std::vector<double> e;
+          for (size_t i = 0; i < in.size(); ++i) {
+            const auto c = x.col(Eigen::Index(i));
+            const V3 v = to_r(Vec(in[i].template head<3>()));
+            const V3 w = to_r(Vec(in[i].template tail<3>()));
+            const Q4 q = {R(c[0]), R(c[1]), R(c[2]), R(c[3])};
+            const V3 t = {R(c[4]), R(c[5]), R(c[6])};
+            e.push_back(se3_exp_err<T>(q, t, v, w));
+          }
+          return e;
+        },
+        [](const Vec6& xi) { return fmt_norm<T>(Vec(xi.template tail<3>())); },
+        large ? 24 : (near_pi ? 6 : 4), large ? exp_note : (near_pi ? kSe3ExpNearPiNote : ""));
+    if (large) continue;  // log: |w| <= pi
+    auto qgen = [&](Rng& r) {
+      Quat q = quaternion_of_angle<T>(r, reg.angle(r));
+      if (exact_pi) q.w() = T(0);
+      return q;
     };
-    for (const auto& reg : regions) {
-      const bool exact_pi = reg.name == "|w| = pi (exactly)";
-      const bool large = reg.name.rfind("large", 0) == 0;
-      // Bounds and reasons as the scalar rows.
-      const bool near_pi = reg.name.rfind("|w| = pi", 0) == 0;
-      const double exp_bound = large ? 24 : 4;
-      const char* exp_note = large ? "|w| > pi: as SO3::exp (the rounding of |w| in T shifts the "
-                                     "half angle by up to 0.63 eps |w|)"
-                                   : "";
-      tab.measure_batch(
-          "batch::exp<SO3>", s, reg.name, n, g,
-          [&](Rng& r) { return vector_of_norm<T>(r, reg.angle(r)); },
-          [](const std::vector<Vec>& in) {
-            Mat w(3, Eigen::Index(in.size())), q(4, Eigen::Index(in.size()));
-            for (size_t i = 0; i < in.size(); ++i) w.col(Eigen::Index(i)) = in[i];
-            rigid::batch::exp<rigid::SO3<T>>(w, q);
-            std::vector<double> e;
-            for (size_t i = 0; i < in.size(); ++i)
-              e.push_back(ulp_err_q<T>(to_r(rigid::Vector4<T>(q.col(Eigen::Index(i)))),
-                                       ref_exp(to_r(in[i]))));
-            return e;
-          },
-          [](const Vec& w) { return fmt_norm<T>(w); }, exp_bound, exp_note);
-      tab.measure_batch(
-          "batch::exp<SE3>", s, reg.name, n, g,
-          [&](Rng& r) {
-            Vec6 xi;  // by halves: the comma initializer trips GCC 12's -Warray-bounds at -O3
-            xi.template head<3>() = random_v(r);
-            xi.template tail<3>() = vector_of_norm<T>(r, reg.angle(r));
-            return xi;
-          },
-          [](const std::vector<Vec6>& in) {
-            Mat xi(6, Eigen::Index(in.size())), x(7, Eigen::Index(in.size()));
-            for (size_t i = 0; i < in.size(); ++i) xi.col(Eigen::Index(i)) = in[i];
-            rigid::batch::exp<rigid::SE3<T>>(xi, x);
-            std::vector<double> e;
-            for (size_t i = 0; i < in.size(); ++i) {
-              const auto c = x.col(Eigen::Index(i));
-              const V3 v = to_r(Vec(in[i].template head<3>()));
-              const V3 w = to_r(Vec(in[i].template tail<3>()));
-              const Q4 q = {R(c[0]), R(c[1]), R(c[2]), R(c[3])};
-              const V3 t = {R(c[4]), R(c[5]), R(c[6])};
-              e.push_back(se3_exp_err<T>(q, t, v, w));
-            }
-            return e;
-          },
-          [](const Vec6& xi) { return fmt_norm<T>(Vec(xi.template tail<3>())); },
-          large ? 24 : (near_pi ? 6 : 4), large ? exp_note : (near_pi ? kSe3ExpNearPiNote : ""));
-      if (large) continue;  // log: |w| <= pi
-      auto qgen = [&](Rng& r) {
-        Quat q = quaternion_of_angle<T>(r, reg.angle(r));
-        if (exact_pi) q.w() = T(0);
+    tab.measure_batch(
+        "batch::log<SO3>", s, reg.name, n, g, qgen,
+        [](const std::vector<Quat>& in) {
+          Mat q(4, Eigen::Index(in.size())), w(3, Eigen::Index(in.size()));
+          for (size_t i = 0; i < in.size(); ++i) q.col(Eigen::Index(i)) = in[i].xyzw();
+          rigid::batch::log<rigid::SO3<T>>(q, w);
+          std::vector<double> e;
+          for (size_t i = 0; i < in.size(); ++i)
+            e.push_back(ulp_err<T>(to_r(Vec(w.col(Eigen::Index(i)))), ref_log(to_r(in[i]))));
+          return e;
+        },
+        [](const Quat& q) { return fmt_quat(q); });
+    tab.measure_batch(
+        "batch::log<SE3>", s, reg.name, n, g,
+        [&](Rng& r) {
+          const Quat q = qgen(r);
+          Eigen::Matrix<T, 7, 1> c;
+          c << q.xyzw(), random_v(r);
+          return c;
+        },
+        [](const std::vector<Eigen::Matrix<T, 7, 1>>& in) {
+          Mat x(7, Eigen::Index(in.size())), xi(6, Eigen::Index(in.size()));
+          for (size_t i = 0; i < in.size(); ++i) x.col(Eigen::Index(i)) = in[i];
+          rigid::batch::log<rigid::SE3<T>>(x, xi);
+          std::vector<double> e;
+          for (size_t i = 0; i < in.size(); ++i) {
+            const auto& c = in[i];
+            const Q4 q = {R(c[0]), R(c[1]), R(c[2]), R(c[3])};
+            const V3 t = {R(c[4]), R(c[5]), R(c[6])};
+            const V3 w = ref_log(q);
+            const V3 v = mulv(ref_jl_inv(w), t);
+            const auto y = xi.col(Eigen::Index(i));
+            e.push_back(std::max(ulp_err<T>(to_r(Vec(y.template tail<3>())), w),
+                                 ulp_err<T>(to_r(Vec(y.template head<3>())), v)));
+          }
+          return e;
+        },
+        [](const Eigen::Matrix<T, 7, 1>& c) {
+          return fmt_quat(Quat::from_xyzw(c[0], c[1], c[2], c[3]));
+        });
+  }
+}
+#endif
+
+// ---------------------------------------------------------------------------------------------
+// Euler angles: the 12 sequences, four directions each.
+// ---------------------------------------------------------------------------------------------
+template <class T, int A0, int A1, int A2>
+void euler_rows(Table& tab, Rng& g) {
+  using E = rigid::Euler<T, A0, A1, A2>;
+  using Vec = rigid::Vector3<T>;
+  using Quat = rigid::Quaternion<T>;
+  const char* s = scalar_name<T>();
+  const std::string seq = E::name();
+  constexpr bool proper = E::is_proper;
+  const int n = 32;
+  const double p = 3.14159265358979323846;
+
+  auto ref_matrix = [](const Vec& a) {
+    return mul(mul(elem_matrix(A0, R(a[0])), elem_matrix(A1, R(a[1]))), elem_matrix(A2, R(a[2])));
+  };
+  auto ref_quat = [](const Vec& a) {
+    return qmul(qmul(elem_quat(A0, R(a[0])), elem_quat(A1, R(a[1]))), elem_quat(A2, R(a[2])));
+  };
+  // The returned angles must be principal; at the lock (as the library tests it) ga = 0.
+  auto principal = [&](const E& e) {
+    const T pt = rigid::pi<T>();
+    const auto& a = e.angles();
+    if (!(a[0] > -pt && a[0] <= pt && a[2] > -pt && a[2] <= pt)) return false;
+    if (proper ? !(a[1] >= T(0) && a[1] <= pt) : !(a[1] >= -pt / 2 && a[1] <= pt / 2)) return false;
+    if (e.is_gimbal_locked() && a[2] != T(0)) return false;
+    return true;
+  };
+
+  struct Reg {
+    std::string name;
+    std::function<double(Rng&)> middle;
+  };
+  // The lock: be = +-pi/2 (Tait-Bryan) or 0, pi (proper); approached within [1e-12, 1e-3].
+  auto lock_value = [p](Rng& r) {
+    const bool hi = uniform(r, 0, 1) < 0.5;
+    return proper ? (hi ? p : 0.0) : (hi ? p / 2 : -p / 2);
+  };
+  const std::vector<Reg> regs = {
+      {"generic",
+       [p](Rng& r) {
+         return proper ? uniform(r, 1e-3, p - 1e-3) : uniform(r, -p / 2 + 1e-3, p / 2 - 1e-3);
+       }},
+      {"lock +- [1e-12, 1e-3]",
+       [lock_value](Rng& r) {
+         const double d = log_uniform(r, 1e-12, 1e-3) * (uniform(r, 0, 1) < 0.5 ? -1 : 1);
+         return lock_value(r) + d;
+       }},
+      {"at the lock (be rounded)", [lock_value](Rng& r) { return lock_value(r); }},
+  };
+  // Documented bounds of the angle extraction, measured by the rebuilt rotation.
+  const char* rebuild_note =
+      "Euler matrix->angles, by the rebuilt matrix: the returned angles are themselves "
+      "rounded to T (up to eps pi/2 each), which moves the rebuilt matrix by up to 4.7 ulp "
+      "with a perfect algorithm; bound 8";
+  const char* lock_matrix_note =
+      "Euler matrix->angles near the lock: within lock_tolerance (|cos be| or |sin be| <= "
+      "4 eps) the principal solution sets ga = 0 (documented), which moves the rotation by up "
+      "to 2 |sin be| <= 8 ulp on top of the 8 above: bound 16";
+  const char* lock_quat_note =
+      "Euler quaternion->angles near the lock: within lock_tolerance the principal solution "
+      "sets ga = 0 (documented), which moves the quaternion by up to |sin be| <= 4 ulp on "
+      "top of the rounding of the angles (2.4 ulp): bound 10";
+  for (size_t ri = 0; ri < regs.size(); ++ri) {
+    const auto& reg = regs[ri];
+    const bool near_lock = ri == 1;
+    auto gen = [&](Rng& r) {
+      return Vec(static_cast<T>(uniform(r, -p, p)), static_cast<T>(reg.middle(r)),
+                 static_cast<T>(uniform(r, -p, p)));
+    };
+    auto desc = [seq](const Vec& a) {
+      return seq + " (" + fmt_angle(double(a[0])) + ", " + fmt_angle(double(a[1])) + ", " +
+             fmt_angle(double(a[2])) + ")";
+    };
+    tab.measure(
+        "Euler angles->matrix" + (tab.verbose ? " " + seq : ""), s, reg.name, n, g, gen,
+        [&](const Vec& a) { return ulp_err<T>(to_r(E(a).matrix()), ref_matrix(a)); }, desc);
+    tab.measure(
+        "Euler angles->quaternion" + (tab.verbose ? " " + seq : ""), s, reg.name, n, g, gen,
+        [&](const Vec& a) { return ulp_err<T>(to_r(E(a).to_quaternion()), ref_quat(a)); }, desc);
+    // matrix -> angles: the input is the exact matrix of the angles, rounded to T.
+    tab.measure(
+        "Euler matrix->angles" + (tab.verbose ? " " + seq : ""), s, reg.name, n, g,
+        [&](Rng& r) { return to_t<T>(ref_matrix(gen(r))); },
+        [&](const rigid::Matrix3<T>& m) {
+          const E e = E::from_matrix(m);
+          if (!principal(e)) return kInf;
+          return ulp_err<T>(ref_matrix(e.angles()), nearest_rotation(to_r(m)));
+        },
+        [&](const rigid::Matrix3<T>& m) { return desc(E::from_matrix(m).angles()) + " (out)"; },
+        near_lock ? 16 : 8, near_lock ? lock_matrix_note : rebuild_note);
+    tab.measure(
+        "Euler quaternion->angles" + (tab.verbose ? " " + seq : ""), s, reg.name, n, g,
+        [&](Rng& r) { return to_t<T>(ref_quat(gen(r))); },
+        [&](const Quat& q) {
+          const E e = E::from_quaternion(q);
+          if (!principal(e)) return kInf;
+          return ulp_err_q<T>(ref_quat(e.angles()), qnormalized(to_r(q)));
+        },
+        [&](const Quat& q) { return desc(E::from_quaternion(q).angles()) + " (out)"; },
+        near_lock ? 10 : 4, near_lock ? lock_quat_note : "");
+  }
+  // quaternion -> angles for half turns: w in [1e-12, 1e-4] and w = 0.
+  tab.measure(
+      "Euler quaternion->angles" + (tab.verbose ? " " + seq : ""), s, "q.w -> 0 (half turns)", n, g,
+      [](Rng& r) {
+        Quat q = quaternion_of_angle<T>(r, pi_r() - R(log_uniform(r, 2e-12, 2e-4)));
+        if (uniform(r, 0, 1) < 0.25) q.w() = T(0);
         return q;
-      };
+      },
+      [&](const Quat& q) {
+        const E e = E::from_quaternion(q);
+        if (!principal(e)) return kInf;
+        return ulp_err_q<T>(ref_quat(e.angles()), qnormalized(to_r(q)));
+      },
+      [&](const Quat& q) { return fmt_quat(q) + " " + seq; });
+  // quaternion -> angles for tiny and huge norms (any non-zero finite norm is accepted).
+  tab.measure(
+      "Euler quaternion->angles" + (tab.verbose ? " " + seq : ""), s,
+      std::is_same_v<T, float> ? "|q| in {1e-36, 1e-40, 1e37}" : "|q| in {1e-300, 1e-310, 1e300}",
+      n, g,
+      [](Rng& r) {
+        const double k = uniform(r, 0, 3);
+        const bool f = std::is_same_v<T, float>;
+        const T sc =
+            k < 1 ? T(f ? 1e-36 : 1e-300) : (k < 2 ? T(f ? 1e-40 : 1e-310) : T(f ? 1e37 : 1e300));
+        return random_quaternion<T>(r) * sc;
+      },
+      [&](const Quat& q) {
+        const E e = E::from_quaternion(q);
+        if (!principal(e)) return kInf;
+        return ulp_err_q<T>(ref_quat(e.angles()), qnormalized(to_r(q)));
+      },
+      [&](const Quat& q) { return fmt_quat(q) + " " + seq; });
+}
+
+// Small Euler angles, measured relatively: quaternion -> angles must return a small angle to a
+// few ulp of itself (the absolute measure of the rows above cannot see a lost digit of a 1e-12
+// angle). All three angles are of one magnitude, |a| log-uniform in [m, 2 m) with random signs
+// (where they differ by orders of magnitude the rounded quaternion does not carry the smaller
+// ones); the input is their quaternion rounded to T, the reference the exact angles of that
+// rounded quaternion by closed forms on its matrix in R. Error per angle: |y - r| / (eps |r|).
+// Proper sequences are at the lock for tiny be: there the returned first angle is measured
+// against al + ga of the reference, and ga must be 0.
+template <class T>
+std::vector<double> small_angle_magnitudes() {
+  if (std::is_same_v<T, float>) return {1e-36, 1e-20, 1e-8, 1e-4};
+  return {1e-300, 1e-20, 1e-8, 1e-4};
+}
+
+// The principal angles (al, be, ga) of the rotation matrix m (row-major) for the sequence
+// A0-A1-A2, by the textbook closed forms: Tait-Bryan be = atan2(e R_ik, hypot(R_ii, R_ij)),
+// ga = atan2(-e R_ij, R_ii), al = atan2(-e R_jk, R_kk); proper be = atan2(hypot(R_ij, R_ik),
+// R_ii), ga = atan2(R_ij, e R_ik), al = atan2(R_ji, -e R_ki). Proper sequences also give
+// al + ga = atan2(e (R_kj - R_jk), R_jj + R_kk) as a fourth entry (0 for Tait-Bryan): the
+// angle that stays determined at the lock, where al and ga are each of size pi.
+template <int A0, int A1, int A2>
+std::array<R, 4> ref_euler_angles(const M3& m) {
+  using boost::multiprecision::atan2;
+  using boost::multiprecision::sqrt;
+  constexpr int i = A0, j = A1, k = 3 - A0 - A1;
+  const R e = (j == (i + 1) % 3) ? R(1) : R(-1);
+  auto at = [&](int r, int c) { return m[size_t(3 * r + c)]; };
+  if (A0 == A2) {
+    return {atan2(at(j, i), -e * at(k, i)), atan2(sqrt(sq(at(i, j)) + sq(at(i, k))), at(i, i)),
+            atan2(at(i, j), e * at(i, k)), atan2(e * (at(k, j) - at(j, k)), at(j, j) + at(k, k))};
+  }
+  return {atan2(-e * at(j, k), at(k, k)), atan2(e * at(i, k), sqrt(sq(at(i, i)) + sq(at(i, j)))),
+          atan2(-e * at(i, j), at(i, i)), R(0)};
+}
+
+double rel_ulp(double eps, const R& y, const R& r) {
+  using boost::multiprecision::abs;
+  if (r == 0) return y == 0 ? 0 : kInf;
+  const double e = static_cast<double>(abs(y - r) / (abs(r) * R(eps)));
+  return std::isnan(e) ? kInf : e;
+}
+
+// Relative errors (middle, outer) of the angles a returned for the quaternion q.
+template <class E>
+std::array<double, 2> small_angle_errors(const rigid::Vector3<typename E::Scalar>& a,
+                                         const rigid::Quaternion<typename E::Scalar>& q) {
+  using T = typename E::Scalar;
+  const double eps = double(std::numeric_limits<T>::epsilon());
+  const auto r = ref_euler_angles<E::axis0, E::axis1, E::axis2>(matrix_of(to_r(q)));
+  const double mid = rel_ulp(eps, R(a[1]), r[1]);
+  const E e(a);
+  if (E::is_proper && e.is_gimbal_locked())
+    return {mid, a[2] == T(0) ? rel_ulp(eps, R(a[0]), r[3]) : kInf};
+  return {mid, std::max(rel_ulp(eps, R(a[0]), r[0]), rel_ulp(eps, R(a[2]), r[2]))};
+}
+
+template <class T, int A0, int A1, int A2>
+void euler_small_angle_rows(Table& tab, Rng& g) {
+  using E = rigid::Euler<T, A0, A1, A2>;
+  using Quat = rigid::Quaternion<T>;
+  const char* s = scalar_name<T>();
+  const std::string seq = E::name();
+  const int n = 32;
+  for (double m : small_angle_magnitudes<T>()) {
+    const std::string region = "|angles| in [" + fmt(m) + ", " + fmt(2 * m) + ")";
+    auto gen = [m](Rng& r) {
+      std::array<R, 3> a;
+      for (auto& x : a) x = R(log_uniform(r, m, 2 * m) * (uniform(r, 0, 1) < 0.5 ? -1 : 1));
+      return to_t<T>(qmul(qmul(elem_quat(A0, a[0]), elem_quat(A1, a[1])), elem_quat(A2, a[2])));
+    };
+    auto desc = [seq](const Quat& q) { return fmt_quat(q) + " " + seq; };
+    const std::string v = tab.verbose ? " " + seq : "";
+    for (int part = 0; part < 2; ++part) {
+      const std::string what = part == 0 ? "middle" : "outer";
+      tab.measure(
+          "Euler q->angles " + what + ", rel" + v, s, region, n, g, gen,
+          [&](const Quat& q) {
+            const auto e = small_angle_errors<E>(E::from_quaternion(q).angles(), q);
+            const auto f =
+                small_angle_errors<E>(E::from_so3(rigid::SO3<T>::from_quaternion(q)).angles(), q);
+            return std::max(e[size_t(part)], f[size_t(part)]);
+          },
+          desc);
+#if RIGID_ACCURACY_HAVE_BATCH
       tab.measure_batch(
-          "batch::log<SO3>", s, reg.name, n, g, qgen,
-          [](const std::vector<Quat>& in) {
-            Mat q(4, Eigen::Index(in.size())), w(3, Eigen::Index(in.size()));
+          "batch Euler q->angles " + what + ", rel" + v, s, region, n, g, gen,
+          [&](const std::vector<Quat>& in) {
+            using Mat = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+            Mat q(4, Eigen::Index(in.size())), a(3, Eigen::Index(in.size()));
             for (size_t i = 0; i < in.size(); ++i) q.col(Eigen::Index(i)) = in[i].xyzw();
-            rigid::batch::log<rigid::SO3<T>>(q, w);
+            rigid::batch::from_quaternion<E>(q, a);
             std::vector<double> e;
             for (size_t i = 0; i < in.size(); ++i)
-              e.push_back(ulp_err<T>(to_r(Vec(w.col(Eigen::Index(i)))), ref_log(to_r(in[i]))));
+              e.push_back(small_angle_errors<E>(rigid::Vector3<T>(a.col(Eigen::Index(i))),
+                                                in[i])[size_t(part)]);
             return e;
           },
-          [](const Quat& q) { return fmt_quat(q); });
-      tab.measure_batch(
-          "batch::log<SE3>", s, reg.name, n, g,
-          [&](Rng& r) {
-            const Quat q = qgen(r);
-            Eigen::Matrix<T, 7, 1> c;
-            c << q.xyzw(), random_v(r);
-            return c;
-          },
-          [](const std::vector<Eigen::Matrix<T, 7, 1>>& in) {
-            Mat x(7, Eigen::Index(in.size())), xi(6, Eigen::Index(in.size()));
-            for (size_t i = 0; i < in.size(); ++i) x.col(Eigen::Index(i)) = in[i];
-            rigid::batch::log<rigid::SE3<T>>(x, xi);
-            std::vector<double> e;
-            for (size_t i = 0; i < in.size(); ++i) {
-              const auto& c = in[i];
-              const Q4 q = {R(c[0]), R(c[1]), R(c[2]), R(c[3])};
-              const V3 t = {R(c[4]), R(c[5]), R(c[6])};
-              const V3 w = ref_log(q);
-              const V3 v = mulv(ref_jl_inv(w), t);
-              const auto y = xi.col(Eigen::Index(i));
-              e.push_back(std::max(ulp_err<T>(to_r(Vec(y.template tail<3>())), w),
-                                   ulp_err<T>(to_r(Vec(y.template head<3>())), v)));
-            }
-            return e;
-          },
-          [](const Eigen::Matrix<T, 7, 1>& c) {
-            return fmt_quat(Quat::from_xyzw(c[0], c[1], c[2], c[3]));
-          });
-    }
-  }
+          desc);
 #endif
-
-  // ---------------------------------------------------------------------------------------------
-  // Euler angles: the 12 sequences, four directions each.
-  // ---------------------------------------------------------------------------------------------
-  template <class T, int A0, int A1, int A2>
-  void euler_rows(Table & tab, Rng & g) {
-    using E = rigid::Euler<T, A0, A1, A2>;
-    using Vec = rigid::Vector3<T>;
-    using Quat = rigid::Quaternion<T>;
-    const char* s = scalar_name<T>();
-    const std::string seq = E::name();
-    constexpr bool proper = E::is_proper;
-    const int n = 32;
-    const double p = 3.14159265358979323846;
-
-    auto ref_matrix = [](const Vec& a) {
-      return mul(mul(elem_matrix(A0, R(a[0])), elem_matrix(A1, R(a[1]))), elem_matrix(A2, R(a[2])));
-    };
-    auto ref_quat = [](const Vec& a) {
-      return qmul(qmul(elem_quat(A0, R(a[0])), elem_quat(A1, R(a[1]))), elem_quat(A2, R(a[2])));
-    };
-    // The returned angles must be principal; at the lock (as the library tests it) ga = 0.
-    auto principal = [&](const E& e) {
-      const T pt = rigid::pi<T>();
-      const auto& a = e.angles();
-      if (!(a[0] > -pt && a[0] <= pt && a[2] > -pt && a[2] <= pt)) return false;
-      if (proper ? !(a[1] >= T(0) && a[1] <= pt) : !(a[1] >= -pt / 2 && a[1] <= pt / 2))
-        return false;
-      if (e.is_gimbal_locked() && a[2] != T(0)) return false;
-      return true;
-    };
-
-    struct Reg {
-      std::string name;
-      std::function<double(Rng&)> middle;
-    };
-    // The lock: be = +-pi/2 (Tait-Bryan) or 0, pi (proper); approached within [1e-12, 1e-3].
-    auto lock_value = [p](Rng& r) {
-      const bool hi = uniform(r, 0, 1) < 0.5;
-      return proper ? (hi ? p : 0.0) : (hi ? p / 2 : -p / 2);
-    };
-    const std::vector<Reg> regs = {
-        {"generic",
-         [p](Rng& r) {
-           return proper ? uniform(r, 1e-3, p - 1e-3) : uniform(r, -p / 2 + 1e-3, p / 2 - 1e-3);
-         }},
-        {"lock +- [1e-12, 1e-3]",
-         [lock_value](Rng& r) {
-           const double d = log_uniform(r, 1e-12, 1e-3) * (uniform(r, 0, 1) < 0.5 ? -1 : 1);
-           return lock_value(r) + d;
-         }},
-        {"at the lock (be rounded)", [lock_value](Rng& r) { return lock_value(r); }},
-    };
-    // Documented bounds of the angle extraction, measured by the rebuilt rotation.
-    const char* rebuild_note =
-        "Euler matrix->angles, by the rebuilt matrix: the returned angles are themselves "
-        "rounded to T (up to eps pi/2 each), which moves the rebuilt matrix by up to 4.7 ulp "
-        "with a perfect algorithm; bound 8";
-    const char* lock_matrix_note =
-        "Euler matrix->angles near the lock: within lock_tolerance (|cos be| or |sin be| <= "
-        "4 eps) the principal solution sets ga = 0 (documented), which moves the rotation by up "
-        "to 2 |sin be| <= 8 ulp on top of the 8 above: bound 16";
-    const char* lock_quat_note =
-        "Euler quaternion->angles near the lock: within lock_tolerance the principal solution "
-        "sets ga = 0 (documented), which moves the quaternion by up to |sin be| <= 4 ulp on "
-        "top of the rounding of the angles (2.4 ulp): bound 10";
-    for (size_t ri = 0; ri < regs.size(); ++ri) {
-      const auto& reg = regs[ri];
-      const bool near_lock = ri == 1;
-      auto gen = [&](Rng& r) {
-        return Vec(static_cast<T>(uniform(r, -p, p)), static_cast<T>(reg.middle(r)),
-                   static_cast<T>(uniform(r, -p, p)));
-      };
-      auto desc = [seq](const Vec& a) {
-        return seq + " (" + fmt_angle(double(a[0])) + ", " + fmt_angle(double(a[1])) + ", " +
-               fmt_angle(double(a[2])) + ")";
-      };
-      tab.measure(
-          "Euler angles->matrix" + (tab.verbose ? " " + seq : ""), s, reg.name, n, g, gen,
-          [&](const Vec& a) { return ulp_err<T>(to_r(E(a).matrix()), ref_matrix(a)); }, desc);
-      tab.measure(
-          "Euler angles->quaternion" + (tab.verbose ? " " + seq : ""), s, reg.name, n, g, gen,
-          [&](const Vec& a) { return ulp_err<T>(to_r(E(a).to_quaternion()), ref_quat(a)); }, desc);
-      // matrix -> angles: the input is the exact matrix of the angles, rounded to T.
-      tab.measure(
-          "Euler matrix->angles" + (tab.verbose ? " " + seq : ""), s, reg.name, n, g,
-          [&](Rng& r) { return to_t<T>(ref_matrix(gen(r))); },
-          [&](const rigid::Matrix3<T>& m) {
-            const E e = E::from_matrix(m);
-            if (!principal(e)) return kInf;
-            return ulp_err<T>(ref_matrix(e.angles()), nearest_rotation(to_r(m)));
-          },
-          [&](const rigid::Matrix3<T>& m) { return desc(E::from_matrix(m).angles()) + " (out)"; },
-          near_lock ? 16 : 8, near_lock ? lock_matrix_note : rebuild_note);
-      tab.measure(
-          "Euler quaternion->angles" + (tab.verbose ? " " + seq : ""), s, reg.name, n, g,
-          [&](Rng& r) { return to_t<T>(ref_quat(gen(r))); },
-          [&](const Quat& q) {
-            const E e = E::from_quaternion(q);
-            if (!principal(e)) return kInf;
-            return ulp_err_q<T>(ref_quat(e.angles()), qnormalized(to_r(q)));
-          },
-          [&](const Quat& q) { return desc(E::from_quaternion(q).angles()) + " (out)"; },
-          near_lock ? 10 : 4, near_lock ? lock_quat_note : "");
     }
-    // quaternion -> angles for half turns: w in [1e-12, 1e-4] and w = 0.
-    tab.measure(
-        "Euler quaternion->angles" + (tab.verbose ? " " + seq : ""), s, "q.w -> 0 (half turns)", n,
-        g,
-        [](Rng& r) {
-          Quat q = quaternion_of_angle<T>(r, pi_r() - R(log_uniform(r, 2e-12, 2e-4)));
-          if (uniform(r, 0, 1) < 0.25) q.w() = T(0);
-          return q;
-        },
-        [&](const Quat& q) {
-          const E e = E::from_quaternion(q);
-          if (!principal(e)) return kInf;
-          return ulp_err_q<T>(ref_quat(e.angles()), qnormalized(to_r(q)));
-        },
-        [&](const Quat& q) { return fmt_quat(q) + " " + seq; });
-    // quaternion -> angles for tiny and huge norms (any non-zero finite norm is accepted).
-    tab.measure(
-        "Euler quaternion->angles" + (tab.verbose ? " " + seq : ""), s,
-        std::is_same_v<T, float> ? "|q| in {1e-36, 1e-40, 1e37}" : "|q| in {1e-300, 1e-310, 1e300}",
-        n, g,
-        [](Rng& r) {
-          const double k = uniform(r, 0, 3);
-          const bool f = std::is_same_v<T, float>;
-          const T sc =
-              k < 1 ? T(f ? 1e-36 : 1e-300) : (k < 2 ? T(f ? 1e-40 : 1e-310) : T(f ? 1e37 : 1e300));
-          return random_quaternion<T>(r) * sc;
-        },
-        [&](const Quat& q) {
-          const E e = E::from_quaternion(q);
-          if (!principal(e)) return kInf;
-          return ulp_err_q<T>(ref_quat(e.angles()), qnormalized(to_r(q)));
-        },
-        [&](const Quat& q) { return fmt_quat(q) + " " + seq; });
   }
+}
 
-  // Small Euler angles, measured relatively: quaternion -> angles must return a small angle to a
-  // few ulp of itself (the absolute measure of the rows above cannot see a lost digit of a 1e-12
-  // angle). All three angles are of one magnitude, |a| log-uniform in [m, 2 m) with random signs
-  // (where they differ by orders of magnitude the rounded quaternion does not carry the smaller
-  // ones); the input is their quaternion rounded to T, the reference the exact angles of that
-  // rounded quaternion by closed forms on its matrix in R. Error per angle: |y - r| / (eps |r|).
-  // Proper sequences are at the lock for tiny be: there the returned first angle is measured
-  // against al + ga of the reference, and ga must be 0.
-  template <class T>
-  std::vector<double> small_angle_magnitudes() {
-    if (std::is_same_v<T, float>) return {1e-36, 1e-20, 1e-8, 1e-4};
-    return {1e-300, 1e-20, 1e-8, 1e-4};
-  }
+// ---------------------------------------------------------------------------------------------
+// Reference self-check: rigid's precision-independent templates (closed forms without fixed-
+// degree series or long double constants) instantiated with R itself, against the
+// independent references above. Agreement to a few ulp of R (2^-112) shows that the
+// references and rigid's conventions are the same mathematics (axis order, signs, the
+// permutation P of the Euler sequences), independently of any rounding in double or float.
+// ---------------------------------------------------------------------------------------------
+constexpr double kSelfCheckBound = 16;  // ulp of R: a dozen roundings of R and one sin/cos each
+const char* const kSelfCheckNote =
+    "reference self-check in R = cpp_bin_float_quad (ulp of R, eps = 2^-112): rigid's "
+    "template instantiated with R vs the independent closed form; a dozen roundings of R";
 
-  // The principal angles (al, be, ga) of the rotation matrix m (row-major) for the sequence
-  // A0-A1-A2, by the textbook closed forms: Tait-Bryan be = atan2(e R_ik, hypot(R_ii, R_ij)),
-  // ga = atan2(-e R_ij, R_ii), al = atan2(-e R_jk, R_kk); proper be = atan2(hypot(R_ij, R_ik),
-  // R_ii), ga = atan2(R_ij, e R_ik), al = atan2(R_ji, -e R_ki). Proper sequences also give
-  // al + ga = atan2(e (R_kj - R_jk), R_jj + R_kk) as a fourth entry (0 for Tait-Bryan): the
-  // angle that stays determined at the lock, where al and ga are each of size pi.
-  template <int A0, int A1, int A2>
-  std::array<R, 4> ref_euler_angles(const M3& m) {
-    using boost::multiprecision::atan2;
-    using boost::multiprecision::sqrt;
-    constexpr int i = A0, j = A1, k = 3 - A0 - A1;
-    const R e = (j == (i + 1) % 3) ? R(1) : R(-1);
-    auto at = [&](int r, int c) { return m[size_t(3 * r + c)]; };
-    if (A0 == A2) {
-      return {atan2(at(j, i), -e * at(k, i)), atan2(sqrt(sq(at(i, j)) + sq(at(i, k))), at(i, i)),
-              atan2(at(i, j), e * at(i, k)), atan2(e * (at(k, j) - at(j, k)), at(j, j) + at(k, k))};
-    }
-    return {atan2(-e * at(j, k), at(k, k)), atan2(e * at(i, k), sqrt(sq(at(i, i)) + sq(at(i, j)))),
-            atan2(-e * at(i, j), at(i, i)), R(0)};
-  }
-
-  double rel_ulp(double eps, const R& y, const R& r) {
-    using boost::multiprecision::abs;
-    if (r == 0) return y == 0 ? 0 : kInf;
-    const double e = static_cast<double>(abs(y - r) / (abs(r) * R(eps)));
-    return std::isnan(e) ? kInf : e;
-  }
-
-  // Relative errors (middle, outer) of the angles a returned for the quaternion q.
-  template <class E>
-  std::array<double, 2> small_angle_errors(const rigid::Vector3<typename E::Scalar>& a,
-                                           const rigid::Quaternion<typename E::Scalar>& q) {
-    using T = typename E::Scalar;
-    const double eps = double(std::numeric_limits<T>::epsilon());
-    const auto r = ref_euler_angles<E::axis0, E::axis1, E::axis2>(matrix_of(to_r(q)));
-    const double mid = rel_ulp(eps, R(a[1]), r[1]);
+template <int A0, int A1, int A2>
+void euler_self_check(Table& tab, Rng& g, std::vector<double>& em, std::vector<double>& eq,
+                      std::string& worst_m, std::string& worst_q, double& wm, double& wq) {
+  using E = rigid::Euler<R, A0, A1, A2>;
+  const double p = 3.14159265358979323846;
+  for (int i = 0; i < tab.count(16); ++i) {
+    const rigid::Vector3<R> a(R(uniform(g, -p, p)), R(uniform(g, -p, p)), R(uniform(g, -p, p)));
+    const V3 ar = {a[0], a[1], a[2]};
+    const M3 m = mul(mul(elem_matrix(A0, ar[0]), elem_matrix(A1, ar[1])), elem_matrix(A2, ar[2]));
+    const Q4 q = qmul(qmul(elem_quat(A0, ar[0]), elem_quat(A1, ar[1])), elem_quat(A2, ar[2]));
     const E e(a);
-    if (E::is_proper && e.is_gimbal_locked())
-      return {mid, a[2] == T(0) ? rel_ulp(eps, R(a[0]), r[3]) : kInf};
-    return {mid, std::max(rel_ulp(eps, R(a[0]), r[0]), rel_ulp(eps, R(a[2]), r[2]))};
+    const double xm = ulp_err<R>(to_r(e.matrix()), m);
+    const double xq = ulp_err<R>(to_r(e.to_quaternion()), q);
+    em.push_back(xm);
+    eq.push_back(xq);
+    if (!(xm <= wm)) wm = xm, worst_m = std::string(E::name());
+    if (!(xq <= wq)) wq = xq, worst_q = std::string(E::name());
   }
+}
 
-  template <class T, int A0, int A1, int A2>
-  void euler_small_angle_rows(Table & tab, Rng & g) {
-    using E = rigid::Euler<T, A0, A1, A2>;
-    using Quat = rigid::Quaternion<T>;
-    const char* s = scalar_name<T>();
-    const std::string seq = E::name();
-    const int n = 32;
-    for (double m : small_angle_magnitudes<T>()) {
-      const std::string region = "|angles| in [" + fmt(m) + ", " + fmt(2 * m) + ")";
-      auto gen = [m](Rng& r) {
-        std::array<R, 3> a;
-        for (auto& x : a) x = R(log_uniform(r, m, 2 * m) * (uniform(r, 0, 1) < 0.5 ? -1 : 1));
-        return to_t<T>(qmul(qmul(elem_quat(A0, a[0]), elem_quat(A1, a[1])), elem_quat(A2, a[2])));
-      };
-      auto desc = [seq](const Quat& q) { return fmt_quat(q) + " " + seq; };
-      const std::string v = tab.verbose ? " " + seq : "";
-      for (int part = 0; part < 2; ++part) {
-        const std::string what = part == 0 ? "middle" : "outer";
-        tab.measure(
-            "Euler q->angles " + what + ", rel" + v, s, region, n, g, gen,
-            [&](const Quat& q) {
-              const auto e = small_angle_errors<E>(E::from_quaternion(q).angles(), q);
-              const auto f =
-                  small_angle_errors<E>(E::from_so3(rigid::SO3<T>::from_quaternion(q)).angles(), q);
-              return std::max(e[size_t(part)], f[size_t(part)]);
-            },
-            desc);
-#if RIGID_ACCURACY_HAVE_BATCH
-        tab.measure_batch(
-            "batch Euler q->angles " + what + ", rel" + v, s, region, n, g, gen,
-            [&](const std::vector<Quat>& in) {
-              using Mat = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
-              Mat q(4, Eigen::Index(in.size())), a(3, Eigen::Index(in.size()));
-              for (size_t i = 0; i < in.size(); ++i) q.col(Eigen::Index(i)) = in[i].xyzw();
-              rigid::batch::from_quaternion<E>(q, a);
-              std::vector<double> e;
-              for (size_t i = 0; i < in.size(); ++i)
-                e.push_back(small_angle_errors<E>(rigid::Vector3<T>(a.col(Eigen::Index(i))),
-                                                  in[i])[size_t(part)]);
-              return e;
-            },
-            desc);
-#endif
-      }
+void self_check_rows(Table& tab, Rng& g) {
+  using SO3 = rigid::SO3<R>;
+  using Quat = rigid::Quaternion<R>;
+  auto gen = [](Rng& r) {
+    std::normal_distribution<double> nd(0.0, 1.0);
+    const Q4 q = qnormalized({R(nd(r)), R(nd(r)), R(nd(r)), R(nd(r))});
+    return Quat::from_xyzw(q[0], q[1], q[2], q[3]);
+  };
+  tab.measure(
+      "self-check SO3<R>::matrix", "quad", "random rotations", 100, g, gen,
+      [](const Quat& q) {
+        return ulp_err<R>(to_r(SO3::from_quaternion_unchecked(q).matrix()), matrix_of(to_r(q)));
+      },
+      [](const Quat& q) { return fmt_quat(q); }, kSelfCheckBound, kSelfCheckNote);
+  tab.measure(
+      "self-check SO3<R>::from_matrix", "quad", "random rotations", 100, g, gen,
+      [](const Quat& q) {
+        const M3 m = matrix_of(to_r(q));
+        return ulp_err_q<R>(to_r(SO3::from_matrix_unchecked(to_t<R>(m)).coeffs()),
+                            quaternion_of(m));
+      },
+      [](const Quat& q) { return fmt_quat(q); }, kSelfCheckBound, kSelfCheckNote);
+  std::vector<double> em, eq;
+  std::string worst_m, worst_q;
+  double wm = -1, wq = -1;
+  euler_self_check<0, 1, 2>(tab, g, em, eq, worst_m, worst_q, wm, wq);
+  euler_self_check<0, 2, 1>(tab, g, em, eq, worst_m, worst_q, wm, wq);
+  euler_self_check<1, 0, 2>(tab, g, em, eq, worst_m, worst_q, wm, wq);
+  euler_self_check<1, 2, 0>(tab, g, em, eq, worst_m, worst_q, wm, wq);
+  euler_self_check<2, 0, 1>(tab, g, em, eq, worst_m, worst_q, wm, wq);
+  euler_self_check<2, 1, 0>(tab, g, em, eq, worst_m, worst_q, wm, wq);
+  euler_self_check<0, 1, 0>(tab, g, em, eq, worst_m, worst_q, wm, wq);
+  euler_self_check<0, 2, 0>(tab, g, em, eq, worst_m, worst_q, wm, wq);
+  euler_self_check<1, 0, 1>(tab, g, em, eq, worst_m, worst_q, wm, wq);
+  euler_self_check<1, 2, 1>(tab, g, em, eq, worst_m, worst_q, wm, wq);
+  euler_self_check<2, 0, 2>(tab, g, em, eq, worst_m, worst_q, wm, wq);
+  euler_self_check<2, 1, 2>(tab, g, em, eq, worst_m, worst_q, wm, wq);
+  tab.add("self-check Euler<R> angles->matrix", "quad", "12 sequences, random angles", em, worst_m,
+          kSelfCheckBound, kSelfCheckNote);
+  tab.add("self-check Euler<R> angles->quat", "quad", "12 sequences, random angles", eq, worst_q,
+          kSelfCheckBound, kSelfCheckNote);
+}
+
+// Merges the rows of the 12 sequences (same kernel, scalar, region) into one.
+void merge_rows(Table& tab, size_t first) {
+  std::vector<Row> merged;
+  for (size_t i = first; i < tab.rows.size(); ++i) {
+    const Row& r = tab.rows[i];
+    auto it = std::find_if(merged.begin(), merged.end(), [&](const Row& m) {
+      return m.kernel == r.kernel && m.scalar == r.scalar && m.region == r.region;
+    });
+    if (it == merged.end()) {
+      merged.push_back(r);
+      continue;
     }
+    // The merged row shows the largest of the per-sequence medians.
+    it->median = std::max(it->median, r.median);
+    it->samples += r.samples;
+    if (r.max > it->max) it->max = r.max, it->worst = r.worst;
   }
+  tab.rows.resize(first);
+  for (auto& m : merged) tab.rows.push_back(m);
+}
 
-  // ---------------------------------------------------------------------------------------------
-  // Reference self-check: rigid's precision-independent templates (closed forms without fixed-
-  // degree series or long double constants) instantiated with R itself, against the
-  // independent references above. Agreement to a few ulp of R (2^-112) shows that the
-  // references and rigid's conventions are the same mathematics (axis order, signs, the
-  // permutation P of the Euler sequences), independently of any rounding in double or float.
-  // ---------------------------------------------------------------------------------------------
-  constexpr double kSelfCheckBound = 16;  // ulp of R: a dozen roundings of R and one sin/cos each
-  const char* const kSelfCheckNote =
-      "reference self-check in R = cpp_bin_float_quad (ulp of R, eps = 2^-112): rigid's "
-      "template instantiated with R vs the independent closed form; a dozen roundings of R";
-
-  template <int A0, int A1, int A2>
-  void euler_self_check(Table & tab, Rng & g, std::vector<double> & em, std::vector<double> & eq,
-                        std::string & worst_m, std::string & worst_q, double& wm, double& wq) {
-    using E = rigid::Euler<R, A0, A1, A2>;
-    const double p = 3.14159265358979323846;
-    for (int i = 0; i < tab.count(16); ++i) {
-      const rigid::Vector3<R> a(R(uniform(g, -p, p)), R(uniform(g, -p, p)), R(uniform(g, -p, p)));
-      const V3 ar = {a[0], a[1], a[2]};
-      const M3 m = mul(mul(elem_matrix(A0, ar[0]), elem_matrix(A1, ar[1])), elem_matrix(A2, ar[2]));
-      const Q4 q = qmul(qmul(elem_quat(A0, ar[0]), elem_quat(A1, ar[1])), elem_quat(A2, ar[2]));
-      const E e(a);
-      const double xm = ulp_err<R>(to_r(e.matrix()), m);
-      const double xq = ulp_err<R>(to_r(e.to_quaternion()), q);
-      em.push_back(xm);
-      eq.push_back(xq);
-      if (!(xm <= wm)) wm = xm, worst_m = std::string(E::name());
-      if (!(xq <= wq)) wq = xq, worst_q = std::string(E::name());
-    }
-  }
-
-  void self_check_rows(Table & tab, Rng & g) {
-    using SO3 = rigid::SO3<R>;
-    using Quat = rigid::Quaternion<R>;
-    auto gen = [](Rng& r) {
-      std::normal_distribution<double> nd(0.0, 1.0);
-      const Q4 q = qnormalized({R(nd(r)), R(nd(r)), R(nd(r)), R(nd(r))});
-      return Quat::from_xyzw(q[0], q[1], q[2], q[3]);
-    };
-    tab.measure(
-        "self-check SO3<R>::matrix", "quad", "random rotations", 100, g, gen,
-        [](const Quat& q) {
-          return ulp_err<R>(to_r(SO3::from_quaternion_unchecked(q).matrix()), matrix_of(to_r(q)));
-        },
-        [](const Quat& q) { return fmt_quat(q); }, kSelfCheckBound, kSelfCheckNote);
-    tab.measure(
-        "self-check SO3<R>::from_matrix", "quad", "random rotations", 100, g, gen,
-        [](const Quat& q) {
-          const M3 m = matrix_of(to_r(q));
-          return ulp_err_q<R>(to_r(SO3::from_matrix_unchecked(to_t<R>(m)).coeffs()),
-                              quaternion_of(m));
-        },
-        [](const Quat& q) { return fmt_quat(q); }, kSelfCheckBound, kSelfCheckNote);
-    std::vector<double> em, eq;
-    std::string worst_m, worst_q;
-    double wm = -1, wq = -1;
-    euler_self_check<0, 1, 2>(tab, g, em, eq, worst_m, worst_q, wm, wq);
-    euler_self_check<0, 2, 1>(tab, g, em, eq, worst_m, worst_q, wm, wq);
-    euler_self_check<1, 0, 2>(tab, g, em, eq, worst_m, worst_q, wm, wq);
-    euler_self_check<1, 2, 0>(tab, g, em, eq, worst_m, worst_q, wm, wq);
-    euler_self_check<2, 0, 1>(tab, g, em, eq, worst_m, worst_q, wm, wq);
-    euler_self_check<2, 1, 0>(tab, g, em, eq, worst_m, worst_q, wm, wq);
-    euler_self_check<0, 1, 0>(tab, g, em, eq, worst_m, worst_q, wm, wq);
-    euler_self_check<0, 2, 0>(tab, g, em, eq, worst_m, worst_q, wm, wq);
-    euler_self_check<1, 0, 1>(tab, g, em, eq, worst_m, worst_q, wm, wq);
-    euler_self_check<1, 2, 1>(tab, g, em, eq, worst_m, worst_q, wm, wq);
-    euler_self_check<2, 0, 2>(tab, g, em, eq, worst_m, worst_q, wm, wq);
-    euler_self_check<2, 1, 2>(tab, g, em, eq, worst_m, worst_q, wm, wq);
-    tab.add("self-check Euler<R> angles->matrix", "quad", "12 sequences, random angles", em,
-            worst_m, kSelfCheckBound, kSelfCheckNote);
-    tab.add("self-check Euler<R> angles->quat", "quad", "12 sequences, random angles", eq, worst_q,
-            kSelfCheckBound, kSelfCheckNote);
-  }
-
-  // Merges the rows of the 12 sequences (same kernel, scalar, region) into one.
-  void merge_rows(Table & tab, size_t first) {
-    std::vector<Row> merged;
-    for (size_t i = first; i < tab.rows.size(); ++i) {
-      const Row& r = tab.rows[i];
-      auto it = std::find_if(merged.begin(), merged.end(), [&](const Row& m) {
-        return m.kernel == r.kernel && m.scalar == r.scalar && m.region == r.region;
-      });
-      if (it == merged.end()) {
-        merged.push_back(r);
-        continue;
-      }
-      // The merged row shows the largest of the per-sequence medians.
-      it->median = std::max(it->median, r.median);
-      it->samples += r.samples;
-      if (r.max > it->max) it->max = r.max, it->worst = r.worst;
-    }
-    tab.rows.resize(first);
-    for (auto& m : merged) tab.rows.push_back(m);
-  }
-
-  template <class T>
-  void all_euler_rows(Table & tab, Rng & g) {
-    const size_t first = tab.rows.size();
-    euler_rows<T, 0, 1, 2>(tab, g);
-    euler_rows<T, 0, 2, 1>(tab, g);
-    euler_rows<T, 1, 0, 2>(tab, g);
-    euler_rows<T, 1, 2, 0>(tab, g);
-    euler_rows<T, 2, 0, 1>(tab, g);
-    euler_rows<T, 2, 1, 0>(tab, g);
-    euler_rows<T, 0, 1, 0>(tab, g);
-    euler_rows<T, 0, 2, 0>(tab, g);
-    euler_rows<T, 1, 0, 1>(tab, g);
-    euler_rows<T, 1, 2, 1>(tab, g);
-    euler_rows<T, 2, 0, 2>(tab, g);
-    euler_rows<T, 2, 1, 2>(tab, g);
-    // Their own generator: the rows above and below draw the same inputs with or without them.
-    Rng gs(20261222);
-    euler_small_angle_rows<T, 0, 1, 2>(tab, gs);
-    euler_small_angle_rows<T, 0, 2, 1>(tab, gs);
-    euler_small_angle_rows<T, 1, 0, 2>(tab, gs);
-    euler_small_angle_rows<T, 1, 2, 0>(tab, gs);
-    euler_small_angle_rows<T, 2, 0, 1>(tab, gs);
-    euler_small_angle_rows<T, 2, 1, 0>(tab, gs);
-    euler_small_angle_rows<T, 0, 1, 0>(tab, gs);
-    euler_small_angle_rows<T, 0, 2, 0>(tab, gs);
-    euler_small_angle_rows<T, 1, 0, 1>(tab, gs);
-    euler_small_angle_rows<T, 1, 2, 1>(tab, gs);
-    euler_small_angle_rows<T, 2, 0, 2>(tab, gs);
-    euler_small_angle_rows<T, 2, 1, 2>(tab, gs);
-    if (!tab.verbose) merge_rows(tab, first);
-  }
+template <class T>
+void all_euler_rows(Table& tab, Rng& g) {
+  const size_t first = tab.rows.size();
+  euler_rows<T, 0, 1, 2>(tab, g);
+  euler_rows<T, 0, 2, 1>(tab, g);
+  euler_rows<T, 1, 0, 2>(tab, g);
+  euler_rows<T, 1, 2, 0>(tab, g);
+  euler_rows<T, 2, 0, 1>(tab, g);
+  euler_rows<T, 2, 1, 0>(tab, g);
+  euler_rows<T, 0, 1, 0>(tab, g);
+  euler_rows<T, 0, 2, 0>(tab, g);
+  euler_rows<T, 1, 0, 1>(tab, g);
+  euler_rows<T, 1, 2, 1>(tab, g);
+  euler_rows<T, 2, 0, 2>(tab, g);
+  euler_rows<T, 2, 1, 2>(tab, g);
+  // Their own generator: the rows above and below draw the same inputs with or without them.
+  Rng gs(20261222);
+  euler_small_angle_rows<T, 0, 1, 2>(tab, gs);
+  euler_small_angle_rows<T, 0, 2, 1>(tab, gs);
+  euler_small_angle_rows<T, 1, 0, 2>(tab, gs);
+  euler_small_angle_rows<T, 1, 2, 0>(tab, gs);
+  euler_small_angle_rows<T, 2, 0, 1>(tab, gs);
+  euler_small_angle_rows<T, 2, 1, 0>(tab, gs);
+  euler_small_angle_rows<T, 0, 1, 0>(tab, gs);
+  euler_small_angle_rows<T, 0, 2, 0>(tab, gs);
+  euler_small_angle_rows<T, 1, 0, 1>(tab, gs);
+  euler_small_angle_rows<T, 1, 2, 1>(tab, gs);
+  euler_small_angle_rows<T, 2, 0, 2>(tab, gs);
+  euler_small_angle_rows<T, 2, 1, 2>(tab, gs);
+  if (!tab.verbose) merge_rows(tab, first);
+}
 
 }  // namespace
 
