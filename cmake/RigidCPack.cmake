@@ -11,6 +11,9 @@ set(CPACK_GENERATOR "DEB")
 set(CPACK_PACKAGING_INSTALL_PREFIX "/usr")
 # The CMake package, rigid.pc and the licence are found below the prefix: nothing outside it.
 set(CPACK_SET_DESTDIR OFF)
+# Only the default install component: the Python module (component "python", built when
+# RIGID_BUILD_PYTHON is on) is architecture-dependent and belongs in no "_all" -dev package.
+set(CPACK_INSTALL_CMAKE_PROJECTS "${PROJECT_BINARY_DIR};${PROJECT_NAME};Unspecified;/")
 
 set(CPACK_DEBIAN_FILE_NAME "DEB-DEFAULT")  # librigid-dev_<version>_all.deb
 set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE "all")
