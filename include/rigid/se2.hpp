@@ -592,7 +592,7 @@ class SE2 : public SE2MutableBase<SE2<T>> {
   /// is NaN or inf), the bottom row within tol of (0, 0, 1), the rotation block a rotation
   /// within tol.
   static bool is_valid_transform(const Matrix3& a, T tol) noexcept {
-    return (a.array() * T(0)).sum() == T(0) && bottom_row_error(a) <= tol &&
+    return (a.array() * T(0)).sum() == T(0) && detail::homogeneous_bottom_row_error(a) <= tol &&
            detail::is_rotation2(a(0, 0), a(1, 0), a(0, 1), a(1, 1), tol);
   }
 
@@ -603,7 +603,7 @@ class SE2 : public SE2MutableBase<SE2<T>> {
       RIGID_THROW(std::invalid_argument,
                   "rigid::SE2::from_matrix: the matrix has a non-finite entry (NaN or inf); "
                   "expected a finite 3x3 homogeneous transform");
-    if (!(bottom_row_error(a) <= tol)) {
+    if (!(detail::homogeneous_bottom_row_error(a) <= tol)) {
       std::ostringstream os;
       os << "rigid::SE2::from_matrix: the bottom row is (" << a(2, 0) << ", " << a(2, 1) << ", "
          << a(2, 2) << "); expected (0, 0, 1) within " << tol;
@@ -613,15 +613,6 @@ class SE2 : public SE2MutableBase<SE2<T>> {
                 detail::invalid_rotation2_message(
                     a(0, 0), a(1, 0), a(0, 1), a(1, 1), tol,
                     "rigid::SE2::from_matrix: the rotation block is not a rotation"));
-  }
-
-  /// max(|a20|, |a21|, |a22 - 1|): how far the bottom row is from (0, 0, 1).
-  static T bottom_row_error(const Matrix3& a) noexcept {
-    using std::abs;
-    T err = abs(T(a(2, 2) - T(1)));
-    for (int j = 0; j < 2; ++j)
-      if (abs(a(2, j)) > err) err = abs(a(2, j));
-    return err;
   }
 
   Coeffs c_;

@@ -760,7 +760,7 @@ class SE3 : public SE3MutableBase<SE3<T>> {
   static bool is_valid_transform(const Matrix4& a, T tol) noexcept {
     // All finite <=> the sum of 0 x is 0 (0 inf and 0 NaN are NaN): a few vector
     // operations, where allFinite() tests the 16 entries one branch at a time.
-    return (a.array() * T(0)).sum() == T(0) && bottom_row_error(a) <= tol &&
+    return (a.array() * T(0)).sum() == T(0) && detail::homogeneous_bottom_row_error(a) <= tol &&
            detail::is_rotation_matrix(a.template topLeftCorner<3, 3>(), tol);
   }
 
@@ -771,22 +771,13 @@ class SE3 : public SE3MutableBase<SE3<T>> {
       RIGID_THROW(std::invalid_argument,
                   "rigid::SE3::from_matrix: the matrix has a non-finite entry (NaN or inf); "
                   "expected a finite 4x4 homogeneous transform");
-    if (!(bottom_row_error(a) <= tol)) {
+    if (!(detail::homogeneous_bottom_row_error(a) <= tol)) {
       std::ostringstream os;
       os << "rigid::SE3::from_matrix: the bottom row is (" << a(3, 0) << ", " << a(3, 1) << ", "
          << a(3, 2) << ", " << a(3, 3) << "); expected (0, 0, 0, 1) within " << tol;
       RIGID_THROW(std::invalid_argument, os.str());
     }
     throw_invalid_rotation_block(a.template topLeftCorner<3, 3>(), tol, "from_matrix");
-  }
-
-  /// max(|a30|, |a31|, |a32|, |a33 - 1|): how far the bottom row is from (0, 0, 0, 1).
-  static T bottom_row_error(const Matrix4& a) noexcept {
-    using std::abs;
-    T err = abs(a(3, 3) - T(1));
-    for (int j = 0; j < 3; ++j)
-      if (abs(a(3, j)) > err) err = abs(a(3, j));
-    return err;
   }
 
   static Matrix3 q_block(const Vector3& v, const Vector3& w) noexcept {

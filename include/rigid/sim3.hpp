@@ -19,6 +19,7 @@
 #include "rigid/detail/formulas/sim3.hpp"
 #include "rigid/detail/io.hpp"
 #include "rigid/detail/lie_group_ops.hpp"
+#include "rigid/detail/math.hpp"
 #include "rigid/quaternion.hpp"
 #include "rigid/se3.hpp"
 #include "rigid/so3.hpp"
@@ -514,7 +515,7 @@ class Sim3 : public Sim3MutableBase<Sim3<T>> {
   /// det M > 0 and M / s a rotation within tol.
   static bool is_valid_similarity(const Matrix4& a, T tol) noexcept {
     if (!((a.array() * T(0)).sum() == T(0))) return false;
-    if (!(bottom_row_error(a) <= tol)) return false;
+    if (!(detail::homogeneous_bottom_row_error(a) <= tol)) return false;
     const Matrix3 b = a.template topLeftCorner<3, 3>();
     if (!(b.determinant() > T(0))) return false;
     return detail::is_rotation_matrix(Matrix3(b / block_scale(b)), tol);
@@ -526,7 +527,7 @@ class Sim3 : public Sim3MutableBase<Sim3<T>> {
       RIGID_THROW(std::invalid_argument,
                   "rigid::Sim3::from_matrix: the matrix has a non-finite entry (NaN or inf); "
                   "expected a finite 4x4 similarity [[s R, t], [0, 1]]");
-    if (!(bottom_row_error(a) <= tol)) {
+    if (!(detail::homogeneous_bottom_row_error(a) <= tol)) {
       std::ostringstream os;
       os << "rigid::Sim3::from_matrix: the bottom row is (" << a(3, 0) << ", " << a(3, 1) << ", "
          << a(3, 2) << ", " << a(3, 3) << "); expected (0, 0, 0, 1) within " << tol;
@@ -544,15 +545,6 @@ class Sim3 : public Sim3MutableBase<Sim3<T>> {
         Matrix3(b / block_scale(b)), tol,
         "rigid::Sim3::from_matrix: the upper-left block is not a scaled rotation (shown divided "
         "by its scale |M|/sqrt(3))");
-  }
-
-  /// max(|a30|, |a31|, |a32|, |a33 - 1|).
-  static T bottom_row_error(const Matrix4& a) noexcept {
-    using std::abs;
-    T err = abs(a(3, 3) - T(1));
-    for (int j = 0; j < 3; ++j)
-      if (abs(a(3, j)) > err) err = abs(a(3, j));
-    return err;
   }
 
   T data_[9];

@@ -435,4 +435,18 @@ void se3_exp_coefficient_derivatives(T t2, T a, T b, T& da, T& db) {
   db = (a - T(3) * b) / (T(2) * t2);
 }
 
+/// max_j |a(n-1, j) - delta_{j, n-1}|: how far the bottom row of an n x n homogeneous matrix is
+/// from (0, ..., 0, 1), the test every group's from_matrix applies to it.
+template <class Derived>
+typename Derived::Scalar homogeneous_bottom_row_error(
+    const Eigen::MatrixBase<Derived>& a) noexcept {
+  using std::abs;
+  using T = typename Derived::Scalar;
+  constexpr int n = Derived::RowsAtCompileTime;
+  T err = abs(T(a(n - 1, n - 1) - T(1)));
+  for (int j = 0; j < n - 1; ++j)
+    if (abs(a(n - 1, j)) > err) err = abs(a(n - 1, j));
+  return err;
+}
+
 }  // namespace rigid::detail
