@@ -6,7 +6,9 @@ report): exact hover holds to 1e-9 m with every rotor at sqrt(m g / (4 k_F)); a 
 attitude upset returns to within 1 mm in 6 s; the 3D and planar steps settle to 2% in under
 3.5 s and end within 1 mm with tilt under the 30 deg command limit; the circle
 (r = 0.5 m, 1 rad/s) is tracked within 2 cm after the first turn; the spline figure eight's
-yaw lags by (kd/kp) psi_dot without the angular feed-forward and by under 5% of that with it. Standard library only.
+yaw lags by (kd/kp) psi_dot without the angular feed-forward and by under 5% of that with it;
+the planar model on SE2 agrees with the 3D model restricted to the plane to the error of their
+fourth-order integrators (derived below). Standard library only.
 """
 import csv
 import math
@@ -117,6 +119,54 @@ if rows and s_no:
     check(0.4 < max(xs) < 0.5 and -0.5 < min(xs) < -0.4, "spline x range %g..%g" %
           (min(xs), max(xs)))
     check(num(s_ff, "final error") < 0.02, "spline final error %s" % s_ff["final error"])
+
+# The planar model on SE2 (RKMK4 on SE2, body twist) against the 3D model restricted to the
+# plane (RKMK4 on SO3 with RK4 for the world-frame translation), same controller, gains and
+# start. Between control samples both integrate the same ODE with a fourth-order method, so
+# each one's error is e(h) = C h^4 (1 + O(h)) and Richardson's estimate from the run at h/2 is
+# e(h) ~ (16/15) (x(h) - x(h/2)). With the control step dt = 0.02 s (the rotor speeds held
+# over it) and h = dt / substeps:
+# - the difference D(h) = max |x_se2(h) - x_3d(h)| falls by 2^4 = 16 when h halves (the
+#   O(h) remainder at h |lambda| ~ 0.3, lambda = -15 +- 5i the attitude loop's poles, is
+#   allowed 25%: the ratio must lie in 12..20);
+# - D(h) <= |e_se2(h)| + |e_3d(h)| <= 1.25 (16/15) (R_se2 + R_3d), R = max |x(h) - x(h/2)|;
+# - at the default dt = 0.002 s (h 10x smaller) the difference is D(0.02) / 10^4 (within
+#   25%), plus the rounding of the CSV's 9 digits: the default runs agree to that.
+PLANAR = ["y", "z", "phi", "vy", "vz", "phidot"]
+
+
+def planar_step(model, extra):
+    return sim(["--trajectory", "step", "--planar", "--planar-model", model] + extra)[1]
+
+
+def max_diff(a, b):
+    if not a or len(a) != len(b):
+        failures.append("planar comparison: %d and %d rows" % (len(a), len(b)))
+        return float("inf")
+    return max(abs(p[k] - q[k]) for p, q in zip(a, b) for k in PLANAR)
+
+
+coarse = {(m, n): planar_step(m, ["--dt", "0.02", "--sample", "0.02", "--substeps", str(n)])
+          for m in ("se2", "3d") for n in (1, 2)}
+d1 = max_diff(coarse["se2", 1], coarse["3d", 1])
+d2 = max_diff(coarse["se2", 2], coarse["3d", 2])
+r_se2 = max_diff(coarse["se2", 1], coarse["se2", 2])
+r_3d = max_diff(coarse["3d", 1], coarse["3d", 2])
+check(d2 > 0 and 12 < d1 / d2 < 20,
+      "planar SE2 vs 3D: difference %g at h = 0.02, %g at 0.01: ratio not 16 (order 4)" %
+      (d1, d2))
+check(d1 <= 1.25 * 16 / 15 * (r_se2 + r_3d),
+      "planar SE2 vs 3D differ by %g, beyond the Richardson error estimates %g + %g" %
+      (d1, 16 / 15 * r_se2, 16 / 15 * r_3d))
+se2, via_3d = planar_step("se2", []), planar_step("3d", [])
+if se2 and len(se2) == len(via_3d):
+    worst = max(abs(p[k] - q[k]) - 5e-9 * (abs(p[k]) + abs(q[k]))
+                for p, q in zip(se2, via_3d) for k in PLANAR)
+    check(worst <= 1.25 * d1 / 1e4,
+          "planar SE2 vs 3D at dt = 0.002: %g beyond the CSV rounding, predicted %g" %
+          (worst, d1 / 1e4))
+else:
+    failures.append("planar SE2 vs 3D at dt = 0.002: %d and %d rows" % (len(se2), len(via_3d)))
 
 p = subprocess.run([EXE, "--dt", "0"], capture_output=True, text=True)
 check(p.returncode == 2, "bad --dt gives exit 2")
