@@ -1,5 +1,5 @@
-// rigid-convert: convert rotations and poses between representations, one value from the
-// arguments or a stream from standard input.
+// rigid-convert: convert rotations, poses and similarities between representations, one value
+// from the arguments or a stream from standard input.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
@@ -33,7 +33,16 @@ constexpr const char* conventions = R"(Conventions (those of rigid, see docs/con
   twist: (v, w), linear part first; T = exp(hat(xi)).
   pose2: planar pose (x, y, theta): translation (x, y, 0), rotation by theta about z (GTSAM
     Pose2's order); output theta in (-pi, pi]; a pose that is not planar is an error.
-  Rotation representations of a pose describe its rotation part.
+  sim3: a similarity p -> s R p + t as qw qx qy qz tx ty tz s (the quaternion of R as
+    quat-wxyz, any non-zero length on input; the scale s > 0). sim3-matrix: [s R t] as
+    pose-matrix (12 or 16 numbers; validated as rigid::Sim3::from_matrix, s = |sR|/sqrt(3),
+    or --project). sim3-tangent: (v, w, sigma), sigma = log s; S = exp(hat(xi)), output
+    |w| in [0, pi].
+  Rotations and poses convert to sim3 forms with s = 1; a similarity converts to pose-matrix,
+    twist or pose2 only when s = 1 (|log s| <= sqrt(epsilon)), else it is an error.
+  Rotation representations of a pose or similarity describe its rotation part.
+  --to all: the rotation forms (Euler as euler:ZXY and the input's sequence), pose-matrix
+    and twist; for a sim3, sim3-matrix or sim3-tangent input the sim3 forms instead.
   Angles are radians unless --degrees (axis-angle angle, rotvec, Euler angles, pose2 theta).
 Input: VALUES on the command line, or one value per line on standard input (numbers
   separated by spaces or commas; blank lines are skipped). Text output: numbers separated by
@@ -42,7 +51,7 @@ Input: VALUES on the command line, or one value per line on standard input (numb
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("rigid-convert: convert rotations and poses between representations");
+  CLI::App app("rigid-convert: convert rotations, poses and similarities between representations");
   app.footer(conventions);
   std::string from, to, format = "text";
   std::vector<std::string> values;
@@ -69,7 +78,8 @@ int main(int argc, char** argv) {
   try {
     in_rep = rc::parse_rep(from);
     if (to == "all") {
-      for (const auto& n : rc::all_rep_names()) out_reps.push_back(rc::parse_rep(n));
+      for (const auto& n : rc::all_rep_names(rc::is_similarity(in_rep.kind)))
+        out_reps.push_back(rc::parse_rep(n));
       // An Euler input also shows its own sequence.
       if (in_rep.kind == rc::Kind::euler && in_rep.name != "euler:ZXY")
         out_reps.insert(out_reps.begin() + 6, in_rep);
@@ -94,7 +104,8 @@ int main(int argc, char** argv) {
     try {
       nums.clear();
       for (const auto f : fields) nums.push_back(rc::parse_number(f));
-      rc::format_result(out, out_reps, labelled, rc::to_pose(in_rep, nums, opt), opt, fmt, scratch);
+      rc::format_result(out, out_reps, labelled, rc::to_value(in_rep, nums, opt), opt, fmt,
+                        scratch);
       return true;
     } catch (const rc::InputError& e) {
       err = e.what();

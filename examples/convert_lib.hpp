@@ -24,7 +24,10 @@ enum class Kind {
   euler,
   pose_matrix,
   twist,
-  pose2
+  pose2,
+  sim3,
+  sim3_matrix,
+  sim3_tangent
 };
 
 /// A representation: its kind and, for Euler angles, the intrinsic sequence (index into
@@ -63,12 +66,21 @@ inline const std::array<EulerEntry, 12>& euler_table() {
   return table;
 }
 
-/// The representations `--to all` prints (Euler angles as the headline Z-X-Y).
-inline const std::vector<std::string>& all_rep_names() {
+/// True for the representations of a similarity (a scale besides rotation and translation).
+inline bool is_similarity(Kind k) {
+  return k == Kind::sim3 || k == Kind::sim3_matrix || k == Kind::sim3_tangent;
+}
+
+/// The representations `--to all` prints (Euler angles as the headline Z-X-Y): the rotation
+/// forms, then the rigid-motion forms, or the similarity forms for a similarity input.
+inline const std::vector<std::string>& all_rep_names(bool similarity = false) {
   static const std::vector<std::string> names = {"quat-wxyz",   "quat-xyzw", "matrix",
                                                  "axis-angle",  "rotvec",    "euler:ZXY",
                                                  "pose-matrix", "twist"};
-  return names;
+  static const std::vector<std::string> sim3_names = {"quat-wxyz",  "quat-xyzw",   "matrix",
+                                                      "axis-angle", "rotvec",      "euler:ZXY",
+                                                      "sim3",       "sim3-matrix", "sim3-tangent"};
+  return similarity ? sim3_names : names;
 }
 
 /// Parses a representation name; throws InputError for an unknown one.
@@ -93,6 +105,12 @@ inline Rep parse_rep(const std::string& s) {
     r.kind = Kind::pose2;
   else if (s == "twist")
     r.kind = Kind::twist;
+  else if (s == "sim3")
+    r.kind = Kind::sim3;
+  else if (s == "sim3-matrix")
+    r.kind = Kind::sim3_matrix;
+  else if (s == "sim3-tangent")
+    r.kind = Kind::sim3_tangent;
   else if (s.rfind("euler:", 0) == 0) {
     const std::string seq = s.substr(6);
     const auto all_of = [&](char lo) {
@@ -119,12 +137,12 @@ inline Rep parse_rep(const std::string& s) {
     throw InputError(
         "unknown representation '" + s +
         "': expected quat-wxyz, quat-xyzw, matrix, axis-angle, rotvec, mrp, euler:SEQ, "
-        "pose-matrix, twist or pose2");
+        "pose-matrix, twist, pose2, sim3, sim3-matrix or sim3-tangent");
   }
   return r;
 }
 
-/// How many numbers a representation takes (pose-matrix: 12 or 16, reported as 12).
+/// How many numbers a representation takes.
 inline std::string expected_count(const Rep& r) {
   switch (r.kind) {
     case Kind::quat_wxyz:
@@ -139,15 +157,20 @@ inline std::string expected_count(const Rep& r) {
     case Kind::pose2:
       return "3";
     case Kind::pose_matrix:
+    case Kind::sim3_matrix:
       return "12 or 16";
     case Kind::twist:
       return "6";
+    case Kind::sim3_tangent:
+      return "7";
+    case Kind::sim3:
+      return "8";
   }
   return "?";
 }
 
 inline bool count_ok(const Rep& r, std::size_t n) {
-  if (r.kind == Kind::pose_matrix) return n == 12 || n == 16;
+  if (r.kind == Kind::pose_matrix || r.kind == Kind::sim3_matrix) return n == 12 || n == 16;
   return std::to_string(n) == expected_count(r);
 }
 
@@ -158,6 +181,13 @@ struct Options {
 };
 
 constexpr double deg = 3.14159265358979323846 / 180.0;
+
+/// A number for a message, with round-trip precision (%.17g).
+inline std::string number_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
 
 inline rigid::SO3d rotation_from_matrix(const Eigen::Matrix3d& m, const Options& o) {
   try {
@@ -171,30 +201,67 @@ inline rigid::SO3d rotation_from_matrix(const Eigen::Matrix3d& m, const Options&
   }
 }
 
-/// Numbers in representation `r` to a pose (rotations get a zero translation); unchecked
-/// for overflow, see to_pose.
-inline rigid::SE3d to_pose_raw(const Rep& r, const std::vector<double>& v, const Options& o) {
+/// The top-left 3x3 block of a 3x4 or 4x4 matrix given row major in 12 or 16 numbers; for 16,
+/// the bottom row must be exactly (0, 0, 0, 1).
+inline Eigen::Matrix3d linear_block(const Rep& r, const std::vector<double>& v) {
+  if (v.size() == 16 && !(v[12] == 0 && v[13] == 0 && v[14] == 0 && v[15] == 1))
+    throw InputError("the bottom row of " + r.name + " is not (0, 0, 0, 1)");
+  Eigen::Matrix3d m;
+  m << v[0], v[1], v[2], v[4], v[5], v[6], v[8], v[9], v[10];
+  return m;
+}
+
+/// The similarity [s R t] of sim3-matrix's block M = s R and translation t: Sim3::from_matrix
+/// (s = |M|_F / sqrt(3), det M > 0, M / s a rotation within its tolerance), or with --project
+/// the rotation nearest M / s.
+inline rigid::Sim3d similarity_from_matrix(const Eigen::Matrix3d& m, const Eigen::Vector3d& t,
+                                           const Options& o) {
+  if (o.project) {
+    const double s = std::sqrt(m.squaredNorm() / 3);
+    if (!(s > 0) || !std::isfinite(s))
+      throw InputError("not a similarity: the scale |M|/sqrt(3) of the block is " + number_text(s) +
+                       "; expected a finite scale > 0");
+    return rigid::Sim3d(rotation_from_matrix(m / s, o), t, s);
+  }
+  Eigen::Matrix4d h = Eigen::Matrix4d::Identity();
+  h.topLeftCorner<3, 3>() = m;
+  h.topRightCorner<3, 1>() = t;
+  try {
+    return rigid::Sim3d::from_matrix(h);
+  } catch (const std::invalid_argument& e) {
+    std::string msg = e.what();
+    const auto colon = msg.find(": ");
+    if (colon != std::string::npos) msg = msg.substr(colon + 2);
+    throw InputError("not a similarity: " + msg + " (use --project)");
+  }
+}
+
+/// Numbers in representation `r` to a similarity; rotations get a zero translation, and
+/// rotations and rigid motions the scale 1. Unchecked for overflow, see to_value.
+inline rigid::Sim3d to_value_raw(const Rep& r, const std::vector<double>& v, const Options& o) {
   if (!count_ok(r, v.size()))
     throw InputError("expected " + expected_count(r) + " numbers for " + r.name + ", got " +
                      std::to_string(v.size()));
   const double a = o.degrees ? deg : 1.0;
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  const auto rotation = [&](const rigid::SO3d& rot) { return rigid::Sim3d(rot, zero, 1.0); };
+  const auto motion = [](const rigid::SE3d& t) { return rigid::Sim3d(t); };
   const auto from_quat = [&](const rigid::Quaterniond& q) {
     try {
-      return rigid::SE3d(rigid::SO3d::from_quaternion(q), zero);
+      return rigid::SO3d::from_quaternion(q);
     } catch (const std::invalid_argument&) {
       throw InputError("not a rotation: the quaternion is zero");
     }
   };
   switch (r.kind) {
     case Kind::quat_wxyz:
-      return from_quat(rigid::Quaterniond::from_wxyz(v[0], v[1], v[2], v[3]));
+      return rotation(from_quat(rigid::Quaterniond::from_wxyz(v[0], v[1], v[2], v[3])));
     case Kind::quat_xyzw:
-      return from_quat(rigid::Quaterniond::from_xyzw(v[0], v[1], v[2], v[3]));
+      return rotation(from_quat(rigid::Quaterniond::from_xyzw(v[0], v[1], v[2], v[3])));
     case Kind::matrix: {
       Eigen::Matrix3d m;
       m << v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8];
-      return rigid::SE3d(rotation_from_matrix(m, o), zero);
+      return rotation(rotation_from_matrix(m, o));
     }
     case Kind::axis_angle: {
       // Scaled to max |component| = 1 first: SO3::from_axis_angle divides sin(angle/2) by
@@ -202,60 +269,89 @@ inline rigid::SE3d to_pose_raw(const Rep& r, const std::vector<double>& v, const
       const Eigen::Vector3d axis(v[0], v[1], v[2]);
       const double big = axis.cwiseAbs().maxCoeff();
       if (!(big > 0)) throw InputError("the axis of axis-angle is zero");
-      return rigid::SE3d(rigid::SO3d::from_axis_angle(Eigen::Vector3d(axis / big), v[3] * a), zero);
+      return rotation(rigid::SO3d::from_axis_angle(Eigen::Vector3d(axis / big), v[3] * a));
     }
     case Kind::rotvec:
-      return rigid::SE3d(rigid::SO3d::exp(Eigen::Vector3d(v[0], v[1], v[2]) * a), zero);
+      return rotation(rigid::SO3d::exp(Eigen::Vector3d(v[0], v[1], v[2]) * a));
     case Kind::mrp:
-      return rigid::SE3d(rigid::SO3d::from_mrp(Eigen::Vector3d(v[0], v[1], v[2])), zero);
+      return rotation(rigid::SO3d::from_mrp(Eigen::Vector3d(v[0], v[1], v[2])));
     case Kind::euler: {
       Eigen::Vector3d ang(v[0] * a, v[1] * a, v[2] * a);
       if (r.extrinsic) ang.reverseInPlace();
-      return rigid::SE3d(euler_table()[std::size_t(r.euler_index)].to_so3(ang), zero);
+      return rotation(euler_table()[std::size_t(r.euler_index)].to_so3(ang));
     }
-    case Kind::pose_matrix: {
-      Eigen::Matrix3d m;
-      m << v[0], v[1], v[2], v[4], v[5], v[6], v[8], v[9], v[10];
-      if (v.size() == 16 && !(v[12] == 0 && v[13] == 0 && v[14] == 0 && v[15] == 1))
-        throw InputError("the bottom row of pose-matrix is not (0, 0, 0, 1)");
-      return rigid::SE3d(rotation_from_matrix(m, o), Eigen::Vector3d(v[3], v[7], v[11]));
-    }
+    case Kind::pose_matrix:
+      return motion(rigid::SE3d(rotation_from_matrix(linear_block(r, v), o),
+                                Eigen::Vector3d(v[3], v[7], v[11])));
     case Kind::twist: {
       Eigen::Matrix<double, 6, 1> xi;
       xi << v[0], v[1], v[2], v[3], v[4], v[5];
-      return rigid::SE3d::exp(xi);
+      return motion(rigid::SE3d::exp(xi));
     }
     case Kind::pose2:
-      return rigid::SE2d::from_xy_theta(v[0], v[1], v[2] * a).to_se3();
+      return motion(rigid::SE2d::from_xy_theta(v[0], v[1], v[2] * a).to_se3());
+    case Kind::sim3: {
+      if (!(v[7] > 0))
+        throw InputError("the scale s of sim3 is " + number_text(v[7]) +
+                         "; expected qw qx qy qz tx ty tz s with a scale s > 0");
+      return rigid::Sim3d(from_quat(rigid::Quaterniond::from_wxyz(v[0], v[1], v[2], v[3])),
+                          Eigen::Vector3d(v[4], v[5], v[6]), v[7]);
+    }
+    case Kind::sim3_matrix:
+      return similarity_from_matrix(linear_block(r, v), Eigen::Vector3d(v[3], v[7], v[11]), o);
+    case Kind::sim3_tangent: {
+      Eigen::Matrix<double, 7, 1> xi;
+      xi << v[0], v[1], v[2], v[3], v[4], v[5], v[6];
+      return rigid::Sim3d::exp(xi);
+    }
   }
   throw InputError("unknown representation");
 }
 
-/// Numbers in representation `r` to a pose. Throws InputError for a wrong count or a value
-/// that is not a rotation or pose, and for one so large that the result overflows (e.g. a
-/// rotation vector beyond 1e154, whose squared norm is inf).
-inline rigid::SE3d to_pose(const Rep& r, const std::vector<double>& v, const Options& o) {
-  const rigid::SE3d t = to_pose_raw(r, v, o);
-  if (!Eigen::Map<const Eigen::Matrix<double, 7, 1>>(t.data()).allFinite())
+/// Numbers in representation `r` to a similarity (rotations and rigid motions with s = 1).
+/// Throws InputError for a wrong count or a value that is not a rotation, pose or similarity,
+/// and for one so large that the result overflows (e.g. a rotation vector beyond 1e154, whose
+/// squared norm is inf) or whose scale exp(sigma) over- or underflows.
+inline rigid::Sim3d to_value(const Rep& r, const std::vector<double>& v, const Options& o) {
+  const rigid::Sim3d t = to_value_raw(r, v, o);
+  if (!t.coeffs().allFinite())
     throw InputError("the value is too large to convert: the result is not finite");
+  if (!(t.scale() > 0))
+    throw InputError("the scale is too small to convert: exp(sigma) underflows to 0");
   return t;
 }
 
-/// A pose in representation `r`, unchecked; see from_pose.
-inline void from_pose_raw(const Rep& r, const rigid::SE3d& t, const Options& o,
-                          std::vector<double>& out) {
+/// The rigid motion (R, t) of a similarity whose scale is 1 within the default tolerance
+/// (|log s| <= sqrt(epsilon)); throws InputError for another scale, as `rep` (a rigid-motion
+/// representation) cannot hold it.
+inline rigid::SE3d rigid_motion(const Rep& rep, const rigid::Sim3d& t) {
+  const double tol = rigid::default_tolerance<double>();
+  if (!(std::abs(t.log_scale()) <= tol))
+    throw InputError("not a rigid motion: the scale is " + number_text(t.scale()) + "; " +
+                     rep.name + " needs s = 1 (|log s| <= sqrt(epsilon) = " + number_text(tol) +
+                     ")");
+  return rigid::SE3d(t.rotation(), t.translation());
+}
+
+/// A similarity in representation `r`, unchecked; see from_value.
+inline void from_value_raw(const Rep& r, const rigid::Sim3d& t, const Options& o,
+                           std::vector<double>& out) {
   out.clear();
   const double a = o.degrees ? 1.0 / deg : 1.0;
   const rigid::SO3d rot = t.rotation();
   const auto push3 = [&](const Eigen::Vector3d& x, double s) {
     for (int i = 0; i < 3; ++i) out.push_back(x[i] * s);
   };
+  // One representative of the rotation's quaternion: w >= 0, as (w, x, y, z).
+  const auto quat_wxyz = [&] {
+    Eigen::Vector4d q = rot.quaternion().wxyz();
+    if (q[0] < 0) q = -q;
+    return q;
+  };
   switch (r.kind) {
     case Kind::quat_wxyz:
     case Kind::quat_xyzw: {
-      // One representative: w >= 0.
-      Eigen::Vector4d q = rot.quaternion().wxyz();
-      if (q[0] < 0) q = -q;
+      const Eigen::Vector4d q = quat_wxyz();
       if (r.kind == Kind::quat_wxyz)
         out = {q[0], q[1], q[2], q[3]};
       else
@@ -291,21 +387,22 @@ inline void from_pose_raw(const Rep& r, const rigid::SE3d& t, const Options& o,
       return;
     }
     case Kind::pose_matrix: {
-      const Eigen::Matrix<double, 3, 4> m = t.matrix3x4();
+      const Eigen::Matrix<double, 3, 4> m = rigid_motion(r, t).matrix3x4();
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 4; ++j) out.push_back(m(i, j));
       return;
     }
     case Kind::twist: {
-      const Eigen::Matrix<double, 6, 1> xi = t.log();
+      const Eigen::Matrix<double, 6, 1> xi = rigid_motion(r, t).log();
       for (int i = 0; i < 6; ++i) out.push_back(xi[i]);
       return;
     }
     case Kind::pose2: {
       // Planar: a rotation about z (its z axis within the default tolerance of the world's)
       // and no z translation (within that tolerance of the translation's size).
+      const rigid::SE3d pose = rigid_motion(r, t);
       const Eigen::Matrix3d m = rot.matrix();
-      const Eigen::Vector3d p = t.translation();
+      const Eigen::Vector3d p = pose.translation();
       const double tol = rigid::default_tolerance<double>();
       if (!(std::hypot(m(0, 2), m(1, 2)) <= tol && std::abs(p[2]) <= tol * (1 + p.norm())))
         throw InputError("not a planar pose: pose2 needs a rotation about z and z = 0");
@@ -315,14 +412,32 @@ inline void from_pose_raw(const Rep& r, const rigid::SE3d& t, const Options& o,
       out = {x[0], x[1], x[2] * a};
       return;
     }
+    case Kind::sim3: {
+      const Eigen::Vector4d q = quat_wxyz();
+      const Eigen::Vector3d p = t.translation();
+      out = {q[0], q[1], q[2], q[3], p[0], p[1], p[2], t.scale()};
+      return;
+    }
+    case Kind::sim3_matrix: {
+      const Eigen::Matrix4d m = t.matrix();
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 4; ++j) out.push_back(m(i, j));
+      return;
+    }
+    case Kind::sim3_tangent: {
+      const Eigen::Matrix<double, 7, 1> xi = t.log();
+      for (int i = 0; i < 7; ++i) out.push_back(xi[i]);
+      return;
+    }
   }
 }
 
-/// A pose in representation `r`. Rotation representations describe the rotation part.
-/// Throws InputError when a number overflows (e.g. the twist of a translation near 1e308).
-inline void from_pose(const Rep& r, const rigid::SE3d& t, const Options& o,
-                      std::vector<double>& out) {
-  from_pose_raw(r, t, o, out);
+/// A similarity in representation `r`. Rotation representations describe its rotation part;
+/// rigid-motion ones need the scale 1 (rigid_motion). Throws InputError when a number
+/// overflows (e.g. the twist of a translation near 1e308).
+inline void from_value(const Rep& r, const rigid::Sim3d& t, const Options& o,
+                       std::vector<double>& out) {
+  from_value_raw(r, t, o, out);
   for (const double x : out)
     if (!std::isfinite(x))
       throw InputError("the value is too large to convert to " + r.name +
@@ -345,11 +460,11 @@ inline void append_numbers(std::string& s, const std::vector<double>& v, const c
 
 /// Formats the result of one input: a single representation, or all with labels.
 inline void format_result(std::string& s, const std::vector<Rep>& reps, bool labelled,
-                          const rigid::SE3d& t, const Options& o, Format f,
+                          const rigid::Sim3d& t, const Options& o, Format f,
                           std::vector<double>& scratch) {
   if (f == Format::json) s += '{';
   for (std::size_t k = 0; k < reps.size(); ++k) {
-    from_pose(reps[k], t, o, scratch);
+    from_value(reps[k], t, o, scratch);
     switch (f) {
       case Format::text:
         if (labelled) s += reps[k].name + ": ";

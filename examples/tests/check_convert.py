@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """CTest check of rigid-convert: round trips, known values, bad inputs, a 10^5-line stream.
+Similarities (sim3 forms) against hand-built matrices and the series of exp(hat(xi)).
 
 Usage: check_convert.py <path to rigid-convert>. Expected values come from the math
 (closed forms below), not from the program's own output. Standard library only.
 """
+import decimal
 import math
 import subprocess
 import sys
@@ -169,6 +171,70 @@ got = convert("pose2", "pose2", (0.5, -0.25, 270), ["--degrees"])
 check(max(abs(a - b) for a, b in zip(got, (0.5, -0.25, -90))) < 1e-12, "pose2 wraps %s" % got)
 got = convert("pose2", "pose2", (0, 0, pi))
 check(got == [0, 0, pi], "pose2 at the half turn %s" % got)
+# --- similarities: sim3 (qw qx qy qz tx ty tz s), sim3-matrix [s R t], sim3-tangent -------
+def expm(m):
+    """The matrix exponential as its Taylor series in 40-digit decimal arithmetic (a reference
+    far more precise than double for |m| of a few units), rounded to double."""
+    n = len(m)
+    with decimal.localcontext() as ctx:
+        ctx.prec = 40
+        a = [[decimal.Decimal(x) for x in r] for r in m]
+        term = [[decimal.Decimal(int(i == j)) for j in range(n)] for i in range(n)]
+        out = [r[:] for r in term]
+        for j in range(1, 80):
+            term = [[sum(term[i][k] * a[k][c] for k in range(n)) / j for c in range(n)]
+                    for i in range(n)]
+            out = [[x + y for x, y in zip(r, q)] for r, q in zip(out, term)]
+        return [[float(x) for x in r] for r in out]
+
+
+def sim3_hat(xi):
+    """[[hat(w) + sigma I, v], [0, 0]] for xi = (v, w, sigma)."""
+    v, (wx, wy, wz), sg = xi[:3], xi[3:6], xi[6]
+    return [[sg, -wz, wy, v[0]], [wz, sg, -wx, v[1]], [-wy, wx, sg, v[2]], [0, 0, 0, 0]]
+
+
+def close(got, want, tol):
+    return len(got) == len(want) and max(abs(a - b) for a, b in zip(got, want)) <= tol
+
+
+# s = 2, Rot(z, 90 deg), t = (1, 2, 3): s R = [[0, -2, 0], [2, 0, 0], [0, 0, 2]] by hand.
+S_MAT = (0, -2, 0, 1, 2, 0, 0, 2, 0, 0, 2, 3)
+S_SIM3 = (s, 0, 0, s, 1, 2, 3, 2)
+rc, out, err = run(["--from", "sim3", "--to", "all", "--"] + ["%.17g" % x for x in S_SIM3])
+lines = dict(l.split(": ") for l in out.splitlines())
+check(rc == 0 and list(lines)[6:] == ["sim3", "sim3-matrix", "sim3-tangent"] and len(lines) == 9,
+      "sim3 --to all: %r %r" % (out, err))
+if rc == 0:
+    num = {k: [float(x) for x in v.split()] for k, v in lines.items()}
+    check(close(num["sim3-matrix"], S_MAT, 1e-15), "sim3 -> sim3-matrix %s" % num["sim3-matrix"])
+    check(close(num["sim3"], S_SIM3, 1e-15), "sim3 -> sim3 %s" % num["sim3"])
+    check(close(num["rotvec"], (0, 0, pi / 2), 1e-15), "sim3 rotation part %s" % num["rotvec"])
+    # The tangent's exp(hat(xi)) is the similarity (the row-major top of the 4x4).
+    m = expm(sim3_hat(num["sim3-tangent"]))
+    check(close(sum(m[:3], []), S_MAT, 1e-14), "exp(sim3-tangent) %s" % m[:3])
+got = convert("sim3-matrix", "sim3", S_MAT + (0, 0, 0, 1))
+check(close(got, S_SIM3, 1e-15), "sim3-matrix -> sim3 %s" % got)
+# exp and log against the series of hat(xi), rotation and scale together.
+XI = (0.3, -0.2, 0.5, 0.1, 0.4, -0.7, 0.6)
+M_XI = sum(expm(sim3_hat(XI))[:3], [])
+got = convert("sim3-tangent", "sim3-matrix", XI)
+check(close(got, M_XI, 1e-14), "sim3-tangent -> sim3-matrix %s, expm %s" % (got, M_XI))
+got = convert("sim3-matrix", "sim3-tangent", M_XI)
+check(close(got, XI, 1e-14), "sim3-matrix -> sim3-tangent %s" % got)
+# Rigid motions are similarities with s = 1; back only for s = 1 within sqrt(epsilon).
+got = convert("pose-matrix", "sim3", (0, -1, 0, 1, 1, 0, 0, 2, 0, 0, 1, 3))
+check(close(got, S_SIM3[:7] + (1,), 1e-15), "pose-matrix -> sim3 %s" % got)
+got = convert("sim3", "pose-matrix", S_SIM3[:7] + (1 + 1e-12,))
+check(close(got, (0, -1, 0, 1, 1, 0, 0, 2, 0, 0, 1, 3), 1e-15), "sim3 s ~ 1 -> pose %s" % got)
+# Round trip sim3 -> sim3-tangent -> sim3 over the rotations above (near pi too) and scales
+# from 1e-6 to 1e6 (and 1 + 1e-12, whose log is 1e-12), in two streams.
+sims = [q + (0.5, -1.0, 2.0, sc) for q in rotations for sc in (1.0, 2.0, 1e-6, 1e6, 1 + 1e-12)]
+back = stream("sim3-tangent", "sim3", stream("sim3", "sim3-tangent", sims))
+check(len(back) == len(sims), "sim3 round trips: %d rows" % len(back))
+for a, b in zip(sims, back):
+    check(qdist(a[:4], b[:4]) < TOL and close(b[4:7], a[4:7], 1e-13) and
+          abs(b[7] / a[7] - 1) < 1e-14, "sim3 round trip %s -> %s" % (a, b))
 # --project: diag(1, 1, 2) projects to the identity.
 check(convert("matrix", "quat-wxyz", (1, 0, 0, 0, 1, 0, 0, 0, 2), ["--project"]) == [1, 0, 0, 0],
       "--project")
@@ -213,6 +279,15 @@ bad = [
     (["--from", "matrix", "--to", "rotvec", "--project"] + ["0"] * 9, "not a rotation"),
     (["--from", "pose-matrix", "--to", "all"] + "0 -1 0 1e308 1 0 0 1e308 0 0 1 0".split(),
      "too large to convert to twist"),
+    (["--from", "sim3", "--to", "pose-matrix"] + "1 0 0 0 1 2 3 2".split(),
+     "not a rigid motion: the scale is 2; pose-matrix needs s = 1"),
+    (["--from", "sim3", "--to", "sim3-matrix", "--"] + "1 0 0 0 1 2 3 -2".split(),
+     "the scale s of sim3 is -2; expected qw qx qy qz tx ty tz s with a scale s > 0"),
+    (["--from", "sim3-matrix", "--to", "sim3"] + "-2 0 0 0 0 2 0 0 0 0 2 0".split(),
+     "not a similarity: the upper-left 3x3 block has determinant -8"),
+    (["--from", "sim3-tangent", "--to", "sim3"] + "0 0 0 0 0 0 800".split(), "too large"),
+    (["--from", "sim3-tangent", "--to", "sim3", "--"] + "0 0 0 0 0 0 -800".split(),
+     "the scale is too small to convert"),
 ]
 # A huge rotation vector is still a rotation about its axis (x): finite, orthonormal.
 got = convert("rotvec", "matrix", (1e200, 0, 0))
