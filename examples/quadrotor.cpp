@@ -73,9 +73,11 @@ Target spline_target(const rigid::SE3Spline<double>& spline, double t) {
   return g;
 }
 
+/// The four rotor speeds w_1..w_4 (rad/s).
+using Rotors = std::array<double, 4>;
+
 /// Rotor speeds (rad/s) realising thrust u1 and body moments M within 0 <= w_i <= w_max, by
 /// inverting u1 = sum F_i, M = (L (F2 - F4), L (F3 - F1), g (F1 - F2 + F3 - F4)), g = k_M/k_F.
-using Rotors = std::array<double, 4>;
 Rotors rotor_speeds(const Params& p, double u1, const Vec3& m) {
   const double gam = p.k_m / p.k_f, l = p.arm;
   const std::array<double, 4> f = {
@@ -356,12 +358,14 @@ int main(int argc, char** argv) {
   app.add_option("--knot", knot, "spline: knot spacing (s)")->capture_default_str();
   app.add_flag("--no-feedforward", no_feedforward,
                "spline: without the angular velocity and acceleration feed-forward");
-  app.add_flag("--planar", planar,
-               "the notes' planar (y, z, phi) model; the target is the 3D one's y and z parts");
+  auto* planar_flag =
+      app.add_flag("--planar", planar,
+                   "the notes' planar (y, z, phi) model; the target is the 3D one's y and z parts");
   app.add_option("--planar-model", planar_model,
                  "se2: a rigid body of the plane on rigid::SE2; 3d: the 3D model restricted to "
                  "the plane")
       ->check(CLI::IsMember({"se2", "3d"}))
+      ->needs(planar_flag)
       ->capture_default_str();
   app.add_option("--duration", duration, "seconds (default 6; circle 4 turns)");
   app.add_option("--dt", dt, "control step (s): the rotor speeds are held over it")
