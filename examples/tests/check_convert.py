@@ -102,19 +102,20 @@ def stream(frm, to, rows):
     return [[float(t) for t in line.split()] for line in out.splitlines()]
 
 
-# Every pair: q -> A -> B -> quat must be the same rotation. Streamed, and the last leg
-# batched per B over every A, to keep process start-ups (slow under ASan) few.
+# The tool converts every input to one internal value (a Sim3) and formats that value, so a
+# conversion A -> B is parse(A) then format(B): the round trips quat -> A -> quat test each
+# parser and formatter, and one pair per B in a cyclic order (previous B -> B -> quat) tests that
+# a value leaves through another representation than the one it entered by. Streamed, each
+# leg one process (process start-ups are slow under the sanitizers).
 via_a = {a: stream("quat-wxyz", a, rotations) for a in reps}
-for b in reps:
-    rows = []
-    for a in reps:
-        rows += stream(a, b, via_a[a])
-    back = stream(b, "quat-wxyz", rows)
-    for i, qb in enumerate(back):
-        a, q = reps[i // len(rotations)], rotations[i % len(rotations)]
+for i, b in enumerate(reps):
+    a = reps[i - 1]
+    back = stream(b, "quat-wxyz", via_a[b] + stream(a, b, via_a[a]))
+    check(len(back) == 2 * len(rotations), "%s -> quat: %d rows" % (b, len(back)))
+    for k, qb in enumerate(back):
+        q, path = rotations[k % len(rotations)], ([b] if k < len(rotations) else [a, b])
         err = qdist(q, qb)
-        check(err < TOL, "round trip quat -> %s -> %s on %s: error %g" % (a, b, q, err))
-    check(len(back) == len(reps) * len(rotations), "round trips to %s: %d rows" % (b, len(back)))
+        check(err < TOL, "round trip quat -> %s -> quat on %s: error %g" % (" -> ".join(path), q, err))
 
 # Agreement with closed forms.
 for seq, ang in [("ZXY", (0.3, -0.7, 1.1)), ("zxy", (0.3, -0.7, 1.1)), ("ZYZ", (0.2, 1.0, -2.0)),
