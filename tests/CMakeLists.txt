@@ -76,7 +76,7 @@ endfunction()
 # rigid_tests_bitexact's (below) under weaker assertions: there test_batch.cpp is compiled and
 # run once, in rigid_tests_bitexact.
 set(_rigid_unit_sources ${RIGID_TEST_SOURCES})
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+if(RIGID_TEST_BITEXACT AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   include(CheckCXXSourceCompiles)
   check_cxx_source_compiles(
     "#if !(defined(__x86_64__) || defined(__i386__)) || defined(__FMA__) || defined(__FMA4__)
@@ -127,7 +127,7 @@ endif()
 # the target has FMA instructions, GCC 12's vectoriser fuses alternating multiply-add and
 # multiply-subtract lanes (vfmaddsub, vfmsubadd) even under -ffp-contract=off, so there only
 # the 2-ulp bound of rigid_tests_native holds.
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+if(RIGID_TEST_BITEXACT AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   rigid_add_gtest_executable(rigid_tests_bitexact unit "bitexact." test_batch.cpp)
   target_compile_options(rigid_tests_bitexact PRIVATE -ffp-contract=off)
   target_compile_definitions(rigid_tests_bitexact PRIVATE RIGID_TEST_BITEXACT=1)
@@ -139,7 +139,9 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 # The accuracy table: every kernel against a higher-precision reference (its own executable).
-add_subdirectory(accuracy)
+if(RIGID_TEST_ACCURACY)
+  add_subdirectory(accuracy)
+endif()
 
 # ---------------------------------------------------------------------------------------------
 # Package test: install into a prefix inside the build tree, then configure, build and run the
