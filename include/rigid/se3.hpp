@@ -15,6 +15,7 @@
 #include "rigid/common.hpp"
 #include "rigid/detail/formulas/quaternion.hpp"
 #include "rigid/detail/formulas/rotation_matrix.hpp"
+#include "rigid/detail/formulas/se3.hpp"
 #include "rigid/detail/formulas/se3_jacobian.hpp"
 #include "rigid/detail/io.hpp"
 #include "rigid/detail/math.hpp"
@@ -201,24 +202,15 @@ class SE3Base {
   /// along v, V/2 + c (W V + V W) + 2 c' (w.v) W^2 (equal to -A Q(-v, -w) A); c' also comes
   /// from the quaternion, so the Jacobian calls no trigonometric function. Finite at 0 and pi.
   Tangent log(OptionalJacobian<T, 6, 6> J = {}) const noexcept {
-    const T* d = data();
-    const T x = d[0], y = d[1], z = d[2], qw = d[3];
-    const T n2 = x * x + y * y + z * z;
-    const T sg = detail::canonical_sign(x, y, z, qw);
-    const T aw = sg * qw;  // |qw|, also in its derivative at the half turn (see SO3::log)
-    const T c = detail::unit_log_coefficient(n2, aw);  // h / |v_q|
-    const T k = T(2) * sg * c;
-    const Vector3 w(k * x, k * y, k * z);
-    const T cinv = detail::inverse_jacobian_coefficient_from_cot<T>(w.squaredNorm(), c * aw);
-    Vector3 v;
-    detail::so3_jacobian_form_apply(w(0), w(1), w(2), d[4], d[5], d[6], T(-0.5), cinv, v(0), v(1),
-                                    v(2));
-    const Tangent xi = detail::stack(v, w);
+    // The value by one out-of-line function, with or without J (detail/formulas/se3.hpp).
+    detail::Se3LogParts<T> p;
+    detail::se3_log_parts(data(), p);
     if (J) {
-      const T dc = detail::inverse_jacobian_coefficient_derivative<T>(w.squaredNorm(), c, c * aw);
-      detail::se3_jacobian_blocks(Vector3(xi.template head<3>()), w, T(0.5), cinv, T(0), dc, *J);
+      const T dc = detail::inverse_jacobian_coefficient_derivative<T>(p.t2, p.c, p.c * p.aw);
+      detail::se3_jacobian_blocks(Vector3(p.xi.template head<3>()),
+                                  Vector3(p.xi.template tail<3>()), T(0.5), p.cinv, T(0), dc, *J);
     }
-    return xi;
+    return p.xi;
   }
 
   /// The inverse T^-1 = (R^T, -R^T t). J = -Ad_T.
@@ -582,22 +574,19 @@ class SE3 : public SE3MutableBase<SE3<T>> {
                  OptionalJacobian<T, 6, 6> J = {}) noexcept {
     static_assert(OtherDerived::RowsAtCompileTime == 6 && OtherDerived::ColsAtCompileTime == 1,
                   "exp takes a 6-vector");
-    const Vector3 v = xi.template head<3>();
-    const Vector3 w = xi.template tail<3>();
-    const T t2 = w.squaredNorm();
-    T cos_half, sinc_half, a, b;
-    detail::se3_exp_coefficients(t2, cos_half, sinc_half, a, b);
-    const T k = sinc_half / T(2);
-    Vector3 t;
-    detail::so3_jacobian_form_apply(w(0), w(1), w(2), v(0), v(1), v(2), a, b, t(0), t(1), t(2));
-    Coeffs c;
-    c << k * w(0), k * w(1), k * w(2), cos_half, t(0), t(1), t(2);
+    // The value by one out-of-line function, with or without J (detail/formulas/se3.hpp).
+    // A reference for a plain vector, a temporary for an expression: the out-of-line function
+    // reads the caller's scalars where they are (a fresh copy would make it wait for them).
+    const auto& x = xi.eval();
+    detail::Se3ExpParts<T> p;
+    detail::se3_exp_parts(x.data(), p);
     if (J) {
       T da, db;
-      detail::se3_exp_coefficient_derivatives(t2, a, b, da, db);
-      detail::se3_jacobian_blocks<T>(v, w, -a, b, -da, db, *J);
+      detail::se3_exp_coefficient_derivatives(p.t2, p.a, p.b, da, db);
+      detail::se3_jacobian_blocks<T>(Vector3(x(0), x(1), x(2)), Vector3(x(3), x(4), x(5)), -p.a,
+                                     p.b, -da, db, *J);
     }
-    return SE3(c);
+    return SE3(p.coeffs);
   }
 
   /// From a 4x4 homogeneous matrix [[R, t], [0, 0, 0, 1]]. Throws std::invalid_argument,
