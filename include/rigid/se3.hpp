@@ -202,15 +202,8 @@ class SE3Base {
   /// along v, V/2 + c (W V + V W) + 2 c' (w.v) W^2 (equal to -A Q(-v, -w) A); c' also comes
   /// from the quaternion, so the Jacobian calls no trigonometric function. Finite at 0 and pi.
   Tangent log(OptionalJacobian<T, 6, 6> J = {}) const noexcept {
-    // The value by one out-of-line function, with or without J (detail/formulas/se3.hpp).
-    detail::Se3LogParts<T> p;
-    detail::se3_log_parts(data(), p);
-    if (J) {
-      const T dc = detail::inverse_jacobian_coefficient_derivative<T>(p.t2, p.c, p.c * p.aw);
-      detail::se3_jacobian_blocks(Vector3(p.xi.template head<3>()),
-                                  Vector3(p.xi.template tail<3>()), T(0.5), p.cinv, T(0), dc, *J);
-    }
-    return p.xi;
+    // One out-of-line function, with or without J (detail/formulas/se3.hpp).
+    return detail::se3_log(data(), J);
   }
 
   /// The inverse T^-1 = (R^T, -R^T t). J = -Ad_T.
@@ -574,19 +567,13 @@ class SE3 : public SE3MutableBase<SE3<T>> {
                  OptionalJacobian<T, 6, 6> J = {}) noexcept {
     static_assert(OtherDerived::RowsAtCompileTime == 6 && OtherDerived::ColsAtCompileTime == 1,
                   "exp takes a 6-vector");
-    // The value by one out-of-line function, with or without J (detail/formulas/se3.hpp).
-    // A reference for a plain vector, a temporary for an expression: the out-of-line function
-    // reads the caller's scalars where they are (a fresh copy would make it wait for them).
+    // One out-of-line function, with or without J (detail/formulas/se3.hpp). A reference for a
+    // plain vector, a temporary for an expression: the function reads the caller's scalars
+    // where they are (a fresh copy would make it wait for them).
     const auto& x = xi.eval();
-    detail::Se3ExpParts<T> p;
-    detail::se3_exp_parts(x.data(), p);
-    if (J) {
-      T da, db;
-      detail::se3_exp_coefficient_derivatives(p.t2, p.a, p.b, da, db);
-      detail::se3_jacobian_blocks<T>(Vector3(x(0), x(1), x(2)), Vector3(x(3), x(4), x(5)), -p.a,
-                                     p.b, -da, db, *J);
-    }
-    return SE3(p.coeffs);
+    Coeffs c;
+    detail::se3_exp(x.data(), c, J);
+    return SE3(c);
   }
 
   /// From a 4x4 homogeneous matrix [[R, t], [0, 0, 0, 1]]. Throws std::invalid_argument,

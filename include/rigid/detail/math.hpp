@@ -395,18 +395,19 @@ namespace rigid::detail {
 /// t^2/(4 pi^2) < 0.11 and the remainder is < 2^-54 relative. Above, the closed form cancels
 /// by at most a factor 37 (at t = 2; 5.3 at t = pi), i.e. about 5 bits.
 template <class T>
-T inverse_jacobian_coefficient_derivative(T t2, T h_over_sin_h, T h_cot_h) {
-  if (t2 < T(4)) {
-    static constexpr long double c[] = {
-        1.680612166277108040966e-29L, 6.266191399131027302909e-28L, 2.328275960983783842986e-26L,
-        8.617186003308303667896e-25L, 3.175133433272756284435e-23L, 1.163957265514881090552e-21L,
-        4.241648447555360966032e-20L, 1.534991115439377567478e-18L, 5.509002828360229515203e-17L,
-        1.957381828702255685737e-15L, 6.868849645022275651309e-14L, 2.372776207425808006781e-12L,
-        8.029521918410807299696e-11L, 2.642095069343746592424e-9L,  8.350702795147239591684e-8L,
-        2.480158730158730158730e-6L,  6.613756613756613756614e-5L};
-    return estrin(t2, T(T(1) / T(720)), c);
-  }
-  return (h_over_sin_h * h_over_sin_h / T(2) + h_cot_h / T(2) - T(1)) / (t2 * t2);
+EIGEN_ALWAYS_INLINE T inverse_jacobian_coefficient_derivative(T t2, T h_over_sin_h, T h_cot_h) {
+  // Both forms, then a select: whether |w| < 2 is random in a loop over poses, and a branch on
+  // it mispredicts often. Forced inline: SE3's log with its Jacobian otherwise calls it.
+  static constexpr long double c[] = {
+      1.680612166277108040966e-29L, 6.266191399131027302909e-28L, 2.328275960983783842986e-26L,
+      8.617186003308303667896e-25L, 3.175133433272756284435e-23L, 1.163957265514881090552e-21L,
+      4.241648447555360966032e-20L, 1.534991115439377567478e-18L, 5.509002828360229515203e-17L,
+      1.957381828702255685737e-15L, 6.868849645022275651309e-14L, 2.372776207425808006781e-12L,
+      8.029521918410807299696e-11L, 2.642095069343746592424e-9L,  8.350702795147239591684e-8L,
+      2.480158730158730158730e-6L,  6.613756613756613756614e-5L};
+  const T series = estrin(t2, T(T(1) / T(720)), c);
+  const T closed = (h_over_sin_h * h_over_sin_h / T(2) + h_cot_h / T(2) - T(1)) / (t2 * t2);
+  return t2 < T(4) ? series : closed;
 }
 
 /// The derivatives with respect to t^2 of SE3's exp coefficients a = (1 - cos t)/t^2 and
