@@ -22,7 +22,9 @@
 //   (Sola, Deray & Atchuthan 2018: J = d(f(X (+) d) (-) f(X))/d d at d = 0, X (+) d = X exp(d),
 //   Y (-) X = log(X^-1 Y)), with vectors differenced plainly;
 // - Map agreement: Eigen::Map<G> and Eigen::Map<const G> over the raw parameters give results
-//   bit-identical to the owned G, Jacobians included, and writes through a Map land in memory.
+//   bit-identical to the owned G, Jacobians included, and writes through a Map land in memory;
+// - Map semantics: Coeffs and the noexcept operations, a copy of a Map views the same memory,
+//   Map = Map copies values (never rebinds), Eigen::Aligned16 views over aligned memory.
 //
 // Hard cases follow Sophus's and manif's group tests: quaternions with w = +-1e-12 (a hair from
 // a half turn), a negative-w near-identity quaternion, half turns about generic axes (a half
@@ -39,6 +41,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -827,6 +830,112 @@ struct LieGroupKit {
       EXPECT_EQ(G(pm).coeffs(), x.coeffs());
     }
   }
+
+  /// The view semantics of Eigen::Map<G, Options> and Eigen::Map<const G, Options>: the types
+  /// they declare, what is noexcept, that a copy is another view of the same memory while an
+  /// assignment copies values (never rebinds), and that Options (alignment) is honoured.
+  static void maps_are_views() {
+    constexpr int NP = A::num_parameters;
+    using M = Eigen::Map<G>;
+    using CM = Eigen::Map<const G>;
+    using M16 = Eigen::Map<G, Eigen::Aligned16>;
+    using CM16 = Eigen::Map<const G, Eigen::Aligned16>;
+    using Vector = Eigen::Matrix<T, NP, 1>;
+    // Coeffs: an Eigen::Map over the NP scalars with the view's Options, writable only through
+    // a mutable view.
+    static_assert(std::is_same_v<typename M::Coeffs, Eigen::Map<Vector>>);
+    static_assert(std::is_same_v<typename CM::Coeffs, Eigen::Map<const Vector>>);
+    static_assert(std::is_same_v<typename M16::Coeffs, Eigen::Map<Vector, Eigen::Aligned16>>);
+    static_assert(
+        std::is_same_v<typename CM16::Coeffs, Eigen::Map<const Vector, Eigen::Aligned16>>);
+    static_assert(std::is_same_v<decltype(std::declval<M&>().coeffs()), typename M::Coeffs&>);
+    static_assert(
+        std::is_same_v<decltype(std::declval<CM&>().coeffs()), const typename CM::Coeffs&>);
+    static_assert(
+        std::is_same_v<decltype(std::declval<const M&>().coeffs()), const typename M::Coeffs&>);
+    // The group's vocabulary, as the owned type's.
+    static_assert(std::is_same_v<typename M::Scalar, T> && std::is_same_v<typename CM::Scalar, T>);
+    static_assert(std::is_same_v<typename M::Plain, G> && std::is_same_v<typename CM16::Plain, G>);
+    static_assert(M::DoF == DoF && CM::num_parameters == NP);
+    // Constructed explicitly from a pointer (a mutable view only from a mutable one).
+    static_assert(std::is_nothrow_constructible_v<M, T*> && !std::is_convertible_v<T*, M>);
+    static_assert(std::is_nothrow_constructible_v<CM, const T*> &&
+                  std::is_nothrow_constructible_v<CM, T*> && !std::is_convertible_v<const T*, CM>);
+    static_assert(!std::is_constructible_v<M, const T*>);
+    // Assignment from every element of the group is noexcept; a read-only view takes none, and
+    // no view takes an element of another group.
+    static_assert(std::is_nothrow_assignable_v<M&, const G&>);
+    static_assert(std::is_nothrow_assignable_v<M&, const M&>);
+    static_assert(std::is_nothrow_assignable_v<M&, const CM&>);
+    static_assert(std::is_nothrow_assignable_v<M&, const M16&>);
+    static_assert(std::is_nothrow_assignable_v<M16&, const CM&>);
+    static_assert(!std::is_assignable_v<CM&, const G&> && !std::is_assignable_v<CM&, const M&>);
+    static_assert(!std::is_assignable_v<M&, const rebind_t<G, Ref>&>);
+
+    auto g = make_rng(2203);
+    for (int n = 0; n < 10; ++n) {
+      const G x = S::random(g), y = S::random(g), z = S::random(g);
+      std::array<T, NP> a{}, b{};
+      std::copy(x.data(), x.data() + NP, a.begin());
+      std::copy(y.data(), y.data() + NP, b.begin());
+      M ma(a.data()), mb(b.data());
+      EXPECT_EQ(ma.data(), a.data());
+      EXPECT_EQ(ma.coeffs().data(), a.data());
+      // Map = Map copies the values into the left view's memory: the view is not rebound, so a
+      // later write through the right one leaves the left memory as it was.
+      ma = mb;
+      EXPECT_EQ(ma.data(), a.data());
+      EXPECT_EQ(mb.data(), b.data());
+      for (int i = 0; i < NP; ++i) EXPECT_EQ(a[size_t(i)], y.data()[i]) << "Map = Map, " << i;
+      mb = z;
+      for (int i = 0; i < NP; ++i) EXPECT_EQ(a[size_t(i)], y.data()[i]) << "not rebound, " << i;
+      for (int i = 0; i < NP; ++i) EXPECT_EQ(b[size_t(i)], z.data()[i]) << "Map = G, " << i;
+      // From a read-only view, likewise; assignment returns the assigned view.
+      const CM cb(b.data());
+      M& r = (ma = cb);
+      EXPECT_EQ(&r, &ma);
+      EXPECT_EQ(ma.coeffs(), z.coeffs());
+      EXPECT_EQ(ma.data(), a.data());
+      // A copy of a view is another view of the same memory: writes through it land there.
+      M copy(ma);
+      EXPECT_EQ(copy.data(), a.data());
+      copy = x;
+      EXPECT_EQ(ma.coeffs(), x.coeffs());
+      const CM ccopy(cb);
+      EXPECT_EQ(ccopy.data(), b.data());
+      // A write through coeffs() edits the memory.
+      ma.coeffs() = y.coeffs();
+      for (int i = 0; i < NP; ++i) EXPECT_EQ(a[size_t(i)], y.data()[i]) << "coeffs() = , " << i;
+
+      // Aligned views over 32-byte aligned memory (Eigen asserts the pointer against Options in
+      // a debug build).
+      alignas(32) std::array<T, NP + 8> buf{};
+      T* const p = buf.data();
+      M16 am(p);
+      am = x;
+      const CM16 acm(p);
+      EXPECT_EQ(am.data(), p);
+      EXPECT_EQ(acm.data(), p);
+      for (int i = 0; i < NP; ++i) EXPECT_EQ(p[i], x.data()[i]) << "aligned, " << i;
+      EXPECT_EQ(acm.matrix(), x.matrix());
+      EXPECT_EQ(acm.log(), x.log());
+      EXPECT_EQ((acm * y).coeffs(), (x * y).coeffs());
+      EXPECT_EQ((y * am).coeffs(), (y * x).coeffs());
+      EXPECT_EQ(acm.inverse().coeffs(), x.inverse().coeffs());
+      am *= y;
+      EXPECT_EQ(acm.coeffs(), (x * y).coeffs());
+      // Between views of different Options: values copied both ways.
+      ma = acm;
+      EXPECT_EQ(ma.coeffs(), (x * y).coeffs());
+      am = cb;
+      EXPECT_EQ(acm.coeffs(), z.coeffs());
+      // The text form of a view is that of the owned element.
+      std::ostringstream through_view, owned;
+      through_view << acm;
+      owned << z;
+      EXPECT_EQ(through_view.str(), owned.str());
+    }
+  }
 };
 
 template <class G>
@@ -853,11 +962,12 @@ TYPED_TEST_P(LieGroupSuite, JacobiansLeaveValuesUnchanged) {
 TYPED_TEST_P(LieGroupSuite, MapsAgreeBitForBit) {
   LieGroupKit<TypeParam>::maps_agree_bit_for_bit();
 }
+TYPED_TEST_P(LieGroupSuite, MapsAreViews) { LieGroupKit<TypeParam>::maps_are_views(); }
 
 REGISTER_TYPED_TEST_SUITE_P(LieGroupSuite, GroupAxioms, ExpLogRoundTrip, HatVeeAndMatrixExponential,
                             AdjointIdentities, JacobiansOfExpLogInverse,
                             JacobiansOfBinaryOperations, JacobiansOfActions,
-                            JacobiansLeaveValuesUnchanged, MapsAgreeBitForBit);
+                            JacobiansLeaveValuesUnchanged, MapsAgreeBitForBit, MapsAreViews);
 
 /// Test names per group: "SO3f", "SE3d", ...
 struct LieGroupNames {

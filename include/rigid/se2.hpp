@@ -16,6 +16,8 @@
 #include "rigid/common.hpp"
 #include "rigid/detail/formulas/planar.hpp"
 #include "rigid/detail/io.hpp"
+#include "rigid/detail/lie_group_ops.hpp"
+#include "rigid/detail/map.hpp"
 #include "rigid/detail/math.hpp"
 #include "rigid/se3.hpp"
 #include "rigid/so2.hpp"
@@ -414,19 +416,18 @@ class SE2 : public SE2MutableBase<SE2<T>> {
   SE2() noexcept : c_(T(1), T(0), T(0), T(0)) {}
   /// Copies any SE2 (including a Map).
   template <class Other>
-  SE2(const SE2Base<Other>& o)
-  noexcept : c_(o.coeffs()) {}  // NOLINT: implicit by design
+  SE2(const SE2Base<Other>& o) noexcept : c_(o.coeffs()) {}  // NOLINT: implicit by design
   /// From a rotation and a translation: p -> R p + t.
   template <class OtherRotation, class OtherDerived>
-  SE2(const SO2Base<OtherRotation>& r, const Eigen::MatrixBase<OtherDerived>& t)
-  noexcept : c_(T(r.coeffs()[0]), T(r.coeffs()[1]), T(t(0)), T(t(1))) {
+  SE2(const SO2Base<OtherRotation>& r, const Eigen::MatrixBase<OtherDerived>& t) noexcept
+      : c_(T(r.coeffs()[0]), T(r.coeffs()[1]), T(t(0)), T(t(1))) {
     static_assert(OtherDerived::RowsAtCompileTime == 2 && OtherDerived::ColsAtCompileTime == 1,
                   "SE2 takes a 2-vector translation");
   }
   /// From a heading angle (radians) and a translation: (SO2::exp(angle), t).
   template <class OtherDerived>
-  SE2(const T& angle, const Eigen::MatrixBase<OtherDerived>& t)
-  noexcept : SE2(SO2<T>::exp(angle), t) {}
+  SE2(const T& angle, const Eigen::MatrixBase<OtherDerived>& t) noexcept
+      : SE2(SO2<T>::exp(angle), t) {}
 
   /// The identity motion.
   static SE2 identity() noexcept { return SE2(); }
@@ -628,92 +629,53 @@ typename DerivedA::Scalar distance(const SE2Base<DerivedA>& a,
 
 /// Geodesic interpolation a exp(t log(a^-1 b)): a at t = 0, b at t = 1, at constant body twist.
 /// With D = a^-1 b, d = log(D), E = exp(t d): J_b = t J_r(t d) J_r^-1(d) and
-/// J_a = Ad_E^-1 - t J_r(t d) J_l^-1(d), J_l^-1(d) = J_r^-1(d) Ad_D^-1.
+/// J_a = Ad_E^-1 - t J_r(t d) J_l^-1(d), J_l^-1(d) = J_r^-1(d) Ad_D^-1 = J_r^-1(d) - ad(d)
+/// (detail::interpolate_geodesic).
 template <class DerivedA, class DerivedB>
 SE2<typename DerivedA::Scalar> interpolate(
     const SE2Base<DerivedA>& a, const SE2Base<DerivedB>& b, typename DerivedA::Scalar t,
     OptionalJacobian<typename DerivedA::Scalar, 3, 3> J_a = {},
     OptionalJacobian<typename DerivedA::Scalar, 3, 3> J_b = {}) noexcept {
   using S = typename DerivedA::Scalar;
-  const SE2<S> dd = a.inverse() * b;
-  if (!J_a && !J_b) return a * SE2<S>::exp(t * dd.log());
-  Matrix3<S> jlog, jexp;
-  const Vector3<S> d = dd.log(jlog);
-  const SE2<S> e = SE2<S>::exp(t * d, jexp);
-  const Matrix3<S> tj = t * jexp;
-  if (J_b) *J_b = tj * jlog;
-  if (J_a) *J_a = e.inverse().adjoint() - tj * (jlog * dd.inverse().adjoint());
-  return a * e;
+  return detail::interpolate_geodesic<SE2<S>>(a, b, t, J_a, J_b);
 }
 
 /// @}
 
 }  // namespace rigid
 
-namespace rigid::detail {
-template <class T, int Options>
-struct traits<Eigen::Map<rigid::SE2<T>, Options>> {
-  using Scalar = T;
-};
-template <class T, int Options>
-struct traits<Eigen::Map<const rigid::SE2<T>, Options>> {
-  using Scalar = T;
-};
-}  // namespace rigid::detail
-
 namespace Eigen {
 
 /// @addtogroup lie_groups
 /// @{
 
-/// An SE2 view over 4 scalars (cos t, sin t, x, y) in memory whose complex number must be
-/// unit; writes through the Map (and through its so2() and translation()) edit that memory.
+/// An SE2 view over 4 scalars (cos t, sin t, x, y) in memory whose complex number must be unit;
+/// writes through the Map edit that memory. `Map(T* data)` views the scalars at data (the memory
+/// must outlive the Map); a copy of the Map is another view of the same memory; assigning any SE2
+/// (owned, or a Map, const or not) copies the motion into the mapped memory and never rebinds the
+/// view; `coeffs()` is the 4 scalars (cos t, sin t, x, y), a writable `Coeffs` =
+/// `Eigen::Map<Eigen::Matrix<T, 4, 1>, Options>` (a write through it must keep the complex number
+/// unit). Options (`Eigen::Aligned16`, ...) states the alignment of data, as for any Eigen::Map.
+/// See [Groups](docs/groups.md), views over raw memory.
 template <class T, int Options>
-class Map<rigid::SE2<T>, Options> : public rigid::SE2MutableBase<Map<rigid::SE2<T>, Options>> {
+class Map<rigid::SE2<T>, Options>
+    : public rigid::detail::MappedCoeffs<Map<rigid::SE2<T>, Options>, rigid::SE2MutableBase> {
  public:
-  /// The scalar type.
-  using Scalar = T;
-  /// The mapped storage: (cos t, sin t, x, y).
-  using Coeffs = Eigen::Map<Eigen::Matrix<T, 4, 1>, Options>;
-  /// Views the 4 scalars (cos t, sin t, x, y) at data; the memory must outlive the Map.
-  explicit Map(T* data) noexcept : coeffs_(data) {}
-  /// Another view of the same memory (copies the pointer, not the values).
-  Map(const Map&) = default;
-  /// Copies the motion into the mapped memory.
-  template <class Other>
-  Map& operator=(const rigid::SE2Base<Other>& o) noexcept {
-    coeffs_ = o.coeffs();
-    return *this;
-  }
-  /// Copies the motion into the mapped memory.
-  Map& operator=(const Map& o) noexcept {
-    coeffs_ = o.coeffs();
-    return *this;
-  }
-  /// The mapped scalars (cos t, sin t, x, y).
-  const Coeffs& coeffs() const noexcept { return coeffs_; }
-  /// The mapped scalars, writable.
-  Coeffs& coeffs() noexcept { return coeffs_; }
-
- private:
-  Coeffs coeffs_;
+  /// `Map(T* data)`: views the scalars at data.
+  using Map::MappedCoeffs::MappedCoeffs;
+  /// Copies an SE2 (owned or a Map) into the mapped memory.
+  using Map::MappedCoeffs::operator=;
 };
 
-/// A read-only SE2 view over 4 scalars (cos t, sin t, x, y) with a unit complex number.
+/// A read-only SE2 view over the 4 scalars (cos t, sin t, x, y): `Map(const T* data)` views the
+/// scalars at data (the memory must outlive the Map), `coeffs()` is a read-only `Coeffs` =
+/// `Eigen::Map<const Eigen::Matrix<T, 4, 1>, Options>`.
 template <class T, int Options>
-class Map<const rigid::SE2<T>, Options> : public rigid::SE2Base<Map<const rigid::SE2<T>, Options>> {
+class Map<const rigid::SE2<T>, Options>
+    : public rigid::detail::MappedCoeffs<Map<const rigid::SE2<T>, Options>, rigid::SE2Base> {
  public:
-  /// The scalar type.
-  using Scalar = T;
-  /// The mapped storage: (cos t, sin t, x, y).
-  using Coeffs = Eigen::Map<const Eigen::Matrix<T, 4, 1>, Options>;
-  /// Views the 4 scalars (cos t, sin t, x, y) at data; the memory must outlive the Map.
-  explicit Map(const T* data) noexcept : coeffs_(data) {}
-  /// The mapped scalars (cos t, sin t, x, y).
-  const Coeffs& coeffs() const noexcept { return coeffs_; }
-
- private:
-  Coeffs coeffs_;
+  /// `Map(const T* data)`: views the scalars at data.
+  using Map::MappedCoeffs::MappedCoeffs;
 };
 
 /// @}
@@ -730,14 +692,13 @@ struct text_form<SE2<T>> {
   static constexpr std::array<const char*, 4> labels{"c", "s", "tx", "ty"};
   template <class X>
   static std::array<T, 4> values(const X& g) {
-    const auto& c = g.coeffs();
-    return {c[0], c[1], c[2], c[3]};
+    return group_text_fields<4, false>(g);
   }
   static std::optional<SE2<T>> make(const std::array<T, 4>& v, std::string& why) {
     const auto z = text_unit_complex(v[0], v[1], "SE2", why);
     if (!z || !text_finite_vector(std::array<T, 2>{v[2], v[3]}, "SE2", "translation", why))
       return std::nullopt;
-    return SE2<T>(SO2<T>::from_unit_complex_unchecked((*z)[0], (*z)[1]), Vector2<T>(v[2], v[3]));
+    return group_from_text_fields<SE2<T>>(*z, v);
   }
 };
 }  // namespace rigid::detail

@@ -18,6 +18,7 @@
 #include "rigid/detail/formulas/quaternion.hpp"
 #include "rigid/detail/io.hpp"
 #include "rigid/detail/lie_group_ops.hpp"
+#include "rigid/detail/map.hpp"
 #include "rigid/detail/math.hpp"
 #include "rigid/quaternion.hpp"
 #include "rigid/se3.hpp"
@@ -295,15 +296,13 @@ class SE23 : public SE23MutableBase<SE23<T>> {
   SE23() noexcept : data_{T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(0), T(0), T(0)} {}
   /// Copies any SE23 (including a Map).
   template <class Other>
-  SE23(const SE23Base<Other>& o)
-  noexcept {  // NOLINT: implicit by design
+  SE23(const SE23Base<Other>& o) noexcept {  // NOLINT: implicit by design
     set(o.coeffs());
   }
   /// The extended pose (R, v, p).
   template <class OtherRotation, class DerivedV, class DerivedP>
   SE23(const SO3Base<OtherRotation>& r, const Eigen::MatrixBase<DerivedV>& v,
-       const Eigen::MatrixBase<DerivedP>& p)
-  noexcept {
+       const Eigen::MatrixBase<DerivedP>& p) noexcept {
     static_assert(DerivedV::RowsAtCompileTime == 3 && DerivedP::RowsAtCompileTime == 3,
                   "velocity and position are 3-vectors");
     const auto& q = r.coeffs();
@@ -553,71 +552,38 @@ typename DerivedA::Scalar distance(const SE23Base<DerivedA>& a,
 
 }  // namespace rigid
 
-namespace rigid::detail {
-template <class T, int Options>
-struct traits<Eigen::Map<rigid::SE23<T>, Options>> {
-  using Scalar = T;
-};
-template <class T, int Options>
-struct traits<Eigen::Map<const rigid::SE23<T>, Options>> {
-  using Scalar = T;
-};
-}  // namespace rigid::detail
-
 namespace Eigen {
 
 /// @addtogroup lie_groups
 /// @{
 
 /// An SE23 view over 10 scalars (qx, qy, qz, qw, vx, vy, vz, px, py, pz) in memory (unit
-/// quaternion); writes through the Map edit that memory.
+/// quaternion); writes through the Map edit that memory. `Map(T* data)` views the scalars at data
+/// (the memory must outlive the Map); a copy of the Map is another view of the same memory;
+/// assigning any SE23 (owned, or a Map, const or not) copies the extended pose into the mapped
+/// memory and never rebinds the view; `coeffs()` is the 10 scalars (qx, qy, qz, qw, vx, vy, vz, px,
+/// py, pz), a writable `Coeffs` = `Eigen::Map<Eigen::Matrix<T, 10, 1>, Options>` (a write through
+/// it must keep the quaternion unit). Options (`Eigen::Aligned16`, ...) states the alignment of
+/// data, as for any Eigen::Map. See [Groups](docs/groups.md), views over raw memory.
 template <class T, int Options>
-class Map<rigid::SE23<T>, Options> : public rigid::SE23MutableBase<Map<rigid::SE23<T>, Options>> {
+class Map<rigid::SE23<T>, Options>
+    : public rigid::detail::MappedCoeffs<Map<rigid::SE23<T>, Options>, rigid::SE23MutableBase> {
  public:
-  /// The scalar type.
-  using Scalar = T;
-  /// The mapped storage: 10 scalars (qx, qy, qz, qw, vx, vy, vz, px, py, pz).
-  using Coeffs = Eigen::Map<Eigen::Matrix<T, 10, 1>, Options>;
-  /// Views the 10 scalars at data; the memory must outlive the Map.
-  explicit Map(T* data) noexcept : coeffs_(data) {}
-  /// Another view of the same memory (copies the pointer, not the values).
-  Map(const Map&) = default;
-  /// Copies the extended pose into the mapped memory.
-  template <class Other>
-  Map& operator=(const rigid::SE23Base<Other>& o) noexcept {
-    coeffs_ = o.coeffs();
-    return *this;
-  }
-  /// Copies the extended pose into the mapped memory.
-  Map& operator=(const Map& o) noexcept {
-    coeffs_ = o.coeffs();
-    return *this;
-  }
-  /// The mapped scalars.
-  const Coeffs& coeffs() const noexcept { return coeffs_; }
-  /// The mapped scalars, writable.
-  Coeffs& coeffs() noexcept { return coeffs_; }
-
- private:
-  Coeffs coeffs_;
+  /// `Map(T* data)`: views the scalars at data.
+  using Map::MappedCoeffs::MappedCoeffs;
+  /// Copies an SE23 (owned or a Map) into the mapped memory.
+  using Map::MappedCoeffs::operator=;
 };
 
-/// A read-only SE23 view over 10 scalars (qx, qy, qz, qw, vx, vy, vz, px, py, pz).
+/// A read-only SE23 view over the 10 scalars (qx, qy, qz, qw, vx, vy, vz, px, py, pz): `Map(const
+/// T* data)` views the scalars at data (the memory must outlive the Map), `coeffs()` is a read-only
+/// `Coeffs` = `Eigen::Map<const Eigen::Matrix<T, 10, 1>, Options>`.
 template <class T, int Options>
 class Map<const rigid::SE23<T>, Options>
-    : public rigid::SE23Base<Map<const rigid::SE23<T>, Options>> {
+    : public rigid::detail::MappedCoeffs<Map<const rigid::SE23<T>, Options>, rigid::SE23Base> {
  public:
-  /// The scalar type.
-  using Scalar = T;
-  /// The mapped read-only storage: 10 scalars (qx, qy, qz, qw, vx, vy, vz, px, py, pz).
-  using Coeffs = Eigen::Map<const Eigen::Matrix<T, 10, 1>, Options>;
-  /// Views the 10 scalars at data; the memory must outlive the Map.
-  explicit Map(const T* data) noexcept : coeffs_(data) {}
-  /// The mapped scalars.
-  const Coeffs& coeffs() const noexcept { return coeffs_; }
-
- private:
-  Coeffs coeffs_;
+  /// `Map(const T* data)`: views the scalars at data.
+  using Map::MappedCoeffs::MappedCoeffs;
 };
 
 /// @}
@@ -636,17 +602,14 @@ struct text_form<SE23<T>> {
                                                       "vy", "vz", "px", "py", "pz"};
   template <class X>
   static std::array<T, 10> values(const X& g) {
-    const auto& c = g.coeffs();
-    return {c[3], c[0], c[1], c[2], c[4], c[5], c[6], c[7], c[8], c[9]};
+    return group_text_fields<10, true>(g);
   }
   static std::optional<SE23<T>> make(const std::array<T, 10>& v, std::string& why) {
     const auto q = text_unit_quaternion(v[1], v[2], v[3], v[0], "SE23", why);
     if (!q || !text_finite_vector(std::array<T, 3>{v[4], v[5], v[6]}, "SE23", "velocity", why) ||
         !text_finite_vector(std::array<T, 3>{v[7], v[8], v[9]}, "SE23", "position", why))
       return std::nullopt;
-    return SE23<T>(SO3<T>::from_quaternion_unchecked(
-                       Quaternion<T>::from_xyzw((*q)[0], (*q)[1], (*q)[2], (*q)[3])),
-                   Vector3<T>(v[4], v[5], v[6]), Vector3<T>(v[7], v[8], v[9]));
+    return group_from_text_fields<SE23<T>>(*q, v);
   }
 };
 }  // namespace rigid::detail

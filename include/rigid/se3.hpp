@@ -17,6 +17,7 @@
 #include "rigid/detail/formulas/rotation_matrix.hpp"
 #include "rigid/detail/formulas/se3_jacobian.hpp"
 #include "rigid/detail/io.hpp"
+#include "rigid/detail/map.hpp"
 #include "rigid/detail/math.hpp"
 #include "rigid/quaternion.hpp"
 #include "rigid/so3.hpp"
@@ -827,72 +828,38 @@ SE3<typename DerivedA::Scalar> interpolate(
 
 }  // namespace rigid
 
-namespace rigid::detail {
-template <class T, int Options>
-struct traits<Eigen::Map<rigid::SE3<T>, Options>> {
-  using Scalar = T;
-};
-template <class T, int Options>
-struct traits<Eigen::Map<const rigid::SE3<T>, Options>> {
-  using Scalar = T;
-};
-}  // namespace rigid::detail
-
 namespace Eigen {
 
 /// @addtogroup lie_groups
 /// @{
 
-/// An SE3 view over 7 scalars (qx, qy, qz, qw, tx, ty, tz) in memory whose quaternion must be
-/// unit; writes through the Map (and through its rotation() and translation()) edit that
-/// memory.
+/// An SE3 view over 7 scalars (qx, qy, qz, qw, tx, ty, tz) in memory whose quaternion must be unit;
+/// writes through the Map edit that memory. `Map(T* data)` views the scalars at data (the memory
+/// must outlive the Map); a copy of the Map is another view of the same memory; assigning any SE3
+/// (owned, or a Map, const or not) copies the motion into the mapped memory and never rebinds the
+/// view; `coeffs()` is the 7 scalars (qx, qy, qz, qw, tx, ty, tz), a writable `Coeffs` =
+/// `Eigen::Map<Eigen::Matrix<T, 7, 1>, Options>` (a write through it must keep the quaternion
+/// unit). Options (`Eigen::Aligned16`, ...) states the alignment of data, as for any Eigen::Map.
+/// See [Groups](docs/groups.md), views over raw memory.
 template <class T, int Options>
-class Map<rigid::SE3<T>, Options> : public rigid::SE3MutableBase<Map<rigid::SE3<T>, Options>> {
+class Map<rigid::SE3<T>, Options>
+    : public rigid::detail::MappedCoeffs<Map<rigid::SE3<T>, Options>, rigid::SE3MutableBase> {
  public:
-  /// The scalar type.
-  using Scalar = T;
-  /// The mapped 7 scalars (qx, qy, qz, qw, tx, ty, tz).
-  using Coeffs = Eigen::Map<Eigen::Matrix<T, 7, 1>, Options>;
-  /// Views the 7 scalars at data; the memory must outlive the Map.
-  explicit Map(T* data) noexcept : coeffs_(data) {}
-  /// Another view of the same memory.
-  Map(const Map&) = default;
-  /// Copies the motion into the mapped memory.
-  template <class Other>
-  Map& operator=(const rigid::SE3Base<Other>& o) noexcept {
-    coeffs_ = o.coeffs();
-    return *this;
-  }
-  /// Copies the motion of o into the mapped memory (not a rebinding of the view).
-  Map& operator=(const Map& o) noexcept {
-    coeffs_ = o.coeffs();
-    return *this;
-  }
-  /// The mapped 7 scalars; a write through the mutable form must keep the quaternion unit.
-  ///@{
-  const Coeffs& coeffs() const noexcept { return coeffs_; }
-  Coeffs& coeffs() noexcept { return coeffs_; }
-  ///@}
-
- private:
-  Coeffs coeffs_;
+  /// `Map(T* data)`: views the scalars at data.
+  using Map::MappedCoeffs::MappedCoeffs;
+  /// Copies an SE3 (owned or a Map) into the mapped memory.
+  using Map::MappedCoeffs::operator=;
 };
 
-/// A read-only SE3 view over 7 scalars (qx, qy, qz, qw, tx, ty, tz) with a unit quaternion.
+/// A read-only SE3 view over the 7 scalars (qx, qy, qz, qw, tx, ty, tz): `Map(const T* data)` views
+/// the scalars at data (the memory must outlive the Map), `coeffs()` is a read-only `Coeffs` =
+/// `Eigen::Map<const Eigen::Matrix<T, 7, 1>, Options>`.
 template <class T, int Options>
-class Map<const rigid::SE3<T>, Options> : public rigid::SE3Base<Map<const rigid::SE3<T>, Options>> {
+class Map<const rigid::SE3<T>, Options>
+    : public rigid::detail::MappedCoeffs<Map<const rigid::SE3<T>, Options>, rigid::SE3Base> {
  public:
-  /// The scalar type.
-  using Scalar = T;
-  /// The mapped 7 scalars (qx, qy, qz, qw, tx, ty, tz), read-only.
-  using Coeffs = Eigen::Map<const Eigen::Matrix<T, 7, 1>, Options>;
-  /// Views the 7 scalars at data; the memory must outlive the Map.
-  explicit Map(const T* data) noexcept : coeffs_(data) {}
-  /// The mapped 7 scalars.
-  const Coeffs& coeffs() const noexcept { return coeffs_; }
-
- private:
-  Coeffs coeffs_;
+  /// `Map(const T* data)`: views the scalars at data.
+  using Map::MappedCoeffs::MappedCoeffs;
 };
 
 /// @}
@@ -909,16 +876,13 @@ struct text_form<SE3<T>> {
   static constexpr std::array<const char*, 7> labels{"qw", "qx", "qy", "qz", "tx", "ty", "tz"};
   template <class X>
   static std::array<T, 7> values(const X& g) {
-    const auto& c = g.coeffs();
-    return {c[3], c[0], c[1], c[2], c[4], c[5], c[6]};
+    return group_text_fields<7, true>(g);
   }
   static std::optional<SE3<T>> make(const std::array<T, 7>& v, std::string& why) {
     const auto q = text_unit_quaternion(v[1], v[2], v[3], v[0], "SE3", why);
     if (!q || !text_finite_vector(std::array<T, 3>{v[4], v[5], v[6]}, "SE3", "translation", why))
       return std::nullopt;
-    return SE3<T>(SO3<T>::from_quaternion_unchecked(
-                      Quaternion<T>::from_xyzw((*q)[0], (*q)[1], (*q)[2], (*q)[3])),
-                  Vector3<T>(v[4], v[5], v[6]));
+    return group_from_text_fields<SE3<T>>(*q, v);
   }
 };
 }  // namespace rigid::detail

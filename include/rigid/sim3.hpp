@@ -19,6 +19,7 @@
 #include "rigid/detail/formulas/sim3.hpp"
 #include "rigid/detail/io.hpp"
 #include "rigid/detail/lie_group_ops.hpp"
+#include "rigid/detail/map.hpp"
 #include "rigid/detail/math.hpp"
 #include "rigid/quaternion.hpp"
 #include "rigid/se3.hpp"
@@ -573,71 +574,38 @@ typename DerivedA::Scalar distance(const Sim3Base<DerivedA>& a,
 
 }  // namespace rigid
 
-namespace rigid::detail {
-template <class T, int Options>
-struct traits<Eigen::Map<rigid::Sim3<T>, Options>> {
-  using Scalar = T;
-};
-template <class T, int Options>
-struct traits<Eigen::Map<const rigid::Sim3<T>, Options>> {
-  using Scalar = T;
-};
-}  // namespace rigid::detail
-
 namespace Eigen {
 
 /// @addtogroup lie_groups
 /// @{
 
-/// A Sim3 view over 9 scalars (qx, qy, qz, qw, tx, ty, tz, s, sigma) in memory (unit
-/// quaternion, s = exp(sigma) > 0); writes through the Map edit that memory.
+/// A Sim3 view over 9 scalars (qx, qy, qz, qw, tx, ty, tz, s, sigma) in memory (unit quaternion, s
+/// = exp(sigma) > 0); writes through the Map edit that memory. `Map(T* data)` views the scalars at
+/// data (the memory must outlive the Map); a copy of the Map is another view of the same memory;
+/// assigning any Sim3 (owned, or a Map, const or not) copies the similarity into the mapped memory
+/// and never rebinds the view; `coeffs()` is the 9 scalars (qx, qy, qz, qw, tx, ty, tz, s, sigma),
+/// a writable `Coeffs` = `Eigen::Map<Eigen::Matrix<T, 9, 1>, Options>` (a write through it must
+/// keep the quaternion unit and sigma = log s). Options (`Eigen::Aligned16`, ...) states the
+/// alignment of data, as for any Eigen::Map. See [Groups](docs/groups.md), views over raw memory.
 template <class T, int Options>
-class Map<rigid::Sim3<T>, Options> : public rigid::Sim3MutableBase<Map<rigid::Sim3<T>, Options>> {
+class Map<rigid::Sim3<T>, Options>
+    : public rigid::detail::MappedCoeffs<Map<rigid::Sim3<T>, Options>, rigid::Sim3MutableBase> {
  public:
-  /// The scalar type.
-  using Scalar = T;
-  /// The mapped storage: 9 scalars (qx, qy, qz, qw, tx, ty, tz, s, sigma).
-  using Coeffs = Eigen::Map<Eigen::Matrix<T, 9, 1>, Options>;
-  /// Views the 9 scalars at data; the memory must outlive the Map.
-  explicit Map(T* data) noexcept : coeffs_(data) {}
-  /// Another view of the same memory (copies the pointer, not the values).
-  Map(const Map&) = default;
-  /// Copies the similarity into the mapped memory.
-  template <class Other>
-  Map& operator=(const rigid::Sim3Base<Other>& o) noexcept {
-    coeffs_ = o.coeffs();
-    return *this;
-  }
-  /// Copies the similarity into the mapped memory.
-  Map& operator=(const Map& o) noexcept {
-    coeffs_ = o.coeffs();
-    return *this;
-  }
-  /// The mapped scalars.
-  const Coeffs& coeffs() const noexcept { return coeffs_; }
-  /// The mapped scalars, writable.
-  Coeffs& coeffs() noexcept { return coeffs_; }
-
- private:
-  Coeffs coeffs_;
+  /// `Map(T* data)`: views the scalars at data.
+  using Map::MappedCoeffs::MappedCoeffs;
+  /// Copies a Sim3 (owned or a Map) into the mapped memory.
+  using Map::MappedCoeffs::operator=;
 };
 
-/// A read-only Sim3 view over 9 scalars (qx, qy, qz, qw, tx, ty, tz, s, sigma).
+/// A read-only Sim3 view over the 9 scalars (qx, qy, qz, qw, tx, ty, tz, s, sigma): `Map(const T*
+/// data)` views the scalars at data (the memory must outlive the Map), `coeffs()` is a read-only
+/// `Coeffs` = `Eigen::Map<const Eigen::Matrix<T, 9, 1>, Options>`.
 template <class T, int Options>
 class Map<const rigid::Sim3<T>, Options>
-    : public rigid::Sim3Base<Map<const rigid::Sim3<T>, Options>> {
+    : public rigid::detail::MappedCoeffs<Map<const rigid::Sim3<T>, Options>, rigid::Sim3Base> {
  public:
-  /// The scalar type.
-  using Scalar = T;
-  /// The mapped read-only storage: 9 scalars (qx, qy, qz, qw, tx, ty, tz, s, sigma).
-  using Coeffs = Eigen::Map<const Eigen::Matrix<T, 9, 1>, Options>;
-  /// Views the 9 scalars at data; the memory must outlive the Map.
-  explicit Map(const T* data) noexcept : coeffs_(data) {}
-  /// The mapped scalars.
-  const Coeffs& coeffs() const noexcept { return coeffs_; }
-
- private:
-  Coeffs coeffs_;
+  /// `Map(const T* data)`: views the scalars at data.
+  using Map::MappedCoeffs::MappedCoeffs;
 };
 
 /// @}
@@ -659,8 +627,7 @@ struct text_form<Sim3<T>> {
                                                      "ty", "tz", "s",  "sigma"};
   template <class X>
   static std::array<T, 9> values(const X& g) {
-    const auto& c = g.coeffs();
-    return {c[3], c[0], c[1], c[2], c[4], c[5], c[6], c[7], c[8]};
+    return group_text_fields<9, true>(g);
   }
   static std::optional<Sim3<T>> make(const std::array<T, 9>& v, std::string& why) {
     using std::abs;
@@ -684,11 +651,7 @@ struct text_form<Sim3<T>> {
       why = os.str();
       return std::nullopt;
     }
-    Sim3<T> g;
-    T* d = g.data();
-    for (int i = 0; i < 4; ++i) d[i] = (*q)[static_cast<std::size_t>(i)];
-    for (int i = 4; i < 9; ++i) d[i] = v[static_cast<std::size_t>(i)];
-    return g;
+    return group_from_text_fields<Sim3<T>>(*q, v);
   }
 };
 }  // namespace rigid::detail

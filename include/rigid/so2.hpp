@@ -15,6 +15,7 @@
 #include "rigid/common.hpp"
 #include "rigid/detail/formulas/planar.hpp"
 #include "rigid/detail/io.hpp"
+#include "rigid/detail/map.hpp"
 #include "rigid/detail/math.hpp"
 #include "rigid/so3.hpp"
 
@@ -40,9 +41,6 @@ template <class T>
 using Matrix2 = Eigen::Matrix<T, 2, 2>;
 
 namespace detail {
-template <class Derived>
-struct traits;
-
 template <class T>
 struct traits<SO2<T>> {
   using Scalar = T;
@@ -358,8 +356,7 @@ class SO2 : public SO2MutableBase<SO2<T>> {
   SO2() noexcept : z_(T(1), T(0)) {}
   /// Copies any SO2 (including a Map).
   template <class Other>
-  SO2(const SO2Base<Other>& o)
-  noexcept : z_(o.coeffs()) {}  // NOLINT: implicit by design
+  SO2(const SO2Base<Other>& o) noexcept : z_(o.coeffs()) {}  // NOLINT: implicit by design
 
   /// The identity rotation.
   static SO2 identity() noexcept { return SO2(); }
@@ -514,66 +511,38 @@ SO2<typename DerivedA::Scalar> interpolate(
 
 }  // namespace rigid
 
-namespace rigid::detail {
-template <class T, int Options>
-struct traits<Eigen::Map<rigid::SO2<T>, Options>> {
-  using Scalar = T;
-};
-template <class T, int Options>
-struct traits<Eigen::Map<const rigid::SO2<T>, Options>> {
-  using Scalar = T;
-};
-}  // namespace rigid::detail
-
 namespace Eigen {
 
 /// @addtogroup lie_groups
 /// @{
 
-/// An SO2 view over 2 scalars (cos t, sin t) in memory that must hold a unit complex number;
-/// writes through the Map edit that memory.
+/// An SO2 view over 2 scalars (cos t, sin t) in memory that must hold a unit complex number; writes
+/// through the Map edit that memory. `Map(T* data)` views the scalars at data (the memory must
+/// outlive the Map); a copy of the Map is another view of the same memory; assigning any SO2
+/// (owned, or a Map, const or not) copies the rotation into the mapped memory and never rebinds the
+/// view; `coeffs()` is the unit complex number (cos t, sin t), a writable `Coeffs` =
+/// `Eigen::Map<Eigen::Matrix<T, 2, 1>, Options>` (a write through it must keep it unit). Options
+/// (`Eigen::Aligned16`, ...) states the alignment of data, as for any Eigen::Map. See
+/// [Groups](docs/groups.md), views over raw memory.
 template <class T, int Options>
-class Map<rigid::SO2<T>, Options> : public rigid::SO2MutableBase<Map<rigid::SO2<T>, Options>> {
+class Map<rigid::SO2<T>, Options>
+    : public rigid::detail::MappedCoeffs<Map<rigid::SO2<T>, Options>, rigid::SO2MutableBase> {
  public:
-  /// The scalar type.
-  using Scalar = T;
-  /// Views the 2 scalars (cos t, sin t) at data; the memory must outlive the Map.
-  explicit Map(T* data) noexcept : z_(data) {}
-  /// Another view of the same memory (copies the pointer, not the values).
-  Map(const Map&) = default;
-  /// Copies the rotation into the mapped memory.
-  template <class Other>
-  Map& operator=(const rigid::SO2Base<Other>& o) noexcept {
-    z_ = o.coeffs();
-    return *this;
-  }
-  /// Copies the rotation into the mapped memory.
-  Map& operator=(const Map& o) noexcept {
-    z_ = o.coeffs();
-    return *this;
-  }
-  /// The mapped unit complex number (cos t, sin t).
-  const Eigen::Map<rigid::Vector2<T>, Options>& coeffs() const noexcept { return z_; }
-  /// The mapped unit complex number, writable.
-  Eigen::Map<rigid::Vector2<T>, Options>& coeffs() noexcept { return z_; }
-
- private:
-  Eigen::Map<rigid::Vector2<T>, Options> z_;
+  /// `Map(T* data)`: views the scalars at data.
+  using Map::MappedCoeffs::MappedCoeffs;
+  /// Copies an SO2 (owned or a Map) into the mapped memory.
+  using Map::MappedCoeffs::operator=;
 };
 
-/// A read-only SO2 view over 2 scalars (cos t, sin t) holding a unit complex number.
+/// A read-only SO2 view over the unit complex number (cos t, sin t): `Map(const T* data)` views the
+/// scalars at data (the memory must outlive the Map), `coeffs()` is a read-only `Coeffs` =
+/// `Eigen::Map<const Eigen::Matrix<T, 2, 1>, Options>`.
 template <class T, int Options>
-class Map<const rigid::SO2<T>, Options> : public rigid::SO2Base<Map<const rigid::SO2<T>, Options>> {
+class Map<const rigid::SO2<T>, Options>
+    : public rigid::detail::MappedCoeffs<Map<const rigid::SO2<T>, Options>, rigid::SO2Base> {
  public:
-  /// The scalar type.
-  using Scalar = T;
-  /// Views the 2 scalars (cos t, sin t) at data; the memory must outlive the Map.
-  explicit Map(const T* data) noexcept : z_(data) {}
-  /// The mapped unit complex number (cos t, sin t).
-  const Eigen::Map<const rigid::Vector2<T>, Options>& coeffs() const noexcept { return z_; }
-
- private:
-  Eigen::Map<const rigid::Vector2<T>, Options> z_;
+  /// `Map(const T* data)`: views the scalars at data.
+  using Map::MappedCoeffs::MappedCoeffs;
 };
 
 /// @}
@@ -591,12 +560,11 @@ struct text_form<SO2<T>> {
   static constexpr std::array<const char*, 2> labels{"c", "s"};
   template <class X>
   static std::array<T, 2> values(const X& r) {
-    const auto& c = r.coeffs();
-    return {c[0], c[1]};
+    return group_text_fields<2, false>(r);
   }
   static std::optional<SO2<T>> make(const std::array<T, 2>& v, std::string& why) {
     if (auto z = text_unit_complex(v[0], v[1], "SO2", why))
-      return SO2<T>::from_unit_complex_unchecked((*z)[0], (*z)[1]);
+      return group_from_text_fields<SO2<T>>(*z, v);
     return std::nullopt;
   }
 };

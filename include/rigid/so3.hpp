@@ -20,6 +20,7 @@
 #include "rigid/detail/formulas/quaternion.hpp"
 #include "rigid/detail/formulas/rotation_matrix.hpp"
 #include "rigid/detail/io.hpp"
+#include "rigid/detail/map.hpp"
 #include "rigid/detail/math.hpp"
 #include "rigid/quaternion.hpp"
 
@@ -84,9 +85,6 @@ Vector3<typename DerivedA::Scalar> lie_bracket(const Eigen::MatrixBase<DerivedA>
 }
 
 namespace detail {
-template <class Derived>
-struct traits;
-
 template <class T>
 struct traits<SO3<T>> {
   using Scalar = T;
@@ -806,68 +804,38 @@ SO3<typename DerivedA::Scalar> interpolate(
 
 }  // namespace rigid
 
-namespace rigid::detail {
-template <class T, int Options>
-struct traits<Eigen::Map<rigid::SO3<T>, Options>> {
-  using Scalar = T;
-};
-template <class T, int Options>
-struct traits<Eigen::Map<const rigid::SO3<T>, Options>> {
-  using Scalar = T;
-};
-}  // namespace rigid::detail
-
 namespace Eigen {
 
 /// @addtogroup lie_groups
 /// @{
 
-/// An SO3 view over 4 scalars (x, y, z, w) in memory that must hold a unit quaternion;
-/// writes through the Map edit that memory.
+/// An SO3 view over 4 scalars (x, y, z, w) in memory that must hold a unit quaternion; writes
+/// through the Map edit that memory. `Map(T* data)` views the scalars at data (the memory must
+/// outlive the Map); a copy of the Map is another view of the same memory; assigning any SO3
+/// (owned, or a Map, const or not) copies the rotation into the mapped memory and never rebinds the
+/// view; `coeffs()` is the unit quaternion (x, y, z, w), a writable `Coeffs` =
+/// `Eigen::Map<Eigen::Matrix<T, 4, 1>, Options>` (a write through it must keep the quaternion
+/// unit). Options (`Eigen::Aligned16`, ...) states the alignment of data, as for any Eigen::Map.
+/// See [Groups](docs/groups.md), views over raw memory.
 template <class T, int Options>
-class Map<rigid::SO3<T>, Options> : public rigid::SO3MutableBase<Map<rigid::SO3<T>, Options>> {
+class Map<rigid::SO3<T>, Options>
+    : public rigid::detail::MappedCoeffs<Map<rigid::SO3<T>, Options>, rigid::SO3MutableBase> {
  public:
-  /// The scalar type.
-  using Scalar = T;
-  /// Views the 4 scalars at data (x, y, z, w); the memory must outlive the Map.
-  explicit Map(T* data) noexcept : q_(data) {}
-  /// Another view of the same memory.
-  Map(const Map&) = default;
-  /// Copies the rotation into the mapped memory.
-  template <class Other>
-  Map& operator=(const rigid::SO3Base<Other>& o) noexcept {
-    q_ = o.coeffs();
-    return *this;
-  }
-  /// Copies the rotation of o into the mapped memory (not a rebinding of the view).
-  Map& operator=(const Map& o) noexcept {
-    q_ = o.coeffs();
-    return *this;
-  }
-  /// The mapped unit quaternion (x, y, z, w); a write through the mutable form must keep it
-  /// unit.
-  ///@{
-  const Eigen::Map<rigid::Vector4<T>, Options>& coeffs() const noexcept { return q_; }
-  Eigen::Map<rigid::Vector4<T>, Options>& coeffs() noexcept { return q_; }
-  ///@}
-
- private:
-  Eigen::Map<rigid::Vector4<T>, Options> q_;
+  /// `Map(T* data)`: views the scalars at data.
+  using Map::MappedCoeffs::MappedCoeffs;
+  /// Copies an SO3 (owned or a Map) into the mapped memory.
+  using Map::MappedCoeffs::operator=;
 };
 
-/// A read-only SO3 view over 4 scalars (x, y, z, w) holding a unit quaternion.
+/// A read-only SO3 view over the unit quaternion (x, y, z, w): `Map(const T* data)` views the
+/// scalars at data (the memory must outlive the Map), `coeffs()` is a read-only `Coeffs` =
+/// `Eigen::Map<const Eigen::Matrix<T, 4, 1>, Options>`.
 template <class T, int Options>
-class Map<const rigid::SO3<T>, Options> : public rigid::SO3Base<Map<const rigid::SO3<T>, Options>> {
+class Map<const rigid::SO3<T>, Options>
+    : public rigid::detail::MappedCoeffs<Map<const rigid::SO3<T>, Options>, rigid::SO3Base> {
  public:
-  /// The scalar type.
-  using Scalar = T;
-  /// Views the 4 scalars at data (x, y, z, w); the memory must outlive the Map.
-  explicit Map(const T* data) noexcept : q_(data) {}
-  /// The mapped unit quaternion (x, y, z, w).
-  const Eigen::Map<const rigid::Vector4<T>, Options>& coeffs() const noexcept { return q_; }
-
- private:
-  Eigen::Map<const rigid::Vector4<T>, Options> q_;
+  /// `Map(const T* data)`: views the scalars at data.
+  using Map::MappedCoeffs::MappedCoeffs;
 };
 
 /// @}
@@ -883,13 +851,11 @@ struct text_form<SO3<T>> {
   static constexpr std::array<const char*, 4> labels{"w", "x", "y", "z"};
   template <class X>
   static std::array<T, 4> values(const X& r) {
-    const auto& c = r.coeffs();
-    return {c[3], c[0], c[1], c[2]};
+    return group_text_fields<4, true>(r);
   }
   static std::optional<SO3<T>> make(const std::array<T, 4>& v, std::string& why) {
     if (auto q = text_unit_quaternion(v[1], v[2], v[3], v[0], "SO3", why))
-      return SO3<T>::from_quaternion_unchecked(
-          Quaternion<T>::from_xyzw((*q)[0], (*q)[1], (*q)[2], (*q)[3]));
+      return group_from_text_fields<SO3<T>>(*q, v);
     return std::nullopt;
   }
 };

@@ -6,6 +6,7 @@
 #error "rigid/detail/ is internal: include a public header such as <rigid/rigid.hpp>"
 #endif
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -242,6 +243,31 @@ template <class T>
 std::optional<std::array<T, 2>> text_unit_complex(T c, T s, const char* group, std::string& why) {
   return text_unit_vector(std::array<T, 2>{c, s}, group, "complex", "complex number (c, s)",
                           "a unit complex number (cos t, sin t)", why);
+}
+
+/// The text fields of g, an element of a group with N stored scalars or a view of one: its
+/// scalars in storage order, except that a leading unit quaternion, stored (x, y, z, w), is
+/// written w first (QuaternionFirst), as the text of every quaternion is.
+template <std::size_t N, bool QuaternionFirst, class X>
+std::array<typename X::Scalar, N> group_text_fields(const X& g) {
+  const auto& c = g.coeffs();
+  std::array<typename X::Scalar, N> v;
+  for (std::size_t i = 0; i < N; ++i) v[i] = c[static_cast<Eigen::Index>(i)];
+  if constexpr (QuaternionFirst) std::rotate(v.begin(), v.begin() + 3, v.begin() + 4);
+  return v;
+}
+
+/// The element of the group G whose text fields are v (in group_text_fields' order), its unit
+/// part u (the quaternion or complex number, validated, in storage order) given: u, then the
+/// fields past it as written, which text and storage order alike.
+template <class G, class T, std::size_t K, std::size_t N>
+G group_from_text_fields(const std::array<T, K>& u, const std::array<T, N>& v) noexcept {
+  static_assert(K <= N, "the unit part is a part of the fields");
+  G g;
+  T* d = g.data();
+  for (std::size_t i = 0; i < K; ++i) d[i] = u[i];
+  for (std::size_t i = K; i < N; ++i) d[i] = v[i];
+  return g;
 }
 
 /// A finite vector field of a text form (a translation, velocity, position): true, or false
