@@ -350,6 +350,88 @@ TEST(AutodiffDerivatives, Se3ExpAndLogMatchAnalyticJacobiansAndCentralDifference
   }
 }
 
+// ---------------------------------------------------------------------------------------------
+// SE2 exp and log under Jet, on both sides of the series branch (w^2 < 1) and near the half turn
+// ---------------------------------------------------------------------------------------------
+
+/// The angles of the SE2 tests: exactly 0, tiny, both sides of the series' end at |w| = 1, and
+/// short of the half turn (2.7e-6 and 6.5e-7 from pi).
+const std::vector<double> kPlanarAngles = {0.0,  1e-12, 1e-6, 1e-3,    0.5,
+                                           0.99, 1.01,  2.5,  3.14159, 3.141592};
+
+TEST(AutodiffDerivatives, Se2ExpMatchesRightJacobianAndCentralDifferences) {
+  auto rng = rigid_test::make_rng(21);
+  Worst worst{"SE2 exp"};
+  const double eps = rigid_test::eps<double>();
+  for (const double angle : kPlanarAngles) {
+    for (const double sign : {1.0, -1.0}) {
+      Eigen::Vector3d xi;
+      xi << rigid_test::random_vec<double, 2>(rng, 2.0), sign * angle;
+      // Tangent derivative: log(exp(xi)^-1 exp(xi + d)) = J_r(xi) d. Both sides take a few
+      // roundings per term of entries at most max(1, |v|) = 2 (J_r's and the Jets' products),
+      // and the Jets' log at the identity adds its own: 64 eps relative to max(1, |J|).
+      Eigen::Matrix3d jr;
+      const rigid::SE2d e = rigid::SE2d::exp(xi, jr);
+      const auto xj = seed<3>(xi);
+      const rigid::Vector3<Jet3> g = (e.cast<Jet3>().inverse() * rigid::SE2<Jet3>::exp(xj)).log();
+      const double a = rel(jacobian<3, 3>(g), jr);
+      EXPECT_LT(a, 64 * eps) << "w = " << xi(2);
+      // Ambient derivative of the stored (c, s, x, y) against long double central differences
+      // with h = 1e-6: truncation h^2 |f'''|/6 <= h^2 max(1, |v|)/6 (the derivatives of
+      // sin w/w and (1 - cos w)/w are at most 1) = 3.4e-13, rounding eps_ld |f|/h < 1e-12 with
+      // |f| <= 3; the Jets' own error 64 eps. Bound 2e-12 relative to max(1, |J|); a Jet s/t
+      // at |w| = 1e-6 is off by eps/|w| = 2e-10.
+      const Eigen::Matrix<double, 4, 3> jc = jacobian<4, 3>(rigid::SE2<Jet3>::exp(xj).coeffs());
+      const auto f = [](const Eigen::Matrix<Ref, 3, 1>& x) {
+        return Eigen::Matrix<Ref, 4, 1>(rigid::SE2<Ref>::exp(x).coeffs());
+      };
+      const double c = rel(jc, central<4, 3>(f, xi.cast<Ref>(), 1e-6L));
+      EXPECT_LT(c, 2e-12) << "w = " << xi(2);
+      // The value part is the double exp's, to the roundings in which a Jet's quotient
+      // (x * (1/y)) differs from x / y: a few ulp of |t| <= 2 |v|.
+      for (int i = 0; i < 4; ++i)
+        EXPECT_NEAR(rigid::SE2<Jet3>::exp(xj).coeffs()(i).a, e.coeffs()(i), 16 * eps) << i;
+      worst.update(a, c);
+    }
+  }
+}
+
+TEST(AutodiffDerivatives, Se2LogMatchesInverseRightJacobianAndCentralDifferences) {
+  auto rng = rigid_test::make_rng(22);
+  Worst worst{"SE2 log"};
+  const double eps = rigid_test::eps<double>();
+  for (const double angle : kPlanarAngles) {
+    for (const double sign : {1.0, -1.0}) {
+      Eigen::Vector3d xi;
+      xi << rigid_test::random_vec<double, 2>(rng, 2.0), sign * angle;
+      const rigid::SE2d x = rigid::SE2d::exp(xi);
+      // d log(X exp(d))/dd at d = 0 = J_r^-1(log X), finite up to the half turn; as for exp,
+      // 64 eps relative to max(1, |J|) (the entries reach |v| ~ pi |t|/2).
+      Eigen::Matrix3d jinv;
+      x.log(jinv);
+      const rigid::Vector3<Jet3> l =
+          (x.cast<Jet3>() * rigid::SE2<Jet3>::exp(seed<3>(Eigen::Vector3d::Zero()))).log();
+      const Eigen::Matrix3d jl = jacobian<3, 3>(l);
+      const double a = rel(jl, jinv);
+      EXPECT_LT(a, 64 * eps) << "w = " << xi(2);
+      // Central differences with h = 1e-7 (not across the half turn, 6.5e-7 away at most):
+      // truncation h^2 |f'''|/6 < 1e-14 ((t/2) cot(t/2) is analytic for |t| < 2 pi, its third
+      // derivative and |t| of order 1), rounding eps_ld |f|/h < 1e-11 with |f| <= 8. Bound
+      // 2e-11 relative to max(1, |J|); the Jet of (1 + c)/s at |w| = 1e-6 is off by 2e-10.
+      const rigid::SE2<Ref> xr = x.cast<Ref>();
+      const auto f = [&](const Eigen::Matrix<Ref, 3, 1>& d) {
+        return Eigen::Matrix<Ref, 3, 1>((xr * rigid::SE2<Ref>::exp(d)).log());
+      };
+      const double c = rel(jl, central<3, 3>(f, Eigen::Matrix<Ref, 3, 1>::Zero(), 1e-7L));
+      EXPECT_LT(c, 2e-11) << "w = " << xi(2);
+      // The value part is the double log's (of the same product), to a few ulp of |v| <= 8.
+      const Eigen::Vector3d ld = (x * rigid::SE2d::exp(Eigen::Vector3d::Zero())).log();
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(l(i).a, ld(i), 64 * eps) << i;
+      worst.update(a, c);
+    }
+  }
+}
+
 TEST(AutodiffDerivatives, EulerNearTheLockMatchesAnalyticAndCentralDifferences) {
   // from_so3(R exp(d)) for each of the 12 sequences, the middle angle 1e-4 and 1e-2 from the
   // lock: the Jet derivative is E_b^-1 (from_so3's analytic J), which grows as 1/distance.

@@ -68,6 +68,24 @@ EIGEN_ALWAYS_INLINE T unit_norm_correction(T n2) noexcept {
   return splat_as(n2, 1.5) - splat_as(n2, 0.5) * n2;
 }
 
+/// sin|v|/|v| from n2 = |v|^2 for n2 <= (pi/2)^2 (precondition): the Taylor polynomial
+/// sum_k (-1)^k n2^k/(2k+1)! through n2^11, whose remainder is below 1e-18 relative at
+/// n2 = (pi/2)^2 and below 1/25! < 1e-25 for n2 < 1 (exact to long double there, and so are
+/// its derivatives under an autodiff scalar: no s/t whose derivative cancels). Pure
+/// arithmetic: serves scalars and lanes (unit_exp_series, SE2's exp coefficient).
+template <class T>
+EIGEN_ALWAYS_INLINE T sinc_series(T n2) {
+  static constexpr long double d[] = {
+      -3.868170170630684037717e-23L, 1.957294106339126123085e-20L,  -8.220635246624329716956e-18L,
+      2.811457254345520763199e-15L,  -7.647163731819816475901e-13L, 1.605904383682161459939e-10L,
+      -2.505210838544171877505e-8L,  2.755731922398589065256e-6L,   -1.984126984126984126984e-4L,
+      8.333333333333333333333e-3L,   -1.666666666666666666667e-1L,  1.0L};
+  T ps = constant<T>(d[0]);
+#pragma GCC unroll 16  // straight-line code, so that loops over it vectorise even at -O2
+  for (int k = 1; k < 12; ++k) ps = constant<T>(d[k]) + n2 * ps;
+  return ps;
+}
+
 /// Unit quaternion exp(pure(v)) = (cos|v|, sin|v| v/|v|), written into w and the factor
 /// `s = sin|v|/|v|` that multiplies v, from n2 = |v|^2. Both are even in |v|, so for
 /// |v| <= pi/2 (rotation angles up to pi) they are polynomials in n2: the Taylor series
@@ -77,11 +95,11 @@ EIGEN_ALWAYS_INLINE T unit_norm_correction(T n2) noexcept {
 /// atan) inherits as an absolute angle error of about 2 eps. Beyond, libm's sin and cos of
 /// |v| = stable_norm3(vx, vy, vz) (n2 itself overflows for |v| > 1e154).
 /// The branch-free part of `unit_exp_coefficients` for n2 <= (pi/2)^2: w = cos|v| and
-/// s = sin|v|/|v| as the Taylor polynomials in n2 (see there for the error bound). Pure
-/// arithmetic, so loops over it vectorise (rigid/batch.hpp).
+/// s = sin|v|/|v| as the Taylor polynomials in n2 (see there for the error bound; s is
+/// sinc_series). Pure arithmetic, so loops over it vectorise (rigid/batch.hpp).
 template <class T>
 void unit_exp_series(T n2, T& w, T& s) {
-  // Horner in n2 of sum_k (-1)^k n2^k/(2k)! and sum_k (-1)^k n2^k/(2k+1)!.
+  // Horner in n2 of sum_k (-1)^k n2^k/(2k)!.
   static constexpr long double c[] = {-8.896791392450573286749e-22L,
                                       4.110317623312164858478e-19L,
                                       -1.561920696858622646222e-16L,
@@ -94,19 +112,11 @@ void unit_exp_series(T n2, T& w, T& s) {
                                       4.166666666666666666667e-2L,
                                       -0.5L,
                                       1.0L};
-  static constexpr long double d[] = {
-      -3.868170170630684037717e-23L, 1.957294106339126123085e-20L,  -8.220635246624329716956e-18L,
-      2.811457254345520763199e-15L,  -7.647163731819816475901e-13L, 1.605904383682161459939e-10L,
-      -2.505210838544171877505e-8L,  2.755731922398589065256e-6L,   -1.984126984126984126984e-4L,
-      8.333333333333333333333e-3L,   -1.666666666666666666667e-1L,  1.0L};
-  T pc = constant<T>(c[0]), ps = constant<T>(d[0]);
+  T pc = constant<T>(c[0]);
 #pragma GCC unroll 16  // straight-line code, so that loops over it vectorise even at -O2
-  for (int k = 1; k < 12; ++k) {
-    pc = constant<T>(c[k]) + n2 * pc;
-    ps = constant<T>(d[k]) + n2 * ps;
-  }
+  for (int k = 1; k < 12; ++k) pc = constant<T>(c[k]) + n2 * pc;
   w = pc;
-  s = ps;
+  s = sinc_series(n2);
 }
 
 template <class T>

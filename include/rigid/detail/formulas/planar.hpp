@@ -9,6 +9,8 @@
 #error "rigid/detail/ is internal: include a public header such as <rigid/rigid.hpp>"
 #endif
 
+#include <type_traits>
+
 #include "rigid/detail/math.hpp"
 #include "rigid/detail/simd/lanes.hpp"
 
@@ -42,17 +44,35 @@ EIGEN_ALWAYS_INLINE V so2_angle(V c, V s, Atan2&& atan2_fn) noexcept {
   return atan2_fn(V(s + splat_as(s, 0.0)), c);
 }
 
+/// True for an autodiff scalar (a class type), false for float, double, long double and the
+/// SIMD lane types (which are neither class nor floating-point types): the planar
+/// coefficients take their series branches wider for it, where their closed forms have
+/// derivatives that cancel.
+template <class V>
+inline constexpr bool is_autodiff_lane = std::is_class_v<V>;
+
 /// The coefficients a = sin t / t and b = (1 - cos t) / t of SE2's exp, V(t) = [[a, -b], [b, a]],
 /// from t and the caller's c = cos t, s = sin t. Below t^2 < eps, a = 1 - t^2/6 (next term
 /// t^4/120 < eps^2). b never cancels: for c >= 0 it is a s / (1 + c) (1 - c = s^2/(1 + c)),
 /// for c < 0 it is (1 - c)/t with 1 - c >= 1; both are a few roundings, so a few ulp at every
-/// t, tiny, near a half turn or beyond (t is not reduced).
+/// t, tiny, near a half turn or beyond (t is not reduced). For an autodiff scalar a is
+/// sinc_series(t^2) for t^2 < 1 (exact to long double): the derivative of s/t,
+/// (c t - s)/t^2, cancels to an absolute error of eps/t, which V(t) v carries unscaled into
+/// the translation's derivative; the series' derivative does not cancel, and b's derivative
+/// then has none either. (For float and double the series would cost speed and buy nothing.)
 template <class V>
 EIGEN_ALWAYS_INLINE void se2_exp_coefficients(V t, V c, V s, V& a, V& b) noexcept {
   using S = lane_scalar_t<V>;
   const V t2 = t * t;
-  const auto tiny = t2 < epsilon<S>();
-  a = tiny ? V(S(1) - t2 / S(6)) : V(s / t);
+  if constexpr (is_autodiff_lane<V>) {
+    if (t2 < S(1))
+      a = sinc_series(t2);
+    else
+      a = s / t;
+  } else {
+    const auto tiny = t2 < epsilon<S>();
+    a = tiny ? V(S(1) - t2 / S(6)) : V(s / t);
+  }
   const auto right_half = c >= S(0);
   b = right_half ? V(a * s / (S(1) + c)) : V((S(1) - c) / t);
 }
@@ -61,16 +81,24 @@ EIGEN_ALWAYS_INLINE void se2_exp_coefficients(V t, V c, V s, V& a, V& b) noexcep
 /// from the angle t = atan2(s, c) of the unit complex (c, s). cot(t/2) = (1 + c)/s = s/(1 - c):
 /// the first for c >= 0, the second for c < 0, so neither cancels and alpha keeps a few ulp up
 /// to the half turn, where it goes to 0 (alpha = 0 exactly at t = pi). Below t^2 < eps the
-/// series 1 - t^2/12 (next term t^4/720 < eps^2) also covers s = 0 at t = 0.
+/// series 1 - t^2/12 (next term t^4/720 < eps^2) also covers s = 0 at t = 0. For an autodiff
+/// scalar and t^2 < 1 it is 1 - t^2 k(t^2), k = (1 - alpha)/t^2 the series
+/// inverse_jacobian_series (which SE2's inverse Jacobian shares): the derivatives of
+/// (t/2)(1 + c)/s cancel to an absolute error of eps/t, the series' do not.
 template <class V>
 EIGEN_ALWAYS_INLINE V se2_log_coefficient(V t, V c, V s) noexcept {
   using S = lane_scalar_t<V>;
   const V h = t / S(2);
   const V t2 = t * t;
-  const auto tiny = t2 < epsilon<S>();
   const auto right_half = c >= S(0);
-  const V general = right_half ? V(h * (S(1) + c) / s) : V(h * s / (S(1) - c));
-  return tiny ? V(S(1) - t2 / S(12)) : general;
+  if constexpr (is_autodiff_lane<V>) {
+    if (t2 < S(1)) return V(S(1) - t2 * inverse_jacobian_series(t2));
+    return right_half ? V(h * (S(1) + c) / s) : V(h * s / (S(1) - c));
+  } else {
+    const auto tiny = t2 < epsilon<S>();
+    const V general = right_half ? V(h * (S(1) + c) / s) : V(h * s / (S(1) - c));
+    return tiny ? V(S(1) - t2 / S(12)) : general;
+  }
 }
 
 /// The unit quaternion (0, 0, z, w) (x = y = 0) of the rotation about the z axis by the angle
