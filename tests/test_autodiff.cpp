@@ -537,6 +537,221 @@ TEST(AutodiffDerivatives, RigidBodyMatchesClosedFormsAndCentralDifferences) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// principal_axes: the values from the decomposition in double, the derivatives by first-order
+// perturbation theory (rigid_body.hpp), against long double differences of the double path
+// ---------------------------------------------------------------------------------------------
+
+using P6 = Eigen::Matrix<double, 6, 1>;
+using P6L = Eigen::Matrix<Ref, 6, 1>;
+
+/// The symmetric tensor of the parameters p = (I11, I22, I33, I12, I13, I23): a unit step in
+/// one of them is a symmetric dS of spectral norm 1.
+template <class S>
+rigid::Matrix3<S> inertia_of(const Eigen::Matrix<S, 6, 1>& p) {
+  rigid::Matrix3<S> I;
+  I << p(0), p(3), p(4), p(3), p(1), p(5), p(4), p(5), p(2);
+  return I;
+}
+
+/// The parameters of R diag(m) R^T, rounded to double.
+P6 params_of(const rigid::SO3d& R, const Eigen::Vector3d& m) {
+  const Eigen::Matrix3d I = R.matrix() * m.asDiagonal() * R.matrix().transpose();
+  P6 p;
+  p << I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2);
+  return p;
+}
+
+/// The moments, then the three axes (the columns of R_b_p), as 12 values.
+template <class S>
+Eigen::Matrix<S, 12, 1> principal_values(const rigid::PrincipalInertia<S>& pa) {
+  const rigid::Matrix3<S> v = pa.R_b_p.matrix();
+  Eigen::Matrix<S, 12, 1> y;
+  y << pa.moments, v.col(0), v.col(1), v.col(2);
+  return y;
+}
+
+/// principal_values of the long double path at p, each axis's sign matched to `axes`' column
+/// (the branch through the values being differentiated; the eigensolver picks signs freely).
+Eigen::Matrix<Ref, 12, 1> principal_reference(const P6L& p, const Eigen::Matrix3d& axes) {
+  Eigen::Matrix<Ref, 12, 1> y = principal_values(rigid::principal_axes(inertia_of(p)));
+  for (int c = 0; c < 3; ++c)
+    if (y.segment<3>(3 + 3 * c).dot(axes.col(c).cast<Ref>()) < 0)
+      y.segment<3>(3 + 3 * c) = -y.segment<3>(3 + 3 * c);
+  return y;
+}
+
+/// The Jet's values equal the double path's bit for bit (moments and stored quaternion).
+template <int N>
+void expect_values_of_double_path(const rigid::PrincipalInertia<ceres::Jet<double, N>>& pj,
+                                  const rigid::PrincipalInertia<double>& pd) {
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(pj.moments(i).a, pd.moments(i)) << i;
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(pj.R_b_p.coeffs()(i).a, pd.R_b_p.coeffs()(i)) << i;
+}
+
+TEST(AutodiffPrincipalAxes, SeparatedMomentsMatchCentralDifferencesAndReconstruct) {
+  auto rng = rigid_test::make_rng(31);
+  std::uniform_real_distribution<double> u(0.0, 0.2);
+  Worst worst{"principal_axes, separated moments"};
+  for (int n = 0; n < 4; ++n) {
+    // Moments 0.4 or more apart (gap g >= 0.4), at most 2.4 (|I| <= 2.4), triangle inequality.
+    const Eigen::Vector3d m(1.0 + u(rng), 1.6 + u(rng), 2.2 + u(rng));
+    const P6 p = params_of(rigid::SO3d::random(rng), m);
+    const rigid::PrincipalInertia<double> pd = rigid::principal_axes(inertia_of(p));
+    const rigid::PrincipalInertia<Jet6> pj = rigid::principal_axes(inertia_of(seed<6>(p)));
+    expect_values_of_double_path(pj, pd);
+    const Eigen::Matrix<double, 12, 6> jet = jacobian<12, 6>(principal_values(pj));
+    ASSERT_TRUE(jet.allFinite());
+    // Central differences with h = 1e-6: truncation h^2 |f'''|/6, where for a unit dS the third
+    // derivatives of eigenvalues and eigenvectors are bounded by about 6/g^2 and 6/g^3 (< 94
+    // at g = 0.4): below 2e-11; rounding eps_ld |I|/(g h) < 1e-12. The Jet's own error,
+    // eps |I|/g^2, is 1e-15. Bound 1e-9: the sum with a factor of 50 for the constants of the
+    // perturbation series that the estimate leaves out.
+    const Eigen::Matrix3d axes = pd.R_b_p.matrix();
+    const Eigen::Matrix<Ref, 12, 6> ref = central<12, 6>(
+        [&](const P6L& x) { return principal_reference(x, axes); }, p.cast<Ref>(), 1e-6L);
+    const double c = rel(jet, ref);
+    EXPECT_LT(c, 1e-9) << "tensor " << n;
+    // R diag(m) R^T through the Jets has the derivative dS of the seeds (an identity of the
+    // perturbation formulas that needs no reference): off by the eigenvectors' error
+    // eps |I|/g times the rotation rate 1/g times |I|, a few roundings each: 32 eps (|I|/g)^2.
+    const rigid::Matrix3<Jet6> r = pj.R_b_p.matrix();
+    const rigid::Matrix3<Jet6> back = r * pj.moments.asDiagonal() * r.transpose();
+    double a = 0;
+    for (int k = 0; k < 6; ++k) {
+      P6 e = P6::Zero();
+      e(k) = 1;
+      const Eigen::Matrix3d dS = inertia_of(e);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) a = std::max(a, std::abs(back(i, j).v(k) - dS(i, j)));
+    }
+    EXPECT_LT(a, 32 * rigid_test::eps<double>() * (2.4 / 0.4) * (2.4 / 0.4)) << "tensor " << n;
+    worst.update(a, c);
+  }
+}
+
+TEST(AutodiffPrincipalAxes, CloseMomentsKeepTheValueAndTheDerivatives) {
+  // Moments 1 and 1 + 1e-6 (above the repeated threshold sqrt(eps) |I|, so distinct): the
+  // axes of the pair turn at a rate of about 1/g = 1e6 per unit dS, and the Jet carries it.
+  auto rng = rigid_test::make_rng(32);
+  const double g = 1e-6;
+  const P6 p = params_of(rigid::SO3d::random(rng), Eigen::Vector3d(1.0, 1.0 + g, 1.7));
+  const rigid::PrincipalInertia<double> pd = rigid::principal_axes(inertia_of(p));
+  const rigid::PrincipalInertia<Jet6> pj = rigid::principal_axes(inertia_of(seed<6>(p)));
+  expect_values_of_double_path(pj, pd);
+  const Eigen::Matrix<double, 12, 6> jet = jacobian<12, 6>(principal_values(pj));
+  ASSERT_TRUE(jet.allFinite());
+  const Eigen::Matrix3d axes = pd.R_b_p.matrix();
+  // h = 1e-10, far inside the radius g of the expansion: truncation h^2 6/g^3 /6 = 1e-2
+  // against derivatives of 1e6 (1e-8 relative); rounding eps_ld |I|/(g h) = 2e-3 (2e-9
+  // relative). The double eigensolver's axes of the pair are off by eps |I|/g = 4e-10, which
+  // moves the moments' derivatives by twice that and the axes' by eps |I|/g^2 (4e-10
+  // relative). Bound 1e-7 relative to the largest derivative, for both.
+  const Eigen::Matrix<Ref, 12, 6> ref = central<12, 6>(
+      [&](const P6L& x) { return principal_reference(x, axes); }, p.cast<Ref>(), 1e-10L);
+  EXPECT_GT(jet.bottomRows<9>().cwiseAbs().maxCoeff(), 0.1 / g);
+  EXPECT_LT(rel(jet.bottomRows<9>(), ref.bottomRows<9>()), 1e-7);
+  EXPECT_LT(rel(jet.topRows<3>(), ref.topRows<3>()), 1e-7);
+}
+
+TEST(AutodiffPrincipalAxes, RepeatedMomentsAreDefinedAndExactWhereDifferentiable) {
+  // An axisymmetric body, diag(1, 1, 1.5) turned and rounded to double: the pair is repeated
+  // to rounding (moments within tol |I|).
+  auto rng = rigid_test::make_rng(33);
+  const P6 p = params_of(rigid::SO3d::random(rng), Eigen::Vector3d(1.0, 1.0, 1.5));
+  const rigid::PrincipalInertia<double> pd = rigid::principal_axes(inertia_of(p));
+  const rigid::PrincipalInertia<Jet6> pj = rigid::principal_axes(inertia_of(seed<6>(p)));
+  expect_values_of_double_path(pj, pd);
+  const Eigen::Matrix<double, 12, 6> jet = jacobian<12, 6>(principal_values(pj));
+  ASSERT_TRUE(jet.allFinite());
+  const Eigen::Matrix3d axes = pd.R_b_p.matrix();
+  // The moments: for each seed k the one-sided derivative along +e_k, against a forward
+  // difference in long double with h = 1e-7: error h |l''|/2 <= h |dS|^2/g (g = 0.5, the gap
+  // to the third moment) = 2e-7, plus the pair's split in double (3e-16) over h. Bound 1e-6.
+  const Eigen::Matrix<Ref, 12, 1> y0 = principal_reference(p.cast<Ref>(), axes);
+  for (int k = 0; k < 6; ++k) {
+    P6L x = p.cast<Ref>();
+    x(k) += 1e-7L;
+    const Eigen::Matrix<Ref, 3, 1> d = (principal_reference(x, axes) - y0).head<3>() / 1e-7L;
+    EXPECT_LT(rel(jet.col(k).head<3>(), d), 1e-6) << "seed " << k;
+  }
+  // The third axis is differentiable (its eigenvalue is simple): central differences as for
+  // separated moments (g = 0.5), bound 1e-9.
+  const Eigen::Matrix<Ref, 12, 6> ref = central<12, 6>(
+      [&](const P6L& x) { return principal_reference(x, axes); }, p.cast<Ref>(), 1e-6L);
+  EXPECT_LT(rel(jet.bottomRows<3>(), ref.bottomRows<3>()), 1e-9);
+  // Within the repeated pair the axes do not turn: (R^T dR)(1, 0) = 0 for every seed (to the
+  // rounding of R^T dR, a few eps of its largest entry).
+  const rigid::Matrix3<Jet6> r = pj.R_b_p.matrix();
+  for (int k = 0; k < 6; ++k) {
+    Eigen::Matrix3d dR;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) dR(i, j) = r(i, j).v(k);
+    const Eigen::Matrix3d omega = axes.transpose() * dR;
+    EXPECT_LE(std::abs(omega(1, 0)), 8 * rigid_test::eps<double>() * omega.cwiseAbs().maxCoeff())
+        << "seed " << k;
+  }
+}
+
+TEST(AutodiffPrincipalAxes, SphericalTopHasTheEigenvaluesOfDsAndFixedAxes) {
+  // I = 2 I_3 exactly: every moment repeated. The moments' one-sided derivatives along a
+  // diagonal seed e_i e_i^T are the eigenvalues (0, 0, 1) of dS, along an off-diagonal one
+  // (-1, 0, 1); the axes do not turn.
+  P6 p;
+  p << 2, 2, 2, 0, 0, 0;
+  const rigid::PrincipalInertia<Jet6> pj = rigid::principal_axes(inertia_of(seed<6>(p)));
+  for (int k = 0; k < 6; ++k) {
+    const Eigen::Vector3d expected = k < 3 ? Eigen::Vector3d(0, 0, 1) : Eigen::Vector3d(-1, 0, 1);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(pj.moments(i).a, 2.0);
+      EXPECT_NEAR(pj.moments(i).v(k), expected(i), 4 * rigid_test::eps<double>()) << k << i;
+    }
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(pj.R_b_p.coeffs()(i).v(k), 0.0) << k << i;
+  }
+}
+
+TEST(AutodiffPrincipalAxes, AutoDiffScalarAgreesWithJet) {
+  // Only the diagonal seeded (AutoDiffScalar constants off the diagonal, with empty
+  // derivative vectors), the same three seeds in a Jet3, and the fixed-size Ad6 with all six:
+  // the same arithmetic on the same values, so the same numbers.
+  auto rng = rigid_test::make_rng(34);
+  const P6 p = params_of(rigid::SO3d::random(rng), Eigen::Vector3d(1.1, 1.5, 2.3));
+  rigid::Matrix3<AdX> ia = inertia_of(p).cast<AdX>();
+  rigid::Matrix3<Jet3> ij = inertia_of(p).cast<Jet3>();
+  for (int i = 0; i < 3; ++i) {
+    ia(i, i) = AdX(p(i), 3, i);
+    ij(i, i) = Jet3(p(i), i);
+  }
+  const rigid::PrincipalInertia<AdX> pa = rigid::principal_axes(ia);
+  const rigid::PrincipalInertia<Jet3> pj = rigid::principal_axes(ij);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(pa.moments(i).value(), pj.moments(i).a);
+    EXPECT_LT(rel(pa.moments(i).derivatives(), pj.moments(i).v), 1e-15);
+  }
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(pa.R_b_p.coeffs()(i).value(), pj.R_b_p.coeffs()(i).a);
+    EXPECT_LT(rel(pa.R_b_p.coeffs()(i).derivatives(), pj.R_b_p.coeffs()(i).v), 1e-15);
+  }
+  const auto xj = seed<6>(p);
+  rigid::Matrix3<Ad6> i6 = inertia_of(p).cast<Ad6>();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) i6(r, c).derivatives() = inertia_of(xj)(r, c).v;
+  const rigid::PrincipalInertia<Ad6> p6 = rigid::principal_axes(i6);
+  const rigid::PrincipalInertia<Jet6> pj6 = rigid::principal_axes(inertia_of(xj));
+  for (int i = 0; i < 3; ++i) EXPECT_LT(rel(p6.moments(i).derivatives(), pj6.moments(i).v), 1e-15);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_LT(rel(p6.R_b_p.coeffs()(i).derivatives(), pj6.R_b_p.coeffs()(i).v), 1e-15);
+  // RigidBody::principal_axes is the same decomposition of the body's tensor.
+  const rigid::RigidBody<Jet6> body(Jet6(2.0), inertia_of(xj));
+  const rigid::PrincipalInertia<Jet6> pb = body.principal_axes();
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(pb.moments(i).a, pj6.moments(i).a);
+    EXPECT_LT(rel(pb.moments(i).v, pj6.moments(i).v), 1e-15);
+  }
+  // A tensor that is not one is rejected as for double.
+  EXPECT_THROW(rigid::principal_axes(rigid::Matrix3<Jet6>(-inertia_of(xj))), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------
 // Directional derivatives (one infinitesimal) through every branch, against the analytic
 // Jacobians and long double differences
 // ---------------------------------------------------------------------------------------------

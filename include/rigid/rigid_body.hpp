@@ -16,10 +16,13 @@
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "rigid/common.hpp"
 #include "rigid/detail/traits.hpp"
@@ -145,9 +148,130 @@ void check_inertia(
                 "rigid::check_inertia: the matrix is not an inertia tensor: " + p);
 }
 
+namespace detail {
+
+/// The symmetric eigen-decomposition (I + I^T)/2 = axes diag(moments) axes^T behind
+/// principal_axes, for a builtin floating type T: moments ascending, the axes' third column
+/// negated if needed to make det(axes) = +1.
+template <class T>
+void principal_decomposition(const Matrix3<T>& I, Vector3<T>& moments, Matrix3<T>& axes) {
+  Eigen::SelfAdjointEigenSolver<Matrix3<T>> es((I + I.transpose()) / T(2));
+  axes = es.eigenvectors();
+  if (axes.determinant() < T(0)) axes.col(2) = -axes.col(2);
+  moments = es.eigenvalues();
+}
+
+/// principal_axes for a first-order autodiff scalar T (autodiff_parts): the decomposition of
+/// the values (principal_decomposition, so the values are the builtin type's bit for bit),
+/// then the derivatives by first-order perturbation theory, direction by direction. With
+/// dS = (dI + dI^T)/2, M = V^T dS V (V the axes, columns v_i) and moments l_i:
+/// dl_i = M_ii, and dV = V hat(omega) with hat(omega)_ji = M_ji/(l_i - l_j) (j != i), i.e.
+/// dv_i = sum_j M_ji/(l_i - l_j) v_j, so that R_b_p(e) = R_b_p exp(e omega) and the
+/// quaternion moves as dq = q (omega/2, 0). Moments within `gap` of each other form a cluster
+/// (a repeated moment): within it hat(omega)_ji = 0 and dl is the ascending eigenvalues of
+/// the cluster's block of M.
+template <class T>
+PrincipalInertia<T> principal_axes_autodiff(const Matrix3<T>& I, literal_t<T> gap_tol) {
+  using Parts = autodiff_parts<T>;
+  using U = typename Parts::Value;
+  using D = typename Parts::Derivatives;
+  static_assert(std::is_floating_point_v<U>,
+                "principal_axes takes float, double, long double or a first-order autodiff "
+                "scalar (ceres::Jet, Eigen::AutoDiffScalar) whose value is one of them");
+  Matrix3<U> value;
+  Eigen::Index n = D::RowsAtCompileTime == Eigen::Dynamic ? 0 : D::RowsAtCompileTime;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) {
+      value(r, c) = Parts::value(I(r, c));
+      n = std::max<Eigen::Index>(n, Parts::derivatives(I(r, c)).size());
+    }
+  Vector3<U> l;
+  Matrix3<U> V;
+  principal_decomposition(value, l, V);
+  const SO3<U> R = SO3<U>::from_matrix_unchecked(V);
+  const Eigen::Matrix<U, 4, 1> q = R.coeffs();  // x, y, z, w
+  // Cluster ids: neighbours (ascending) closer than the gap share one.
+  const U gap = static_cast<U>(gap_tol) * l(2);
+  const int id[3] = {0, l(1) - l(0) <= gap ? 0 : 1,
+                     (l(1) - l(0) <= gap ? 0 : 1) + (l(2) - l(1) <= gap ? 0 : 1)};
+  const auto omega_ji = [&](const Matrix3<U>& M, int j, int i) {
+    return id[j] == id[i] ? U(0) : U(M(j, i) / (l(i) - l(j)));
+  };
+  std::array<D, 3> dl;
+  std::array<D, 4> dq;
+  for (auto& d : dl) d = D::Zero(n);
+  for (auto& d : dq) d = D::Zero(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Matrix3<U> dI;
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) {
+        const D& d = Parts::derivatives(I(r, c));
+        dI(r, c) = k < d.size() ? U(d(k)) : U(0);
+      }
+    const Matrix3<U> M = V.transpose() * ((dI + dI.transpose()) / U(2)) * V;
+    Vector3<U> m = M.diagonal();
+    if (id[2] == 0) {  // all three repeated: the eigenvalues of dS itself
+      m = Eigen::SelfAdjointEigenSolver<Matrix3<U>>(M, Eigen::EigenvaluesOnly).eigenvalues();
+    } else {
+      for (int i = 0; i < 2; ++i)
+        if (id[i] == id[i + 1]) {  // a pair: the 2x2 block's eigenvalues, ascending
+          using std::hypot;
+          const U mean = (M(i, i) + M(i + 1, i + 1)) / U(2);
+          const U radius = hypot((M(i, i) - M(i + 1, i + 1)) / U(2), M(i, i + 1));
+          m(i) = mean - radius;
+          m(i + 1) = mean + radius;
+        }
+    }
+    const Vector3<U> w(omega_ji(M, 2, 1), omega_ji(M, 0, 2), omega_ji(M, 1, 0));
+    // dq = q (w/2, 0): vector part (q_w w + q_v x w)/2, scalar part -q_v . w/2.
+    const Vector3<U> qv = q.template head<3>();
+    const Vector3<U> dv = (q(3) * w + qv.cross(w)) / U(2);
+    for (int i = 0; i < 3; ++i) {
+      dl[size_t(i)](k) = m(i);
+      dq[size_t(i)](k) = dv(i);
+    }
+    dq[3](k) = -qv.dot(w) / U(2);
+  }
+  const Vector3<T> moments(T(l(0), dl[0]), T(l(1), dl[1]), T(l(2), dl[2]));
+  return {moments, SO3<T>::from_quaternion_unchecked(Quaternion<T>::from_xyzw(
+                       T(q(0), dq[0]), T(q(1), dq[1]), T(q(2), dq[2]), T(q(3), dq[3])))};
+}
+
+/// principal_axes without the validation, I a valid inertia tensor (precondition): the
+/// decomposition itself for a builtin floating type, principal_axes_autodiff for an autodiff
+/// scalar (gap_tol its relative threshold for repeated moments).
+template <class T>
+PrincipalInertia<T> principal_axes_unchecked(const Matrix3<T>& I, literal_t<T> gap_tol) {
+  if constexpr (std::is_floating_point_v<T>) {
+    Vector3<T> moments;
+    Matrix3<T> v;
+    principal_decomposition(I, moments, v);
+    return {moments, SO3<T>::from_matrix_unchecked(v)};
+  } else {
+    return principal_axes_autodiff(I, gap_tol);
+  }
+}
+
+}  // namespace detail
+
 /// Principal moments (ascending) and axes of the inertia tensor I_b by a symmetric
 /// eigen-decomposition (of (I + I^T)/2). Validates I_b as check_inertia and throws
 /// std::invalid_argument if it is not an inertia tensor.
+///
+/// T is float, double, long double, or a first-order autodiff scalar (ceres::Jet,
+/// Eigen::AutoDiffScalar). For an autodiff scalar the values are those of the decomposition
+/// in the value type, bit for bit (the same sign and ordering convention), and the
+/// derivatives follow by first-order perturbation theory (detail::principal_axes_autodiff):
+/// d moment_i = v_i^T dS v_i and d v_i = sum_{j != i} (v_j^T dS v_i)/(moment_i - moment_j) v_j
+/// (dS the derivative of (I + I^T)/2, v_i the axes), i.e. R_b_p moves as R_b_p exp(e omega),
+/// the derivative of the continuous branch through the returned axes. Moments closer than
+/// tol times the largest count as repeated; there the axes within the repeated eigenspace are
+/// not differentiable (any rotation inside it is as valid), so their derivative is defined as
+/// the one that does not turn them inside it (the eigenspace itself still moves exactly as the
+/// tensor requires), and the derivatives of the repeated moments are the ascending eigenvalues
+/// of dS projected on the eigenspace: for each seeded direction separately, the exact one-sided
+/// derivative of the ascending moments along it (the moments are not differentiable there
+/// either, so the derivatives of several directions are not one linear map).
 template <class InertiaDerived>
 PrincipalInertia<typename InertiaDerived::Scalar> principal_axes(
     const Eigen::MatrixBase<InertiaDerived>& I_b,
@@ -158,10 +282,7 @@ PrincipalInertia<typename InertiaDerived::Scalar> principal_axes(
   if (!p.empty())
     RIGID_THROW(std::invalid_argument,
                 "rigid::principal_axes: the matrix is not an inertia tensor: " + p);
-  Eigen::SelfAdjointEigenSolver<Matrix3<T>> es((I + I.transpose()) / T(2));
-  Matrix3<T> v = es.eigenvectors();
-  if (v.determinant() < T(0)) v.col(2) = -v.col(2);
-  return {es.eigenvalues(), SO3<T>::from_matrix_unchecked(v)};
+  return detail::principal_axes_unchecked(I, detail::scalar_value(tol));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -242,6 +363,11 @@ class RigidBody {
   const Matrix3& inertia() const noexcept { return inertia_; }
   /// Its inverse, computed once.
   const Matrix3& inertia_inverse() const noexcept { return inertia_inverse_; }
+  /// The principal moments (ascending) and axes of inertia(), as rigid::principal_axes with
+  /// the default tolerance for repeated moments (the tensor is valid: no validation).
+  PrincipalInertia<T> principal_axes() const {
+    return detail::principal_axes_unchecked(inertia_, detail::scalar_value(default_tolerance<T>()));
+  }
 
   /// Euler's equations solved for the angular acceleration: w_b_dot = I^-1 (M_b - w_b x I w_b)
   /// (body axes, rad/s^2). With principal I = diag(I1, I2, I3) this is the notes' component

@@ -87,6 +87,27 @@ literal_t<T> scalar_value(const T& x) {
     return static_cast<literal_t<T>>(x);
 }
 
+/// The parts of a first-order autodiff scalar T: its value and its vector of derivatives
+/// (one per seeded direction), read without naming the autodiff library: ceres::Jet's `a` and
+/// `v`, Eigen::AutoDiffScalar's `value()` and `derivatives()`; `T(value, derivatives)` builds
+/// one back in both. No members for other types.
+template <class T, class = void>
+struct autodiff_parts {};
+template <class T>
+struct autodiff_parts<T, std::enable_if_t<has_value_member<T>::value>> {
+  using Value = std::decay_t<decltype(std::declval<const T&>().value())>;
+  using Derivatives = std::decay_t<decltype(std::declval<const T&>().derivatives())>;
+  static const Value& value(const T& x) { return x.value(); }
+  static const Derivatives& derivatives(const T& x) { return x.derivatives(); }
+};
+template <class T>
+struct autodiff_parts<T, std::enable_if_t<has_a_member<T>::value && !has_value_member<T>::value>> {
+  using Value = std::decay_t<decltype(std::declval<const T&>().a)>;
+  using Derivatives = std::decay_t<decltype(std::declval<const T&>().v)>;
+  static const Value& value(const T& x) { return x.a; }
+  static const Derivatives& derivatives(const T& x) { return x.v; }
+};
+
 /// T itself, in a context where it is not deduced (the batch arrays take their scalar from
 /// the group named by the template argument).
 template <class T>
