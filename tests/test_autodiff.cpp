@@ -588,6 +588,36 @@ void expect_values_of_double_path(const rigid::PrincipalInertia<ceres::Jet<doubl
   for (int i = 0; i < 4; ++i) EXPECT_EQ(pj.R_b_p.coeffs()(i).a, pd.R_b_p.coeffs()(i)) << i;
 }
 
+/// principal_axes at the parameters p in double and with a Jet6 seed on each parameter: the
+/// Jet's values checked to be the double path's and its derivatives finite.
+struct PrincipalAtPoint {
+  P6 p;
+  rigid::PrincipalInertia<double> pd;
+  rigid::PrincipalInertia<Jet6> pj;
+  /// The derivatives of principal_values(pj) along the six seeds.
+  Eigen::Matrix<double, 12, 6> jet;
+  /// The axes of the double path (the columns of pd.R_b_p).
+  Eigen::Matrix3d axes;
+  /// Long double central differences of principal_reference at p with step h.
+  Eigen::Matrix<Ref, 12, 6> central_reference(Ref h) const {
+    return central<12, 6>([&](const P6L& x) { return principal_reference(x, axes); }, p.cast<Ref>(),
+                          h);
+  }
+};
+
+PrincipalAtPoint principal_at(const P6& p) {
+  PrincipalAtPoint r{p,
+                     rigid::principal_axes(inertia_of(p)),
+                     rigid::principal_axes(inertia_of(seed<6>(p))),
+                     {},
+                     {}};
+  expect_values_of_double_path(r.pj, r.pd);
+  r.jet = jacobian<12, 6>(principal_values(r.pj));
+  EXPECT_TRUE(r.jet.allFinite());
+  r.axes = r.pd.R_b_p.matrix();
+  return r;
+}
+
 TEST(AutodiffPrincipalAxes, SeparatedMomentsMatchCentralDifferencesAndReconstruct) {
   auto rng = rigid_test::make_rng(31);
   std::uniform_real_distribution<double> u(0.0, 0.2);
@@ -595,27 +625,19 @@ TEST(AutodiffPrincipalAxes, SeparatedMomentsMatchCentralDifferencesAndReconstruc
   for (int n = 0; n < 4; ++n) {
     // Moments 0.4 or more apart (gap g >= 0.4), at most 2.4 (|I| <= 2.4), triangle inequality.
     const Eigen::Vector3d m(1.0 + u(rng), 1.6 + u(rng), 2.2 + u(rng));
-    const P6 p = params_of(rigid::SO3d::random(rng), m);
-    const rigid::PrincipalInertia<double> pd = rigid::principal_axes(inertia_of(p));
-    const rigid::PrincipalInertia<Jet6> pj = rigid::principal_axes(inertia_of(seed<6>(p)));
-    expect_values_of_double_path(pj, pd);
-    const Eigen::Matrix<double, 12, 6> jet = jacobian<12, 6>(principal_values(pj));
-    ASSERT_TRUE(jet.allFinite());
+    const PrincipalAtPoint at = principal_at(params_of(rigid::SO3d::random(rng), m));
     // Central differences with h = 1e-6: truncation h^2 |f'''|/6, where for a unit dS the third
     // derivatives of eigenvalues and eigenvectors are bounded by about 6/g^2 and 6/g^3 (< 94
     // at g = 0.4): below 2e-11; rounding eps_ld |I|/(g h) < 1e-12. The Jet's own error,
     // eps |I|/g^2, is 1e-15. Bound 1e-9: the sum with a factor of 50 for the constants of the
     // perturbation series that the estimate leaves out.
-    const Eigen::Matrix3d axes = pd.R_b_p.matrix();
-    const Eigen::Matrix<Ref, 12, 6> ref = central<12, 6>(
-        [&](const P6L& x) { return principal_reference(x, axes); }, p.cast<Ref>(), 1e-6L);
-    const double c = rel(jet, ref);
+    const double c = rel(at.jet, at.central_reference(1e-6L));
     EXPECT_LT(c, 1e-9) << "tensor " << n;
     // R diag(m) R^T through the Jets has the derivative dS of the seeds (an identity of the
     // perturbation formulas that needs no reference): off by the eigenvectors' error
     // eps |I|/g times the rotation rate 1/g times |I|, a few roundings each: 32 eps (|I|/g)^2.
-    const rigid::Matrix3<Jet6> r = pj.R_b_p.matrix();
-    const rigid::Matrix3<Jet6> back = r * pj.moments.asDiagonal() * r.transpose();
+    const rigid::Matrix3<Jet6> r = at.pj.R_b_p.matrix();
+    const rigid::Matrix3<Jet6> back = r * at.pj.moments.asDiagonal() * r.transpose();
     double a = 0;
     for (int k = 0; k < 6; ++k) {
       P6 e = P6::Zero();
@@ -634,20 +656,15 @@ TEST(AutodiffPrincipalAxes, CloseMomentsKeepTheValueAndTheDerivatives) {
   // axes of the pair turn at a rate of about 1/g = 1e6 per unit dS, and the Jet carries it.
   auto rng = rigid_test::make_rng(32);
   const double g = 1e-6;
-  const P6 p = params_of(rigid::SO3d::random(rng), Eigen::Vector3d(1.0, 1.0 + g, 1.7));
-  const rigid::PrincipalInertia<double> pd = rigid::principal_axes(inertia_of(p));
-  const rigid::PrincipalInertia<Jet6> pj = rigid::principal_axes(inertia_of(seed<6>(p)));
-  expect_values_of_double_path(pj, pd);
-  const Eigen::Matrix<double, 12, 6> jet = jacobian<12, 6>(principal_values(pj));
-  ASSERT_TRUE(jet.allFinite());
-  const Eigen::Matrix3d axes = pd.R_b_p.matrix();
+  const PrincipalAtPoint at =
+      principal_at(params_of(rigid::SO3d::random(rng), Eigen::Vector3d(1.0, 1.0 + g, 1.7)));
+  const Eigen::Matrix<double, 12, 6>& jet = at.jet;
   // h = 1e-10, far inside the radius g of the expansion: truncation h^2 6/g^3 /6 = 1e-2
   // against derivatives of 1e6 (1e-8 relative); rounding eps_ld |I|/(g h) = 2e-3 (2e-9
   // relative). The double eigensolver's axes of the pair are off by eps |I|/g = 4e-10, which
   // moves the moments' derivatives by twice that and the axes' by eps |I|/g^2 (4e-10
   // relative). Bound 1e-7 relative to the largest derivative, for both.
-  const Eigen::Matrix<Ref, 12, 6> ref = central<12, 6>(
-      [&](const P6L& x) { return principal_reference(x, axes); }, p.cast<Ref>(), 1e-10L);
+  const Eigen::Matrix<Ref, 12, 6> ref = at.central_reference(1e-10L);
   EXPECT_GT(jet.bottomRows<9>().cwiseAbs().maxCoeff(), 0.1 / g);
   EXPECT_LT(rel(jet.bottomRows<9>(), ref.bottomRows<9>()), 1e-7);
   EXPECT_LT(rel(jet.topRows<3>(), ref.topRows<3>()), 1e-7);
@@ -658,12 +675,9 @@ TEST(AutodiffPrincipalAxes, RepeatedMomentsAreDefinedAndExactWhereDifferentiable
   // to rounding (moments within tol |I|).
   auto rng = rigid_test::make_rng(33);
   const P6 p = params_of(rigid::SO3d::random(rng), Eigen::Vector3d(1.0, 1.0, 1.5));
-  const rigid::PrincipalInertia<double> pd = rigid::principal_axes(inertia_of(p));
-  const rigid::PrincipalInertia<Jet6> pj = rigid::principal_axes(inertia_of(seed<6>(p)));
-  expect_values_of_double_path(pj, pd);
-  const Eigen::Matrix<double, 12, 6> jet = jacobian<12, 6>(principal_values(pj));
-  ASSERT_TRUE(jet.allFinite());
-  const Eigen::Matrix3d axes = pd.R_b_p.matrix();
+  const PrincipalAtPoint at = principal_at(p);
+  const Eigen::Matrix<double, 12, 6>& jet = at.jet;
+  const Eigen::Matrix3d& axes = at.axes;
   // The moments: for each seed k the one-sided derivative along +e_k, against a forward
   // difference in long double with h = 1e-7: error h |l''|/2 <= h |dS|^2/g (g = 0.5, the gap
   // to the third moment) = 2e-7, plus the pair's split in double (3e-16) over h. Bound 1e-6.
@@ -676,12 +690,10 @@ TEST(AutodiffPrincipalAxes, RepeatedMomentsAreDefinedAndExactWhereDifferentiable
   }
   // The third axis is differentiable (its eigenvalue is simple): central differences as for
   // separated moments (g = 0.5), bound 1e-9.
-  const Eigen::Matrix<Ref, 12, 6> ref = central<12, 6>(
-      [&](const P6L& x) { return principal_reference(x, axes); }, p.cast<Ref>(), 1e-6L);
-  EXPECT_LT(rel(jet.bottomRows<3>(), ref.bottomRows<3>()), 1e-9);
+  EXPECT_LT(rel(jet.bottomRows<3>(), at.central_reference(1e-6L).bottomRows<3>()), 1e-9);
   // Within the repeated pair the axes do not turn: (R^T dR)(1, 0) = 0 for every seed (to the
   // rounding of R^T dR, a few eps of its largest entry).
-  const rigid::Matrix3<Jet6> r = pj.R_b_p.matrix();
+  const rigid::Matrix3<Jet6> r = at.pj.R_b_p.matrix();
   for (int k = 0; k < 6; ++k) {
     Eigen::Matrix3d dR;
     for (int i = 0; i < 3; ++i)
