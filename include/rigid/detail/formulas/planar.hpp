@@ -13,6 +13,7 @@
 
 #include "rigid/detail/math.hpp"
 #include "rigid/detail/simd/lanes.hpp"
+#include "rigid/detail/traits.hpp"
 
 namespace rigid::detail {
 
@@ -44,12 +45,13 @@ EIGEN_ALWAYS_INLINE V so2_angle(V c, V s, Atan2&& atan2_fn) noexcept {
   return atan2_fn(V(s + splat_as(s, 0.0)), c);
 }
 
-/// True for an autodiff scalar (a class type), false for float, double, long double and the
-/// SIMD lane types (which are neither class nor floating-point types): the planar
-/// coefficients take their series branches wider for it, where their closed forms have
-/// derivatives that cancel.
+/// True for a first-order autodiff scalar (ceres::Jet's `a`, Eigen::AutoDiffScalar's `value()`;
+/// see autodiff_parts), false for float, double, long double, multiprecision types and the SIMD
+/// lane types: the planar coefficients take their series branches wider for it, where their
+/// closed forms have derivatives that cancel (the series are exact to long double only, so a
+/// wider type keeps the closed forms).
 template <class V>
-inline constexpr bool is_autodiff_lane = std::is_class_v<V>;
+inline constexpr bool is_autodiff_lane = has_a_member<V>::value || has_value_member<V>::value;
 
 /// The coefficients a = sin t / t and b = (1 - cos t) / t of SE2's exp, V(t) = [[a, -b], [b, a]],
 /// from t and the caller's c = cos t, s = sin t. Below t^2 < eps, a = 1 - t^2/6 (next term
