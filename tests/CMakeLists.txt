@@ -34,10 +34,16 @@ target_compile_options(
   INTERFACE $<$<CXX_COMPILER_ID:Clang,AppleClang>:-Wno-gnu-zero-variadic-macro-arguments>)
 
 # What the test build compiles and how CTest runs it. The CI presets (CMakePresets.json) use
-# these so that each piece of work is done once per CI run: the Ceres tests and the header
-# check in the ci-clang workflow, the unit tests of the sanitizer workflow in shards.
+# these so that each piece of work is done once per CI run: the Ceres tests, the header
+# check, the bit-exact and accuracy tests and the docs' code blocks in the ci-clang workflow
+# (optimised; the sanitizers find nothing there that the unit tests do not reach), the unit
+# tests of the sanitizer workflow in shards.
 option(RIGID_TEST_CERES "Build the Ceres and autodiff tests (when Ceres is found)" ON)
 option(RIGID_TEST_HEADERS "Compile every public header on its own (the header check)" ON)
+option(RIGID_TEST_BITEXACT "Build test_batch.cpp without FMA contraction, its comparisons exact"
+       ON)
+option(RIGID_TEST_ACCURACY "Build and run the accuracy table against the 113-bit reference" ON)
+option(RIGID_TEST_DOCS "Compile and run every C++ block of README.md and docs/*.md" ON)
 set(RIGID_TEST_SHARDS
     "0"
     CACHE STRING
