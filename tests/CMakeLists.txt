@@ -95,6 +95,11 @@ int main() { return 0; }"
   endif()
 endif()
 rigid_add_gtest_executable(rigid_tests unit "" ${_rigid_unit_sources})
+# The headers every unit-test file reads, parsed once per build (a precompiled header) rather
+# than once per file. Each file still includes what it uses; that every public header compiles
+# on its own is the header check's (below).
+target_precompile_headers(rigid_tests PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry>
+                          [["rigid/rigid.hpp"]])
 
 # rigid/fmt.hpp's formatters, where {fmt} is installed (Debian libfmt-dev): one more source in
 # the unit-test executable.
