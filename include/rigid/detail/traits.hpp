@@ -108,6 +108,13 @@ struct autodiff_parts<T, std::enable_if_t<has_a_member<T>::value && !has_value_m
   static const Derivatives& derivatives(const T& x) { return x.v; }
 };
 
+/// True for the first-order autodiff scalars autodiff_parts reads (ceres::Jet,
+/// Eigen::AutoDiffScalar), false for float, double, long double, multiprecision types and the
+/// SIMD lane types. Formulas whose closed forms have derivatives that cancel near a removable
+/// singularity take their series wider for these.
+template <class T>
+inline constexpr bool is_autodiff = has_a_member<T>::value || has_value_member<T>::value;
+
 /// T itself, in a context where it is not deduced (the batch arrays take their scalar from
 /// the group named by the template argument).
 template <class T>

@@ -9,8 +9,6 @@
 #error "rigid/detail/ is internal: include a public header such as <rigid/rigid.hpp>"
 #endif
 
-#include <type_traits>
-
 #include "rigid/detail/math.hpp"
 #include "rigid/detail/simd/lanes.hpp"
 #include "rigid/detail/traits.hpp"
@@ -45,14 +43,6 @@ EIGEN_ALWAYS_INLINE V so2_angle(V c, V s, Atan2&& atan2_fn) noexcept {
   return atan2_fn(V(s + splat_as(s, 0.0)), c);
 }
 
-/// True for a first-order autodiff scalar (ceres::Jet's `a`, Eigen::AutoDiffScalar's `value()`;
-/// see autodiff_parts), false for float, double, long double, multiprecision types and the SIMD
-/// lane types: the planar coefficients take their series branches wider for it, where their
-/// closed forms have derivatives that cancel (the series are exact to long double only, so a
-/// wider type keeps the closed forms).
-template <class V>
-inline constexpr bool is_autodiff_lane = has_a_member<V>::value || has_value_member<V>::value;
-
 /// The coefficients a = sin t / t and b = (1 - cos t) / t of SE2's exp, V(t) = [[a, -b], [b, a]],
 /// from t and the caller's c = cos t, s = sin t. Below t^2 < eps, a = 1 - t^2/6 (next term
 /// t^4/120 < eps^2). b never cancels: for c >= 0 it is a s / (1 + c) (1 - c = s^2/(1 + c)),
@@ -61,12 +51,13 @@ inline constexpr bool is_autodiff_lane = has_a_member<V>::value || has_value_mem
 /// sinc_series(t^2) for t^2 < 1 (exact to long double): the derivative of s/t,
 /// (c t - s)/t^2, cancels to an absolute error of eps/t, which V(t) v carries unscaled into
 /// the translation's derivative; the series' derivative does not cancel, and b's derivative
-/// then has none either. (For float and double the series would cost speed and buy nothing.)
+/// then has none either. (The series are exact to long double only, so a wider scalar keeps
+/// the closed forms.) (For float and double the series would cost speed and buy nothing.)
 template <class V>
 EIGEN_ALWAYS_INLINE void se2_exp_coefficients(V t, V c, V s, V& a, V& b) noexcept {
   using S = lane_scalar_t<V>;
   const V t2 = t * t;
-  if constexpr (is_autodiff_lane<V>) {
+  if constexpr (is_autodiff<V>) {
     if (t2 < S(1))
       a = sinc_series(t2);
     else
@@ -93,7 +84,7 @@ EIGEN_ALWAYS_INLINE V se2_log_coefficient(V t, V c, V s) noexcept {
   const V h = t / S(2);
   const V t2 = t * t;
   const auto right_half = c >= S(0);
-  if constexpr (is_autodiff_lane<V>) {
+  if constexpr (is_autodiff<V>) {
     if (t2 < S(1)) return V(S(1) - t2 * inverse_jacobian_series(t2));
     return right_half ? V(h * (S(1) + c) / s) : V(h * s / (S(1) - c));
   } else {
