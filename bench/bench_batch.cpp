@@ -6,6 +6,10 @@
 // kernel (SE3 exp and log) the baseline is the documented stand-in of bench_se3.cpp: Eigen's
 // SO3 part of the job alone (`eigen_so3_exp`, `eigen_so3_log`), a lower bound on what a full
 // SE3 exp or log would cost; for SE2 the Isometry2 stand-ins of planar.hpp.
+// Every kernel with an element-wise scalar API also has the baseline GROUP/KERNEL_batch/loop:
+// rigid's own scalar API in a loop over the columns of the same arrays (the loop a user
+// writes without rigid::batch), with the target 1.0 (the rigid entry's counter target_loop,
+// see report.py): a batch kernel is never slower than that loop.
 // GCC 12 with AVX-512 (-march=native here) flags _mm512_undefined_ps() inside the intrinsics
 // that Eigen's float AngleAxis baselines inline as -Wmaybe-uninitialized (GCC bug 105593, fixed
 // in GCC 13); before any include so that it covers the intrinsic headers.
@@ -59,6 +63,20 @@ void run_pool(benchmark::State& state, Out& out, F&& f) {
     first = first + kN == kPoolCols ? 0 : first + kN;
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(kN));
+}
+
+/// Registers the rigid entry of a batch kernel that has a `loop` baseline: `target` against
+/// Eigen's code (0: none) and, as the counter target_loop, 1.0 against rigid's scalar loop
+/// (both on the double entries only, as target_for).
+template <class T, class F>
+void add_batch(const std::string& name, F&& f, double target = 0.0) {
+  add(
+      name,
+      [f = std::forward<F>(f)](benchmark::State& s) mutable {
+        f(s);
+        if (target_for<T>(1.0) > 0.0) s.counters["target_loop"] = target_for<T>(1.0);
+      },
+      target);
 }
 
 template <class T>
@@ -151,6 +169,17 @@ const Mat<T, 9>& matrix_pool() {
   return m;
 }
 
+/// The columns of m as a std::vector of G (a group, or an Eigen vector or matrix type): the
+/// storage a user of the scalar API keeps, the same layout as the 4xN, 7xN, 3xN and 9xN
+/// arrays of the batch kernels (rigid::batch::as_matrix maps one onto the other).
+template <class G, class M>
+std::vector<G> columns(const M& m) {
+  std::vector<G> v;
+  v.reserve(std::size_t(m.cols()));
+  for (Eigen::Index i = 0; i < m.cols(); ++i) v.push_back(G(Eigen::Map<const G>(m.col(i).data())));
+  return v;
+}
+
 template <class T>
 void register_batch() {
   using S = rigid::SO3<T>;
@@ -162,7 +191,7 @@ void register_batch() {
   const std::string so3 = group<T>("so3"), se3 = group<T>("se3"), euler = group<T>("euler");
 
   // ---- SO3 exp / log ----
-  add(
+  add_batch<T>(
       so3 + "/exp_batch/rigid",
       [](benchmark::State& s) {
         Mat<T, 4> out(4, kN);
@@ -180,7 +209,7 @@ void register_batch() {
       }
     });
   });
-  add(
+  add_batch<T>(
       so3 + "/log_batch/rigid",
       [](benchmark::State& s) {
         Mat<T, 3> out(3, kN);
@@ -199,7 +228,7 @@ void register_batch() {
   });
 
   // ---- quaternion <-> matrix ----
-  add(
+  add_batch<T>(
       so3 + "/to_matrix_batch/rigid",
       [](benchmark::State& s) {
         Mat<T, 9> out(9, kN);
@@ -214,7 +243,7 @@ void register_batch() {
     });
   });
   // Over kPool batches (see rigid_bench::kPool): Eigen's Quaternion(R) branches on the data.
-  add(
+  add_batch<T>(
       so3 + "/from_matrix_batch/rigid",
       [](benchmark::State& s) {
         Mat<T, 4> out(4, kN);
@@ -223,7 +252,7 @@ void register_batch() {
         });
       },
       target_for<T>(1.5));
-  add(
+  add_batch<T>(
       so3 + "/from_matrix_unchecked_batch/rigid",
       [](benchmark::State& s) {
         Mat<T, 4> out(4, kN);
@@ -243,7 +272,7 @@ void register_batch() {
   add(so3 + "/from_matrix_unchecked_batch/eigen", eigen_from_matrix);
 
   // ---- products, inverse, normalise, rotations ----
-  add(
+  add_batch<T>(
       so3 + "/compose_batch/rigid",
       [](benchmark::State& s) {
         Mat<T, 4> out(4, kN);
@@ -257,7 +286,7 @@ void register_batch() {
       for (std::size_t i = 0; i < kBatch; ++i) out[i] = a[i] * b[i];
     });
   });
-  add(
+  add_batch<T>(
       so3 + "/compose_one_batch/rigid",
       [](benchmark::State& s) {
         const S one = S::exp(V3(T(0.1), T(0.2), T(0.3)));
@@ -273,7 +302,7 @@ void register_batch() {
       for (std::size_t i = 0; i < kBatch; ++i) out[i] = one * b[i];
     });
   });
-  add(so3 + "/inverse_batch/rigid", [](benchmark::State& s) {
+  add_batch<T>(so3 + "/inverse_batch/rigid", [](benchmark::State& s) {
     Mat<T, 4> out(4, kN);
     run_batch(s, out, [&] { rigid::batch::inverse<S>(quats<T>(0), out); });
   });
@@ -284,7 +313,7 @@ void register_batch() {
       for (std::size_t i = 0; i < kBatch; ++i) out[i] = a[i].conjugate();
     });
   });
-  add(so3 + "/normalize_batch/rigid", [](benchmark::State& s) {
+  add_batch<T>(so3 + "/normalize_batch/rigid", [](benchmark::State& s) {
     Mat<T, 4> q = quats<T>(0);
     run_batch(s, q, [&] { rigid::batch::normalize<S>(q); });
   });
@@ -294,7 +323,7 @@ void register_batch() {
       for (auto& q : a) q.normalize();
     });
   });
-  add(so3 + "/rotate_batch/rigid", [](benchmark::State& s) {
+  add_batch<T>(so3 + "/rotate_batch/rigid", [](benchmark::State& s) {
     const Mat<T, 3> p = cloud<T>(kN);
     Mat<T, 3> out(3, kN);
     run_batch(s, out, [&] { rigid::batch::rotate<S>(quats<T>(0), p, out); });
@@ -307,7 +336,7 @@ void register_batch() {
       for (Eigen::Index i = 0; i < kN; ++i) out.col(i) = q[std::size_t(i)] * V3(p.col(i));
     });
   });
-  add(so3 + "/rotate_one_batch/rigid", [](benchmark::State& s) {
+  add_batch<T>(so3 + "/rotate_one_batch/rigid", [](benchmark::State& s) {
     const S r = S::exp(V3(T(0.1), T(0.2), T(0.3)));
     const Mat<T, 3> p = cloud<T>(10000);
     Mat<T, 3> out(3, p.cols());
@@ -323,12 +352,17 @@ void register_batch() {
   });
 
   // ---- SE3 ----
-  add(
+  add_batch<T>(
       se3 + "/compose_batch/rigid",
       [](benchmark::State& s) {
-        const Mat<T, 7> a = poses<T>(0), b = poses<T>(1);
-        Mat<T, 7> out(7, kN);
-        run_batch(s, out, [&] { rigid::batch::compose<P>(a, b, out); });
+        // SE3's own storage (stride 8, batch::as_matrix of std::vectors): the memory of the
+        // loop baseline, and of a user's std::vector<SE3>.
+        const std::vector<P> a = columns<P>(poses<T>(0)), b = columns<P>(poses<T>(1));
+        std::vector<P> out(kBatch);
+        run_batch(s, out, [&] {
+          rigid::batch::compose<P>(rigid::batch::as_matrix(a), rigid::batch::as_matrix(b),
+                                   rigid::batch::as_matrix(out));
+        });
       },
       target_for<T>(1.0));
   add(se3 + "/compose_batch/eigen", [](benchmark::State& s) {
@@ -338,11 +372,11 @@ void register_batch() {
       for (std::size_t i = 0; i < kBatch; ++i) out[i] = a[i] * b[i];
     });
   });
-  add(se3 + "/transform_batch/rigid", [](benchmark::State& s) {
-    const Mat<T, 7> a = poses<T>(0);
+  add_batch<T>(se3 + "/transform_batch/rigid", [](benchmark::State& s) {
+    const std::vector<P> a = columns<P>(poses<T>(0));  // SE3's own storage, as compose
     const Mat<T, 3> p = cloud<T>(kN);
     Mat<T, 3> out(3, kN);
-    run_batch(s, out, [&] { rigid::batch::transform<P>(a, p, out); });
+    run_batch(s, out, [&] { rigid::batch::transform<P>(rigid::batch::as_matrix(a), p, out); });
   });
   add(se3 + "/transform_batch/eigen", [](benchmark::State& s) {
     const auto a = isometries<T>(0);
@@ -353,7 +387,7 @@ void register_batch() {
     });
   });
   // One pose applied to 10^4 points, against Eigen's Matrix3 * Matrix3X plus the translation.
-  add(
+  add_batch<T>(
       se3 + "/transform_one_batch/rigid",
       [](benchmark::State& s) {
         const P pose =
@@ -374,7 +408,7 @@ void register_batch() {
     run_batch(
         s, out, [&] { out.noalias() = (r * p).colwise() + t; }, p.cols());
   });
-  add(se3 + "/exp_batch/rigid", [](benchmark::State& s) {
+  add_batch<T>(se3 + "/exp_batch/rigid", [](benchmark::State& s) {
     Mat<T, 6> xi(6, kN);
     xi.topRows(3) = cloud<T>(kN);
     xi.bottomRows(3) = rotvecs<T>();
@@ -392,7 +426,7 @@ void register_batch() {
       }
     });
   });
-  add(se3 + "/log_batch/rigid", [](benchmark::State& s) {
+  add_batch<T>(se3 + "/log_batch/rigid", [](benchmark::State& s) {
     const Mat<T, 7> a = poses<T>(0);
     Mat<T, 6> out(6, kN);
     run_batch(s, out, [&] { rigid::batch::log<P>(a, out); });
@@ -409,7 +443,7 @@ void register_batch() {
   });
 
   // ---- Euler Z-X-Y (as bench_euler.cpp's baselines) ----
-  add(
+  add_batch<T>(
       euler + "/zxy_to_quaternion_batch/rigid",
       [](benchmark::State& s) {
         const Mat<T, 3> a = zxy_angles<T>();
@@ -427,7 +461,7 @@ void register_batch() {
                               Eigen::AngleAxis<T>(a(2, i), V3::UnitY());
     });
   });
-  add(
+  add_batch<T>(
       euler + "/quaternion_to_zxy_batch/rigid",
       [](benchmark::State& s) {
         Mat<T, 3> out(3, kN);
@@ -442,7 +476,7 @@ void register_batch() {
         out.col(i) = q[std::size_t(i)].toRotationMatrix().eulerAngles(2, 0, 1);
     });
   });
-  add(euler + "/zxy_to_matrix_batch/rigid", [](benchmark::State& s) {
+  add_batch<T>(euler + "/zxy_to_matrix_batch/rigid", [](benchmark::State& s) {
     const Mat<T, 3> a = zxy_angles<T>();
     Mat<T, 9> out(9, kN);
     run_batch(s, out, [&] { rigid::batch::to_matrix<E>(a, out); });
@@ -458,7 +492,7 @@ void register_batch() {
                 .toRotationMatrix();
     });
   });
-  add(euler + "/matrix_to_zxy_batch/rigid", [](benchmark::State& s) {
+  add_batch<T>(euler + "/matrix_to_zxy_batch/rigid", [](benchmark::State& s) {
     const Mat<T, 9> m = matrices<T>();
     Mat<T, 3> out(3, kN);
     run_batch(s, out, [&] { rigid::batch::from_matrix<E>(m, out); });
@@ -502,7 +536,7 @@ void register_planar_batch() {
   using R = rigid::SO2<T>;
   using P = rigid::SE2<T>;
   const std::string so2 = group<T>("so2"), se2 = group<T>("se2");
-  add(
+  add_batch<T>(
       so2 + "/exp_batch/rigid",
       [](benchmark::State& s) {
         Mat<T, 2> out(2, kN);
@@ -517,7 +551,7 @@ void register_planar_batch() {
         out.col(i) = Eigen::Rotation2D<T>(w(2, i)).toRotationMatrix().col(0);
     });
   });
-  add(
+  add_batch<T>(
       so2 + "/log_batch/rigid",
       [](benchmark::State& s) {
         Mat<T, 1> out(1, kN);
@@ -531,7 +565,7 @@ void register_planar_batch() {
       for (Eigen::Index i = 0; i < kN; ++i) out(0, i) = std::atan2(p(1, i), p(0, i));
     });
   });
-  add(
+  add_batch<T>(
       se2 + "/exp_batch/rigid",
       [](benchmark::State& s) {
         Mat<T, 4> out(4, kN);
@@ -546,7 +580,7 @@ void register_planar_batch() {
         out[std::size_t(i)] = rigid_bench::eigen_se2_exp<T>(xi.col(i));
     });
   });
-  add(
+  add_batch<T>(
       se2 + "/log_batch/rigid",
       [](benchmark::State& s) {
         Mat<T, 3> out(3, kN);
@@ -566,11 +600,159 @@ void register_planar_batch() {
   });
 }
 
+/// The `loop` baselines (see the top of the file): rigid's scalar API in a loop over
+/// std::vectors of its types (common.hpp's run_map and run_zip, as the scalar benchmarks)
+/// holding the same values as each batch kernel's arrays above.
+template <class T>
+void register_loops() {
+  using S = rigid::SO3<T>;
+  using P = rigid::SE3<T>;
+  using E = rigid::EulerZXY<T>;
+  using R2 = rigid::SO2<T>;
+  using P2 = rigid::SE2<T>;
+  using V2 = Eigen::Matrix<T, 2, 1>;
+  using V3 = Eigen::Matrix<T, 3, 1>;
+  using V4 = Eigen::Matrix<T, 4, 1>;
+  using V6 = Eigen::Matrix<T, 6, 1>;
+  using M3 = Eigen::Matrix<T, 3, 3>;
+  using rigid_bench::run_map;
+  using rigid_bench::run_map_pool;
+  using rigid_bench::run_zip;
+  const std::string so3 = group<T>("so3"), se3 = group<T>("se3"), euler = group<T>("euler");
+  const std::string se2 = group<T>("se2"), so2 = group<T>("so2");
+
+  // ---- SO3 ----
+  add(so3 + "/exp_batch/loop", [](benchmark::State& s) {
+    run_map(s, columns<V3>(rotvecs<T>()), [](const V3& w) { return S::exp(w); });
+  });
+  add(so3 + "/log_batch/loop", [](benchmark::State& s) {
+    run_map(s, columns<S>(quats<T>(0)), [](const S& q) { return q.log(); });
+  });
+  add(so3 + "/to_matrix_batch/loop", [](benchmark::State& s) {
+    run_map(s, columns<S>(quats<T>(0)), [](const S& q) { return q.matrix(); });
+  });
+  add(so3 + "/from_matrix_batch/loop", [](benchmark::State& s) {
+    run_map_pool(s, columns<M3>(matrix_pool<T>()), [](const M3& r) { return S::from_matrix(r); });
+  });
+  add(so3 + "/from_matrix_unchecked_batch/loop", [](benchmark::State& s) {
+    run_map_pool(s, columns<M3>(matrix_pool<T>()),
+                 [](const M3& r) { return S::from_matrix_unchecked(r); });
+  });
+  add(so3 + "/compose_batch/loop", [](benchmark::State& s) {
+    run_zip(s, columns<S>(quats<T>(0)), columns<S>(quats<T>(1)),
+            [](const S& a, const S& b) { return a * b; });
+  });
+  add(so3 + "/compose_one_batch/loop", [](benchmark::State& s) {
+    const S one = S::exp(V3(T(0.1), T(0.2), T(0.3)));
+    run_map(s, columns<S>(quats<T>(1)), [&](const S& b) { return one * b; });
+  });
+  add(so3 + "/inverse_batch/loop", [](benchmark::State& s) {
+    run_map(s, columns<S>(quats<T>(0)), [](const S& q) { return q.inverse(); });
+  });
+  add(so3 + "/normalize_batch/loop", [](benchmark::State& s) {
+    std::vector<S> q = columns<S>(quats<T>(0));
+    run_batch(s, q, [&] {
+      for (auto& x : q) x.normalize();
+    });
+  });
+  add(so3 + "/rotate_batch/loop", [](benchmark::State& s) {
+    run_zip(s, columns<S>(quats<T>(0)), columns<V3>(cloud<T>(kN)),
+            [](const S& q, const V3& p) { return V3(q * p); });
+  });
+  add(so3 + "/rotate_one_batch/loop", [](benchmark::State& s) {
+    const S r = S::exp(V3(T(0.1), T(0.2), T(0.3)));
+    run_map(s, columns<V3>(cloud<T>(10000)), [&](const V3& p) { return V3(r * p); });
+  });
+
+  // ---- SE3 ----
+  add(se3 + "/compose_batch/loop", [](benchmark::State& s) {
+    run_zip(s, columns<P>(poses<T>(0)), columns<P>(poses<T>(1)),
+            [](const P& a, const P& b) { return a * b; });
+  });
+  add(se3 + "/transform_batch/loop", [](benchmark::State& s) {
+    run_zip(s, columns<P>(poses<T>(0)), columns<V3>(cloud<T>(kN)),
+            [](const P& a, const V3& p) { return V3(a * p); });
+  });
+  add(se3 + "/transform_one_batch/loop", [](benchmark::State& s) {
+    const P pose = P::exp((V6() << T(1), T(2), T(3), T(0.1), T(0.2), T(0.3)).finished());
+    run_map(s, columns<V3>(cloud<T>(10000)), [&](const V3& p) { return V3(pose * p); });
+  });
+  add(se3 + "/exp_batch/loop", [](benchmark::State& s) {
+    Mat<T, 6> xi(6, kN);
+    xi.topRows(3) = cloud<T>(kN);
+    xi.bottomRows(3) = rotvecs<T>();
+    run_map(s, columns<V6>(xi), [](const V6& x) { return P::exp(x); });
+  });
+  add(se3 + "/log_batch/loop", [](benchmark::State& s) {
+    run_map(s, columns<P>(poses<T>(0)), [](const P& a) { return a.log(); });
+  });
+
+  // ---- Euler Z-X-Y ----
+  add(euler + "/zxy_to_quaternion_batch/loop", [](benchmark::State& s) {
+    run_map(s, columns<V3>(zxy_angles<T>()),
+            [](const V3& a) { return E(a[0], a[1], a[2]).to_quaternion(); });
+  });
+  add(euler + "/quaternion_to_zxy_batch/loop", [](benchmark::State& s) {
+    run_map(s, columns<V4>(quats<T>(0)), [](const V4& q) {
+      return E::from_quaternion(rigid::Quaternion<T>::from_xyzw(q[0], q[1], q[2], q[3])).angles();
+    });
+  });
+  add(euler + "/zxy_to_matrix_batch/loop", [](benchmark::State& s) {
+    run_map(s, columns<V3>(zxy_angles<T>()),
+            [](const V3& a) { return E(a[0], a[1], a[2]).matrix(); });
+  });
+  add(euler + "/matrix_to_zxy_batch/loop", [](benchmark::State& s) {
+    run_map(s, columns<M3>(matrices<T>()), [](const M3& r) { return E::from_matrix(r).angles(); });
+  });
+
+  // ---- SO2, SE2 ----
+  add(so2 + "/exp_batch/loop", [](benchmark::State& s) {
+    const Mat<T, 1> w = planar_twists<T>().row(2);
+    run_map(s, columns<Eigen::Matrix<T, 1, 1>>(w),
+            [](const Eigen::Matrix<T, 1, 1>& a) { return R2::exp(a[0]); });
+  });
+  add(so2 + "/log_batch/loop", [](benchmark::State& s) {
+    const Mat<T, 4>& p = planar_poses<T>();
+    run_map(s, columns<R2>(Mat<T, 2>(p.topRows(2))), [](const R2& r) { return r.log(); });
+  });
+  add(se2 + "/exp_batch/loop", [](benchmark::State& s) {
+    run_map(s, columns<V3>(planar_twists<T>()), [](const V3& xi) { return P2::exp(xi); });
+  });
+  add(se2 + "/log_batch/loop", [](benchmark::State& s) {
+    run_map(s, columns<P2>(planar_poses<T>()), [](const P2& a) { return a.log(); });
+  });
+  add_batch<T>(se2 + "/compose_batch/rigid", [](benchmark::State& s) {
+    const Mat<T, 4>& a = planar_poses<T>();
+    const Mat<T, 4> b = a.rowwise().reverse();
+    Mat<T, 4> out(4, kN);
+    run_batch(s, out, [&] { rigid::batch::compose<P2>(a, b, out); });
+  });
+  add(se2 + "/compose_batch/loop", [](benchmark::State& s) {
+    const Mat<T, 4>& a = planar_poses<T>();
+    const Mat<T, 4> b = a.rowwise().reverse();
+    run_zip(s, columns<P2>(a), columns<P2>(b), [](const P2& x, const P2& y) { return x * y; });
+  });
+  add_batch<T>(se2 + "/transform_one_batch/rigid", [](benchmark::State& s) {
+    const P2 pose = P2::exp(V3(T(1), T(2), T(0.3)));
+    const Mat<T, 2> p = cloud<T>(10000).topRows(2);
+    Mat<T, 2> out(2, p.cols());
+    run_batch(
+        s, out, [&] { rigid::batch::transform(pose, p, out); }, p.cols());
+  });
+  add(se2 + "/transform_one_batch/loop", [](benchmark::State& s) {
+    const P2 pose = P2::exp(V3(T(1), T(2), T(0.3)));
+    const Mat<T, 2> p = cloud<T>(10000).topRows(2);
+    run_map(s, columns<V2>(p), [&](const V2& x) { return V2(pose * x); });
+  });
+}
+
 const bool registered = [] {
   register_batch<double>();
   register_batch<float>();
   register_planar_batch<double>();
   register_planar_batch<float>();
+  register_loops<double>();
+  register_loops<float>();
   return true;
 }();
 

@@ -9,7 +9,10 @@ the same GROUP/KERNEL is a baseline. For each pair the table gives
 
     ratio = baseline ns/op / rigid ns/op   (a throughput ratio: > 1 means rigid is faster)
 
-and, when the rigid entry carries a user counter `target`, whether the ratio meets it.
+and, when the rigid entry carries a user counter `target`, whether the ratio meets it. A
+counter `target_BASE` (e.g. `target_loop`) is the target against the baseline IMPL BASE
+alone, in place of `target` for that row: a batch kernel's target against Eigen's loop and
+its target of 1.0 against rigid's own scalar loop (`loop`) are different requirements.
 Times come from the `median` aggregate of repetitions (or the median of the plain entries
 when the file has no aggregates). ns/op is 1e9 / items_per_second when the benchmark sets
 SetItemsProcessed, otherwise real_time converted to ns.
@@ -82,7 +85,8 @@ def ns_per_op(entry):
 
 
 def collect(benchmarks):
-    """Map run name -> {"name", "ns", "target", "cv"} using medians, and name -> error."""
+    """Map run name -> {"name", "ns", "target", "targets", "cv"} using medians (targets: the
+    `target_BASE` counters by BASE), and name -> error."""
     aggregates = {}
     plain = {}
     errors = {}
@@ -108,6 +112,7 @@ def collect(benchmarks):
             entry = agg["median"]
             ns = ns_per_op(entry)
             target = entry.get("target")
+            per_base = base_targets([entry])
             mean, stddev = agg.get("mean"), agg.get("stddev")
             if mean and stddev:
                 # stddev over mean of items_per_second (or of real_time when no items).
@@ -120,6 +125,7 @@ def collect(benchmarks):
             ns = statistics.median(values) if values else None
             targets = [e["target"] for e in plain[name] if is_number(e.get("target"))]
             target = statistics.median(targets) if targets else None
+            per_base = base_targets(plain[name])
             if len(values) > 1 and statistics.mean(values) > 0:
                 cv = statistics.stdev(values) / statistics.mean(values)
         else:
@@ -128,8 +134,19 @@ def collect(benchmarks):
             continue
         if not is_number(target) or target <= 0:
             target = None
-        results[name] = {"name": name, "ns": ns, "target": target, "cv": cv}
+        results[name] = {"name": name, "ns": ns, "target": target, "targets": per_base,
+                         "cv": cv}
     return results, errors
+
+
+def base_targets(entries):
+    """The positive `target_BASE` counters of a benchmark's entries as {BASE: median}."""
+    values = {}
+    for e in entries:
+        for key, value in e.items():
+            if key.startswith("target_") and len(key) > 7 and is_number(value) and value > 0:
+                values.setdefault(key[7:], []).append(value)
+    return {base: statistics.median(v) for base, v in values.items()}
 
 
 def split_name(name):
@@ -179,7 +196,7 @@ def pairs(results):
                     "mine": m["ns"],
                     "theirs": b["ns"],
                     "ratio": ratio,
-                    "target": m["target"],
+                    "target": m["targets"].get(base, m["target"]),
                     "cv": max(cvs) if cvs else None,
                 })
     return rows, unpaired

@@ -86,6 +86,27 @@ class ReportTest(unittest.TestCase):
         self.assertIn("- so3/log vs eigen: 1.10 < 1.30 (below target)", text)
         self.assertIn("- so3/exp vs eigen: 4.00 >= 3.00\n", text)
 
+    def test_target_per_baseline(self):
+        # target 1.5 against eigen; the counter target_loop = 1.0 against the loop baseline.
+        benchmarks = (aggregate("so3/compose_batch/rigid", 2.0, target=1.5)
+                      + aggregate("so3/compose_batch/eigen", 2.5)
+                      + aggregate("so3/compose_batch/loop", 1.9))
+        for e in benchmarks[:3]:
+            e["target_loop"] = 1.0 if e["aggregate_name"] != "stddev" else 0.0
+        text = report.report(document(benchmarks), "g++ -O3")
+        row = table_row(text, "so3/compose_batch", "eigen")
+        self.assertEqual(row[4], f"{2.5 / 2.0:.2f}")
+        self.assertEqual(row[5], "1.50")
+        self.assertEqual(row[6], "**below**")  # 1.25 < 1.5
+        row = table_row(text, "so3/compose_batch", "loop")
+        self.assertEqual(row[4], f"{1.9 / 2.0:.2f}")
+        self.assertEqual(row[5], "1.00")
+        self.assertEqual(row[6], "**below**")  # 0.95 < 1.0
+        benchmarks[6]["items_per_second"] = 1e9 / 2.1  # the loop's median: 2.1 ns
+        row = table_row(report.report(document(benchmarks), ""), "so3/compose_batch", "loop")
+        self.assertEqual(row[4], f"{2.1 / 2.0:.2f}")
+        self.assertEqual(row[6], "ok")
+
     def test_header_unpaired_and_errors(self):
         text = report.report(document(self.benchmarks), "g++ -O3", cpuinfo=("Some CPU", 2))
         self.assertIn("Some CPU", text)
