@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -622,6 +623,20 @@ TYPED_TEST(BatchTest, SE3VectorOfPosesStride8) {
   rigid::batch::compose(one, rigid::batch::as_matrix(v), rigid::batch::as_matrix(v));
   for (std::size_t i = 0; i < v.size(); ++i)
     EXPECT_LE(ulp_diff(v[i].coeffs(), (one * orig[i]).coeffs(), 1.0), kTolSameUlp) << i;
+  // Element-wise, in place as out = a and as out = b (the translation reads a's rotation,
+  // which the product overwrites when out is a).
+  std::vector<P> u = orig, w2 = orig;
+  std::reverse(w2.begin(), w2.end());
+  const std::vector<P> w2orig = w2;
+  rigid::batch::compose<P>(rigid::batch::as_matrix(u), rigid::batch::as_matrix(w2),
+                           rigid::batch::as_matrix(u));
+  for (std::size_t i = 0; i < u.size(); ++i)
+    EXPECT_LE(ulp_diff(u[i].coeffs(), (orig[i] * w2orig[i]).coeffs(), 1.0), kTolSameUlp) << i;
+  u = orig;
+  rigid::batch::compose<P>(rigid::batch::as_matrix(u), rigid::batch::as_matrix(w2),
+                           rigid::batch::as_matrix(w2));
+  for (std::size_t i = 0; i < u.size(); ++i)
+    EXPECT_LE(ulp_diff(w2[i].coeffs(), (orig[i] * w2orig[i]).coeffs(), 1.0), kTolSameUlp) << i;
   std::vector<rigid::SO3<T>> r;
   for (int i = 0; i < 21; ++i) r.push_back(rigid::SO3<T>::random(g));
   Mat<T, 3> w(3, 21);

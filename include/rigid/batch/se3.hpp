@@ -100,7 +100,10 @@ void log(In<scalar_t<G>, traits<G>::params> elements, Out<scalar_t<G>, traits<G>
 
 /// Element-wise composition out_i = a_i * b_i (apply b_i first) of 7xN poses, as SE3's
 /// operator* (the rotations as SO3's, the translation R_a t_b + t_a). out may be a or b (in
-/// place). Throws only on a size mismatch. Staged: the 7-scalar columns do not interleave.
+/// place). Throws only on a size mismatch. Staged, but for arrays in SE3's own storage
+/// (stride 8, batch::as_matrix of a std::vector<SE3>) under AVX-512, which take the plain
+/// column loop: there the vectoriser transposes whole 512-bit registers of 8 scalars a
+/// column, while the dense 7-scalar columns do not interleave.
 template <class G, std::enable_if_t<detail::is_se3<G>, int> = 0>
 void compose(In<scalar_t<G>, traits<G>::params> a, In<scalar_t<G>, traits<G>::params> b,
              Out<scalar_t<G>, traits<G>::params> out) {
@@ -109,6 +112,21 @@ void compose(In<scalar_t<G>, traits<G>::params> a, In<scalar_t<G>, traits<G>::pa
   constexpr int K = traits<G>::params;
   detail::check_cols("compose", a.cols(), b.cols());
   detail::check_cols("compose", a.cols(), out.cols());
+#if RIGID_DETAIL_COLUMN_LOOP && !RIGID_DETAIL_COLUMN_REGS
+  constexpr Eigen::Index S = detail::storage_stride<K>;
+  if (a.outerStride() == S && b.outerStride() == S && out.outerStride() == S) {
+    detail::columns2<K, K, K>(a.data(), S, b.data(), S, out.data(), S, a.cols(),
+                              [](const T* x, const T* y, T* r) RIGID_DETAIL_LANES_INLINE {
+                                // The translation first: it reads the rotation of x, which
+                                // the product overwrites when r is x.
+                                detail::pose_apply(x[0], x[1], x[2], x[3], y[4], y[5], y[6], x[4],
+                                                   x[5], x[6], r[4], r[5], r[6]);
+                                detail::quat_product(x[0], x[1], x[2], x[3], y[0], y[1], y[2], y[3],
+                                                     r[0], r[1], r[2], r[3]);
+                              });
+    return;
+  }
+#endif
   detail::map2<K, K, K>(
       a.data(), a.outerStride(), b.data(), b.outerStride(), out.data(), out.outerStride(), a.cols(),
       [&](const detail::Lanes<T, K>& RIGID_DETAIL_RESTRICT x,
@@ -124,7 +142,8 @@ void compose(In<scalar_t<G>, traits<G>::params> a, In<scalar_t<G>, traits<G>::pa
 }
 
 /// One-by-many composition out_i = a * b_i (a applied last) of 7xN poses, as SE3's operator*;
-/// out may be b (in place). Staged.
+/// out may be b (in place). As the element-wise compose: staged, or the plain column loop for
+/// SE3's own storage under AVX-512.
 template <class G, std::enable_if_t<detail::is_se3<G>, int> = 0>
 void compose(const G& a, In<scalar_t<G>, traits<G>::params> b,
              Out<scalar_t<G>, traits<G>::params> out) {
@@ -134,6 +153,19 @@ void compose(const G& a, In<scalar_t<G>, traits<G>::params> b,
   detail::check_cols("compose", b.cols(), out.cols());
   T c[K];
   for (int r = 0; r < K; ++r) c[r] = a.coeffs()[r];
+#if RIGID_DETAIL_COLUMN_LOOP && !RIGID_DETAIL_COLUMN_REGS
+  constexpr Eigen::Index S = detail::storage_stride<K>;
+  if (b.outerStride() == S && out.outerStride() == S) {
+    detail::columns1<K, K>(b.data(), S, out.data(), S, b.cols(),
+                           [&c](const T* y, T* r) RIGID_DETAIL_LANES_INLINE {
+                             detail::pose_apply(c[0], c[1], c[2], c[3], y[4], y[5], y[6], c[4],
+                                                c[5], c[6], r[4], r[5], r[6]);
+                             detail::quat_product(c[0], c[1], c[2], c[3], y[0], y[1], y[2], y[3],
+                                                  r[0], r[1], r[2], r[3]);
+                           });
+    return;
+  }
+#endif
   detail::map1<K, K>(b.data(), b.outerStride(), out.data(), out.outerStride(), b.cols(),
                      [&](const detail::Lanes<T, K>& RIGID_DETAIL_RESTRICT y,
                          detail::Lanes<T, K>& RIGID_DETAIL_RESTRICT o, int, Eigen::Index) {
@@ -148,12 +180,25 @@ void compose(const G& a, In<scalar_t<G>, traits<G>::params> b,
 
 /// Transforms each point by its pose: out_i = R_i p_i + t_i (7xN poses, 3xN points), as SE3's
 /// operator* (the quaternion form). out may be p (in place). Throws only on a size mismatch.
+/// Contiguous points under AVX in registers (detail::transform_poses_regs), but for poses in
+/// SE3's own storage (stride 8) under AVX-512, which take the plain column loop, as compose.
 template <class G, std::enable_if_t<detail::is_se3<G>, int> = 0>
 void transform(In<scalar_t<G>, 7> poses, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
   using T = scalar_t<G>;
   using detail::kBlock;
   detail::check_cols("transform", poses.cols(), p.cols());
   detail::check_cols("transform", poses.cols(), out.cols());
+#if RIGID_DETAIL_COLUMN_LOOP && !RIGID_DETAIL_COLUMN_REGS
+  constexpr Eigen::Index S = detail::storage_stride<7>;
+  if (poses.outerStride() == S && p.outerStride() == 3 && out.outerStride() == 3) {
+    detail::columns2<7, 3, 3>(poses.data(), S, p.data(), 3, out.data(), 3, poses.cols(),
+                              [](const T* x, const T* y, T* r) RIGID_DETAIL_LANES_INLINE {
+                                detail::pose_apply(x[0], x[1], x[2], x[3], y[0], y[1], y[2], x[4],
+                                                   x[5], x[6], r[0], r[1], r[2]);
+                              });
+    return;
+  }
+#endif
   Eigen::Index i0 = 0;  // the first column left to the staged blocks
 #if RIGID_DETAIL_AVX
   {
@@ -179,31 +224,40 @@ void transform(In<scalar_t<G>, 7> poses, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 
 
 /// Transforms many points by one pose: out_i = R p_i + t (3xN), as SE3::transform_points
 /// (the pose converted once to [R, t], then 9 multiply-adds a point). out may be p (in
-/// place). Throws only on a size mismatch.
+/// place). Throws only on a size mismatch. Contiguous points in registers where
+/// RIGID_DETAIL_COLUMN_REGS; the rest by the plain column loop where
+/// RIGID_DETAIL_COLUMN_LOOP, else staged.
 template <class G, std::enable_if_t<detail::is_se3<G>, int> = 0>
 void transform(const G& pose, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
   using T = scalar_t<G>;
-  using detail::kBlock;
   detail::check_cols("transform", p.cols(), out.cols());
   const Eigen::Matrix<T, 3, 4> mt = pose.matrix3x4();
   T m[12];  // [R t] row by row
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 4; ++c) m[4 * r + c] = mt(r, c);
-  Eigen::Index i0 = 0;  // the first column left to the staged blocks
-#if RIGID_DETAIL_AVX
+  const Eigen::Index sp = p.outerStride(), so = out.outerStride();
+  Eigen::Index i = 0;
+#if RIGID_DETAIL_COLUMN_REGS
   constexpr Eigen::Index step = 2 * detail::AvxRegs<T>::cols;
-  if (p.outerStride() == 3 && out.outerStride() == 3)
-    for (; i0 + step <= p.cols(); i0 += step)
-      detail::transform_points_regs(m, p.data() + 3 * i0, out.data() + 3 * i0);
+  if (sp == 3 && so == 3)
+    for (; i + step <= p.cols(); i += step)
+      detail::transform_points_regs(m, p.data() + 3 * i, out.data() + 3 * i);
 #endif
-  detail::map1<3, 3>(p.data() + i0 * p.outerStride(), p.outerStride(),
-                     out.data() + i0 * out.outerStride(), out.outerStride(), p.cols() - i0,
+#if RIGID_DETAIL_COLUMN_LOOP
+  detail::columns1<3, 3>(p.data() + i * sp, sp, out.data() + i * so, so, p.cols() - i,
+                         [&m](const T* y, T* o) RIGID_DETAIL_LANES_INLINE {
+                           detail::affine_apply(m, y[0], y[1], y[2], o[0], o[1], o[2]);
+                         });
+#else
+  using detail::kBlock;
+  detail::map1<3, 3>(p.data() + i * sp, sp, out.data() + i * so, so, p.cols() - i,
                      [&](const detail::Lanes<T, 3>& RIGID_DETAIL_RESTRICT a,
                          detail::Lanes<T, 3>& RIGID_DETAIL_RESTRICT o, int, Eigen::Index) {
                        for (int j = 0; j < kBlock; ++j)
                          detail::affine_apply(m, a[0][j], a[1][j], a[2][j], o[0][j], o[1][j],
                                               o[2][j]);
                      });
+#endif
 }
 
 /// @}

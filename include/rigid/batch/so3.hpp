@@ -88,55 +88,57 @@ void log(In<scalar_t<G>, traits<G>::params> elements, Out<scalar_t<G>, traits<G>
 /// (in place). Throws only on a size mismatch.
 ///
 /// Not staged: gathering the 4-scalar columns into structure-of-arrays blocks and back costs
-/// more than the product itself. Contiguous columns under AVX go 2 registers at a time
-/// through detail::quat_product_regs; strided arrays and the last columns take a plain column
-/// loop, with the stride 4 known at compile time where it is.
+/// more than the product itself. Where RIGID_DETAIL_COLUMN_REGS (AVX without AVX-512)
+/// contiguous columns go 2 registers at a time through detail::quat_product_regs; otherwise,
+/// and for strided arrays and the last columns, the plain column loop of detail::columns2.
 template <class G, std::enable_if_t<detail::is_so3<G>, int> = 0>
 void compose(In<scalar_t<G>, traits<G>::params> a, In<scalar_t<G>, traits<G>::params> b,
              Out<scalar_t<G>, traits<G>::params> out) {
   using T = scalar_t<G>;
-  using detail::kBlock;
   detail::check_cols("compose", a.cols(), b.cols());
   detail::check_cols("compose", a.cols(), out.cols());
   const T* pa = a.data();
   const T* pb = b.data();
   T* po = out.data();
   const Eigen::Index sa = a.outerStride(), sb = b.outerStride(), so = out.outerStride();
-  if (sa == 4 && sb == 4 && so == 4) {
-    Eigen::Index i = 0;
-#if RIGID_DETAIL_AVX
-    constexpr Eigen::Index step = 2 * detail::AvxRegs<T>::cols;
+  Eigen::Index i = 0;
+#if RIGID_DETAIL_COLUMN_REGS
+  constexpr Eigen::Index step = 2 * detail::AvxRegs<T>::cols;
+  if (sa == 4 && sb == 4 && so == 4)
     for (; i + step <= a.cols(); i += step)
       detail::quat_product_regs<false>(pa + 4 * i, pb + 4 * i, po + 4 * i);
 #endif
-    detail::compose_columns<4>(pa + 4 * i, 4, pb + 4 * i, 4, po + 4 * i, 4, a.cols() - i);
-  } else
-    detail::compose_columns<0>(pa, sa, pb, sb, po, so, a.cols());
+  detail::columns2<4, 4, 4>(pa + i * sa, sa, pb + i * sb, sb, po + i * so, so, a.cols() - i,
+                            [](const T* x, const T* y, T* r) RIGID_DETAIL_LANES_INLINE {
+                              detail::quat_product(x[0], x[1], x[2], x[3], y[0], y[1], y[2], y[3],
+                                                   r[0], r[1], r[2], r[3]);
+                            });
 }
 
 /// One-by-many composition out_i = a * b_i (a applied last) of 4xN quaternions, as SO3's
-/// operator*; out may be b (in place). As the element-wise compose: in registers (a broadcast
-/// once) or a column loop.
+/// operator*; out may be b (in place). Contiguous columns under AVX go through the registers
+/// of detail::quat_product_regs (a broadcast once), with or without AVX-512: for one factor
+/// the loop vectoriser's code of the plain column loop is the slower one on both
+/// (docs/benchmarks.md); strided arrays and the last columns take the plain column loop.
 template <class G, std::enable_if_t<detail::is_so3<G>, int> = 0>
 void compose(const G& a, In<scalar_t<G>, traits<G>::params> b,
              Out<scalar_t<G>, traits<G>::params> out) {
   using T = scalar_t<G>;
-  using detail::kBlock;
-  constexpr int K = traits<G>::params;
   detail::check_cols("compose", b.cols(), out.cols());
-  T c[K];
-  for (int r = 0; r < K; ++r) c[r] = a.coeffs()[r];
+  const T c[4] = {a.coeffs()[0], a.coeffs()[1], a.coeffs()[2], a.coeffs()[3]};
   const Eigen::Index sb = b.outerStride(), so = out.outerStride();
-  if (sb == 4 && so == 4) {
-    Eigen::Index i = 0;
+  Eigen::Index i = 0;
 #if RIGID_DETAIL_AVX
-    constexpr Eigen::Index step = 2 * detail::AvxRegs<T>::cols;
+  constexpr Eigen::Index step = 2 * detail::AvxRegs<T>::cols;
+  if (sb == 4 && so == 4)
     for (; i + step <= b.cols(); i += step)
       detail::quat_product_regs<true>(c, b.data() + 4 * i, out.data() + 4 * i);
 #endif
-    detail::compose_columns<4>(c, 0, b.data() + 4 * i, 4, out.data() + 4 * i, 4, b.cols() - i);
-  } else
-    detail::compose_columns<0>(c, 0, b.data(), sb, out.data(), so, b.cols());
+  detail::columns1<4, 4>(b.data() + i * sb, sb, out.data() + i * so, so, b.cols() - i,
+                         [&c](const T* y, T* r) RIGID_DETAIL_LANES_INLINE {
+                           detail::quat_product(c[0], c[1], c[2], c[3], y[0], y[1], y[2], y[3],
+                                                r[0], r[1], r[2], r[3]);
+                         });
 }
 
 /// Inverse of each rotation (4xN): the conjugate quaternion (-x, -y, -z, w), as
@@ -214,23 +216,32 @@ void normalize(Out<scalar_t<G>, 4> q) {
 }
 
 /// Rotates each point by its rotation: out_i = R(q_i) p_i (4xN quaternions, 3xN points), as
-/// SO3's operator*. out may be p (in place). Throws only on a size mismatch.
+/// SO3's operator*. out may be p (in place). Throws only on a size mismatch. Contiguous
+/// columns in registers where RIGID_DETAIL_COLUMN_REGS; the rest by the plain column loop
+/// where RIGID_DETAIL_COLUMN_LOOP, else staged.
 template <class G, std::enable_if_t<detail::is_so3<G>, int> = 0>
 void rotate(In<scalar_t<G>, 4> q, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
   using T = scalar_t<G>;
-  using detail::kBlock;
   detail::check_cols("rotate", q.cols(), p.cols());
   detail::check_cols("rotate", q.cols(), out.cols());
-  Eigen::Index i0 = 0;  // the first column left to the staged blocks
-#if RIGID_DETAIL_AVX
+  const Eigen::Index sq = q.outerStride(), sp = p.outerStride(), so = out.outerStride();
+  Eigen::Index i = 0;
+#if RIGID_DETAIL_COLUMN_REGS
   constexpr Eigen::Index step = 2 * detail::AvxRegs<T>::cols;
-  if (q.outerStride() == 4 && p.outerStride() == 3 && out.outerStride() == 3)
-    for (; i0 + step <= q.cols(); i0 += step)
-      detail::rotate_points_regs<false>(q.data() + 4 * i0, p.data() + 3 * i0, out.data() + 3 * i0);
+  if (sq == 4 && sp == 3 && so == 3)
+    for (; i + step <= q.cols(); i += step)
+      detail::rotate_points_regs<false>(q.data() + 4 * i, p.data() + 3 * i, out.data() + 3 * i);
 #endif
-  detail::map2<4, 3, 3>(q.data() + i0 * q.outerStride(), q.outerStride(),
-                        p.data() + i0 * p.outerStride(), p.outerStride(),
-                        out.data() + i0 * out.outerStride(), out.outerStride(), q.cols() - i0,
+#if RIGID_DETAIL_COLUMN_LOOP
+  detail::columns2<4, 3, 3>(
+      q.data() + i * sq, sq, p.data() + i * sp, sp, out.data() + i * so, so, q.cols() - i,
+      [](const T* x, const T* y, T* r) RIGID_DETAIL_LANES_INLINE {
+        detail::quat_rotate(x[0], x[1], x[2], x[3], y[0], y[1], y[2], r[0], r[1], r[2]);
+      });
+#else
+  using detail::kBlock;
+  detail::map2<4, 3, 3>(q.data() + i * sq, sq, p.data() + i * sp, sp, out.data() + i * so, so,
+                        q.cols() - i,
                         [&](const detail::Lanes<T, 4>& RIGID_DETAIL_RESTRICT x,
                             const detail::Lanes<T, 3>& RIGID_DETAIL_RESTRICT y,
                             detail::Lanes<T, 3>& RIGID_DETAIL_RESTRICT o, int, Eigen::Index) {
@@ -238,33 +249,42 @@ void rotate(In<scalar_t<G>, 4> q, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out)
                             detail::quat_rotate(x[0][j], x[1][j], x[2][j], x[3][j], y[0][j],
                                                 y[1][j], y[2][j], o[0][j], o[1][j], o[2][j]);
                         });
+#endif
 }
 
 /// Rotates many points by one rotation: out_i = R p_i (3xN), as SO3's operator* (the
 /// quaternion form, 15 multiplications a point). out may be p (in place). Throws only on a size
-/// mismatch.
+/// mismatch. As the element-wise rotate: in registers, by the plain column loop, or staged.
 template <class G, std::enable_if_t<detail::is_so3<G>, int> = 0>
 void rotate(const G& r, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
   using T = scalar_t<G>;
-  using detail::kBlock;
   detail::check_cols("rotate", p.cols(), out.cols());
-  const T x = r.coeffs()[0], y = r.coeffs()[1], z = r.coeffs()[2], w = r.coeffs()[3];
-  Eigen::Index i0 = 0;  // the first column left to the staged blocks
-#if RIGID_DETAIL_AVX
+  const T c[4] = {r.coeffs()[0], r.coeffs()[1], r.coeffs()[2], r.coeffs()[3]};
+  const Eigen::Index sp = p.outerStride(), so = out.outerStride();
+  Eigen::Index i = 0;
+#if RIGID_DETAIL_COLUMN_REGS
   constexpr Eigen::Index step = 2 * detail::AvxRegs<T>::cols;
-  const T c[4] = {x, y, z, w};
-  if (p.outerStride() == 3 && out.outerStride() == 3)
-    for (; i0 + step <= p.cols(); i0 += step)
-      detail::rotate_points_regs<true>(c, p.data() + 3 * i0, out.data() + 3 * i0);
+  if (sp == 3 && so == 3)
+    for (; i + step <= p.cols(); i += step)
+      detail::rotate_points_regs<true>(c, p.data() + 3 * i, out.data() + 3 * i);
 #endif
-  detail::map1<3, 3>(p.data() + i0 * p.outerStride(), p.outerStride(),
-                     out.data() + i0 * out.outerStride(), out.outerStride(), p.cols() - i0,
+#if RIGID_DETAIL_COLUMN_LOOP
+  detail::columns1<3, 3>(p.data() + i * sp, sp, out.data() + i * so, so, p.cols() - i,
+                         [&c](const T* y, T* o) RIGID_DETAIL_LANES_INLINE {
+                           detail::quat_rotate(c[0], c[1], c[2], c[3], y[0], y[1], y[2], o[0], o[1],
+                                               o[2]);
+                         });
+#else
+  using detail::kBlock;
+  const T x = c[0], y = c[1], z = c[2], w = c[3];
+  detail::map1<3, 3>(p.data() + i * sp, sp, out.data() + i * so, so, p.cols() - i,
                      [&](const detail::Lanes<T, 3>& RIGID_DETAIL_RESTRICT a,
                          detail::Lanes<T, 3>& RIGID_DETAIL_RESTRICT o, int, Eigen::Index) {
                        for (int j = 0; j < kBlock; ++j)
                          detail::quat_rotate(x, y, z, w, a[0][j], a[1][j], a[2][j], o[0][j],
                                              o[1][j], o[2][j]);
                      });
+#endif
 }
 
 /// Each rotation's matrix (4xN unit quaternions -> 9xN, column-major in the 9 rows), as

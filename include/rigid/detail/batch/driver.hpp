@@ -186,26 +186,69 @@ void set_lane(Lanes<T, K>& a, int j, const Eigen::MatrixBase<D>& v) noexcept {
   for (int r = 0; r < K; ++r) a[r][j] = v[r];
 }
 
-/// o_i = a_i * b_i over n quaternion columns by quat_product, column by column (a with
-/// stride 0 is one quaternion for all). Stride > 0: every stride is Stride, known at compile time,
-/// so the loop vectoriser can use its interleaved accesses (with a run-time overlap test: in place
-/// stays correct, as every column is read before it is written).
-template <int Stride, class T>
-EIGEN_ALWAYS_INLINE void compose_columns(const T* a, Index sa, const T* b, Index sb, T* o, Index so,
-                                         Index n) noexcept {
-  const Index ta = Stride > 0 && sa != 0 ? Index(Stride) : sa;
-  const Index tb = Stride > 0 ? Index(Stride) : sb, to = Stride > 0 ? Index(Stride) : so;
-  for (Index i = 0; i < n; ++i) {
-    const T* x = a + i * ta;
-    const T* y = b + i * tb;
-    T r0, r1, r2, r3;
-    quat_product(x[0], x[1], x[2], x[3], y[0], y[1], y[2], y[3], r0, r1, r2, r3);
-    T* p = o + i * to;
-    p[0] = r0;
-    p[1] = r1;
-    p[2] = r2;
-    p[3] = r3;
+// The plain-loop tier: for the kernels whose columns are a few multiply-adds (products,
+// rotations and transforms of points), a loop over the columns calling the formula on scalars,
+// which the loop vectoriser turns into transposing loads and stores of the register width
+// (512 bits under AVX-512) by itself. With the strides known at compile time (contiguous
+// columns, the common case) its interleaved accesses need no gather. The formula writes the
+// output column itself, not through local temporaries: through a local array GCC 12 instead
+// packs the columns of one product into a register with lane-crossing permutes, at half the
+// throughput. In place stays correct because each f reads every input of its column before
+// it writes an output of that column, and the vectoriser's run-time overlap test takes the
+// scalar loop for overlapping arrays.
+template <int SA, int SB, int SO, class T, class F>
+EIGEN_ALWAYS_INLINE void columns2_impl(const T* a, Index sa, const T* b, Index sb, T* o, Index so,
+                                       Index n, F& f) noexcept {
+  const Index ta = SA > 0 ? Index(SA) : sa, tb = SB > 0 ? Index(SB) : sb;
+  const Index to = SO > 0 ? Index(SO) : so;
+  for (Index i = 0; i < n; ++i) f(a + i * ta, b + i * tb, o + i * to);
+}
+
+/// The outer stride of K-scalar columns in the storage of rigid's own types: 8 for the 7
+/// scalars of an SE3 (which stores one padding scalar: batch::as_matrix of a
+/// std::vector<SE3>), else K. A power-of-two stride lets the vectoriser transpose whole
+/// registers; the padded case is compiled only for 7-row arrays.
+template <int K>
+inline constexpr int storage_stride = K == 7 ? 8 : K;
+
+/// o_i = f(a_i, b_i) over n columns in a plain loop (the plain-loop tier above): f(x, y, r)
+/// reads the KA scalars of column x and the KB of column y, all of them before it writes the
+/// KO results to the column r (which may be x or y: in place). Strides known at compile time:
+/// the column heights (dense arrays) and, for arrays of 7 rows, storage_stride (arrays of
+/// SE3); any other stride at run time.
+template <int KA, int KB, int KO, class T, class F>
+EIGEN_ALWAYS_INLINE void columns2(const T* a, Index sa, const T* b, Index sb, T* o, Index so,
+                                  Index n, F&& f) noexcept {
+  constexpr int PA = storage_stride<KA>, PB = storage_stride<KB>, PO = storage_stride<KO>;
+  if (sa == KA && sb == KB && so == KO) {
+    columns2_impl<KA, KB, KO>(a, sa, b, sb, o, so, n, f);
+    return;
   }
+  if constexpr (PA != KA || PB != KB || PO != KO) {
+    if (sa == PA && sb == PB && so == PO) {
+      columns2_impl<PA, PB, PO>(a, sa, b, sb, o, so, n, f);
+      return;
+    }
+  }
+  columns2_impl<0, 0, 0>(a, sa, b, sb, o, so, n, f);
+}
+
+/// o_i = f(a_i) over n columns in a plain loop, as columns2 with one input: f(x, r).
+template <int KA, int KO, class T, class F>
+EIGEN_ALWAYS_INLINE void columns1(const T* a, Index sa, T* o, Index so, Index n, F&& f) noexcept {
+  auto g = [&f](const T* x, const T*, T* r) RIGID_DETAIL_LANES_INLINE { f(x, r); };
+  constexpr int PA = storage_stride<KA>, PO = storage_stride<KO>;
+  if (sa == KA && so == KO) {
+    columns2_impl<KA, 0, KO>(a, sa, a, 0, o, so, n, g);
+    return;
+  }
+  if constexpr (PA != KA || PO != KO) {
+    if (sa == PA && so == PO) {
+      columns2_impl<PA, 0, PO>(a, sa, a, 0, o, so, n, g);
+      return;
+    }
+  }
+  columns2_impl<0, 0, 0>(a, sa, a, 0, o, so, n, g);
 }
 
 /// The lane loop of a block: f(j, V{}) for each group of lanes starting at j, with V = VecD

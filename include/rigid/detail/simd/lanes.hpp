@@ -38,6 +38,27 @@
 #define RIGID_DETAIL_AVX 0
 #endif
 
+/// The tiers of the batch kernels whose columns are a few multiply-adds (quaternion products,
+/// rotations and transforms of points), chosen here by the target ISA, the one place:
+/// - RIGID_DETAIL_COLUMN_REGS (AVX without AVX-512): contiguous columns go through the 256-bit
+///   register kernels of detail/arch/avx.hpp, which beat the loop vectoriser's own 256-bit
+///   code for the same loop (its transposes take lane-crossing shuffles).
+/// - RIGID_DETAIL_COLUMN_LOOP (AVX, with or without AVX-512): the columns the register kernels
+///   leave (all of them under AVX-512) take the plain-loop tier (detail/batch/driver.hpp:
+///   columns1, columns2, the formula on scalars in a loop over the columns). Under AVX-512
+///   the vectoriser fills 512-bit registers with twice the columns of the register kernels,
+///   and the plain loop is the faster one; without AVX (SSE2: 2 doubles a register) it does
+///   not pay for its transposes, and these kernels are staged through the structure-of-arrays
+///   blocks of detail/batch/driver.hpp instead.
+/// The figures behind each choice are in docs/benchmarks.md.
+#if RIGID_DETAIL_AVX && !defined(__AVX512F__)
+#define RIGID_DETAIL_COLUMN_REGS 1
+#else
+#define RIGID_DETAIL_COLUMN_REGS 0
+#endif
+/// See RIGID_DETAIL_COLUMN_REGS.
+#define RIGID_DETAIL_COLUMN_LOOP RIGID_DETAIL_AVX
+
 /// Forces a lambda inline (after its parameter list): the lane lambdas of the batch kernels
 /// are large, and GCC 12 otherwise calls them out of line once per register of lanes.
 #if defined(__GNUC__)
