@@ -12,7 +12,8 @@ set(RIGID_BENCH_SOURCES
     bench_batch.cpp
     bench_algorithms.cpp
     bench_spline.cpp
-    bench_planar.cpp)
+    bench_planar.cpp
+    main.cpp)
 
 set(RIGID_BENCH_MIN_TIME
     "0.2"
@@ -23,6 +24,9 @@ set(RIGID_BENCH_REPETITIONS
 set(RIGID_BENCH_FILTER
     "."
     CACHE STRING "Google Benchmark regex of the benchmarks the bench-report target runs")
+option(RIGID_BENCH_TARGETS_ONLY
+       "bench-report runs only the kernels with a target and their baselines (not RIGID_BENCH_FILTER)"
+       OFF)
 
 # rigid/ceres.hpp against Ceres's autodiff and quaternion manifold, when Ceres is found.
 if(TARGET rigid::ceres)
@@ -30,7 +34,7 @@ if(TARGET rigid::ceres)
 endif()
 
 add_executable(rigid_bench ${RIGID_BENCH_SOURCES})
-target_link_libraries(rigid_bench PRIVATE rigid::rigid rigid_warnings benchmark::benchmark_main)
+target_link_libraries(rigid_bench PRIVATE rigid::rigid rigid_warnings benchmark::benchmark)
 if(TARGET rigid::ceres)
   target_link_libraries(rigid_bench PRIVATE rigid::ceres)
 endif()
@@ -80,6 +84,11 @@ if(Python3_Interpreter_FOUND)
   string(REGEX REPLACE " +" " " _rigid_bench_flags "${_rigid_bench_flags}")
   string(STRIP "${_rigid_bench_flags}" _rigid_bench_flags)
 
+  if(RIGID_BENCH_TARGETS_ONLY)
+    set(_rigid_bench_selection --rigid_targets_only)
+  else()
+    set(_rigid_bench_selection "--benchmark_filter=${RIGID_BENCH_FILTER}")
+  endif()
   set(_rigid_bench_json "${CMAKE_BINARY_DIR}/bench.json")
   set(_rigid_bench_previous "${CMAKE_BINARY_DIR}/bench-previous.json")
   add_custom_target(
@@ -93,7 +102,7 @@ if(Python3_Interpreter_FOUND)
     COMMAND
       rigid_bench "--benchmark_out=${_rigid_bench_json}" --benchmark_out_format=json
       "--benchmark_repetitions=${RIGID_BENCH_REPETITIONS}" --benchmark_report_aggregates_only=true
-      "--benchmark_min_time=${RIGID_BENCH_MIN_TIME}" "--benchmark_filter=${RIGID_BENCH_FILTER}"
+      "--benchmark_min_time=${RIGID_BENCH_MIN_TIME}" ${_rigid_bench_selection}
       # Repetitions in random order over the whole run: a burst of load on a shared machine
       # then hits rigid and its baseline alike instead of one of them.
       --benchmark_enable_random_interleaving=true

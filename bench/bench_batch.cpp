@@ -33,6 +33,7 @@ namespace {
 using rigid_bench::add;
 using rigid_bench::group;
 using rigid_bench::kBatch;
+using rigid_bench::mark_targeted;
 using rigid_bench::target_for;
 
 template <class T, int K>
@@ -70,6 +71,7 @@ void run_pool(benchmark::State& state, Out& out, F&& f) {
 /// (both on the double entries only, as target_for).
 template <class T, class F>
 void add_batch(const std::string& name, F&& f, double target = 0.0) {
+  if (target_for<T>(1.0) > 0.0) mark_targeted(name);
   add(
       name,
       [f = std::forward<F>(f)](benchmark::State& s) mutable {

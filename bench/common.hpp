@@ -124,9 +124,22 @@ void run_zip3(benchmark::State& state, const std::vector<A>& a, const std::vecto
                           static_cast<int64_t>(a.size()));
 }
 
+/// The kernels (GROUP/KERNEL) that carry a target, in registration order: what
+/// `rigid_bench --rigid_targets_only` runs, each with all its baselines (main.cpp).
+inline std::vector<std::string>& targeted_kernels() {
+  static std::vector<std::string> kernels;
+  return kernels;
+}
+
+/// Records that the kernel of `name` (GROUP/KERNEL/IMPL) carries a target.
+inline void mark_targeted(const std::string& name) {
+  targeted_kernels().push_back(name.substr(0, name.rfind('/')));
+}
+
 /// Registers a kernel under `name`; `target` > 0 marks a rigid entry's required ratio.
 template <class F>
 benchmark::internal::Benchmark* add(const std::string& name, F&& f, double target = 0.0) {
+  if (target > 0.0) mark_targeted(name);
   return benchmark::RegisterBenchmark(
       name.c_str(), [f = std::forward<F>(f), target](benchmark::State& state) mutable {
         f(state);

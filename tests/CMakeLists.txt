@@ -34,16 +34,26 @@ target_compile_options(
   INTERFACE $<$<CXX_COMPILER_ID:Clang,AppleClang>:-Wno-gnu-zero-variadic-macro-arguments>)
 
 # What the test build compiles and how CTest runs it. The CI presets (CMakePresets.json) use
-# these so that each piece of work is done once per CI run: the Ceres tests, the header
-# check, the bit-exact and accuracy tests and the docs' code blocks in the ci-clang workflow
-# (optimised; the sanitizers find nothing there that the unit tests do not reach), the unit
-# tests of the sanitizer workflow in shards.
+# these so that each piece of work is done once per CI run: the unit tests under the
+# sanitizers (dev, in shards) and once more with Clang; the Ceres tests, the header check, the
+# bit-exact and accuracy tests and the docs' code blocks in the ci-clang workflow only (the
+# sanitizers find nothing there that the unit tests do not reach). RIGID_TEST_UNIT_OPTIONS
+# lets ci-clang build its unit and Ceres tests unoptimised: Clang's diagnostics do not depend on
+# the optimisation level, nor do these tests' results on the x86-64 baseline target (no FMA to
+# contract, no reassociation), and the optimiser's work on the suite's instantiations, Jet
+# arithmetic above all, is most of that workflow's build. The tests of optimised code (native,
+# bit-exact, accuracy, Python, docs, package) keep the build type's flags.
 option(RIGID_TEST_CERES "Build the Ceres and autodiff tests (when Ceres is found)" ON)
 option(RIGID_TEST_HEADERS "Compile every public header on its own (the header check)" ON)
 option(RIGID_TEST_BITEXACT "Build test_batch.cpp without FMA contraction, its comparisons exact"
        ON)
 option(RIGID_TEST_ACCURACY "Build and run the accuracy table against the 113-bit reference" ON)
 option(RIGID_TEST_DOCS "Compile and run every C++ block of README.md and docs/*.md" ON)
+set(RIGID_TEST_UNIT_OPTIONS
+    ""
+    CACHE STRING
+          "Compile options added to the unit and Ceres test executables after the build type's \
+(the ci-clang preset: -O0, where the targets that test optimised code keep -O3)")
 set(RIGID_TEST_SHARDS
     "0"
     CACHE STRING
@@ -95,6 +105,8 @@ int main() { return 0; }"
   endif()
 endif()
 rigid_add_gtest_executable(rigid_tests unit "" ${_rigid_unit_sources})
+separate_arguments(_rigid_unit_options NATIVE_COMMAND "${RIGID_TEST_UNIT_OPTIONS}")
+target_compile_options(rigid_tests PRIVATE ${_rigid_unit_options})
 # The headers every unit-test file reads, parsed once per build (a precompiled header) rather
 # than once per file. Each file still includes what it uses; that every public header compiles
 # on its own is the header check's (below).
@@ -115,6 +127,7 @@ endif()
 if(TARGET rigid::ceres AND RIGID_TEST_CERES)
   rigid_add_gtest_executable(rigid_tests_ceres ceres "" test_autodiff.cpp test_ceres.cpp)
   target_link_libraries(rigid_tests_ceres PRIVATE rigid::ceres GTest::gmock)
+  target_compile_options(rigid_tests_ceres PRIVATE ${_rigid_unit_options})
 endif()
 
 # The register-level SIMD paths (AVX in batch.hpp, AVX2 + FMA in se3.hpp's Jacobians) compile
