@@ -14,7 +14,7 @@ if(NOT TARGET rigid::rigid)
   find_package(rigid REQUIRED OPTIONAL_COMPONENTS ceres)
 endif()
 
-# Every example lands in <build>/bin (e.g. build/dev/bin/rigid-tour with the dev preset).
+# Every example lands in <build>/bin (e.g. build/tour/bin/rigid-tour with the tour preset).
 set(RIGID_EXAMPLES_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 # rigid_add_example(<name> <sources>...): an executable linked to rigid::rigid (and to the
