@@ -9,6 +9,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <random>
@@ -124,16 +125,18 @@ void run_zip3(benchmark::State& state, const std::vector<A>& a, const std::vecto
                           static_cast<int64_t>(a.size()));
 }
 
-/// The kernels (GROUP/KERNEL) that carry a target, in registration order: what
+/// The kernels (GROUP/KERNEL) that carry a target, each once, in registration order: what
 /// `rigid_bench --rigid_targets_only` runs, each with all its baselines (main.cpp).
 inline std::vector<std::string>& targeted_kernels() {
   static std::vector<std::string> kernels;
   return kernels;
 }
 
-/// Records that the kernel of `name` (GROUP/KERNEL/IMPL) carries a target.
+/// Records that the kernel of `name` (GROUP/KERNEL/IMPL) carries a target (once per kernel).
 inline void mark_targeted(const std::string& name) {
-  targeted_kernels().push_back(name.substr(0, name.rfind('/')));
+  std::vector<std::string>& kernels = targeted_kernels();
+  const std::string kernel = name.substr(0, name.rfind('/'));
+  if (std::find(kernels.begin(), kernels.end(), kernel) == kernels.end()) kernels.push_back(kernel);
 }
 
 /// Registers a kernel under `name`; `target` > 0 marks a rigid entry's required ratio.

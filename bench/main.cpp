@@ -5,7 +5,6 @@
 // targeted kernels is complete here.
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
 #include <cstddef>
 #include <cstring>
 #include <string>
@@ -33,10 +32,7 @@ bool take_flag(int& argc, char** argv, const char* flag) {
 /// `^(k1|k2|...)/`: every IMPL of the targeted kernels. The trailing slash keeps `so3/exp`
 /// from matching `so3/exp_batch`; names hold only letters, digits, `_` and `/`.
 std::string targeted_filter() {
-  std::vector<std::string> kernels;
-  for (const std::string& kernel : rigid_bench::targeted_kernels())
-    if (std::find(kernels.begin(), kernels.end(), kernel) == kernels.end())
-      kernels.push_back(kernel);
+  const std::vector<std::string>& kernels = rigid_bench::targeted_kernels();
   std::string filter = "^(";
   for (std::size_t i = 0; i < kernels.size(); ++i) filter += (i > 0 ? "|" : "") + kernels[i];
   return filter + ")/";

@@ -192,10 +192,10 @@ void set_lane(Lanes<T, K>& a, int j, const Eigen::MatrixBase<D>& v) noexcept {
 // (512 bits under AVX-512) by itself. With the strides known at compile time (contiguous
 // columns, the common case) its interleaved accesses need no gather. The formula writes the
 // output column itself, not through local temporaries: through a local array GCC 12 instead
-// packs the columns of one product into a register with lane-crossing permutes, at half the
-// throughput. In place stays correct because each f reads every input of its column before
-// it writes an output of that column, and the vectoriser's run-time overlap test takes the
-// scalar loop for overlapping arrays.
+// packs the columns of one product into a register with lane-crossing permutes, the slower
+// code (docs/benchmarks.md). In place stays correct because f reads every input scalar that
+// shares its place in the column with an output before it writes that output, and the
+// vectoriser's run-time overlap test takes the scalar loop for overlapping arrays.
 template <int SA, int SB, int SO, class T, class F>
 EIGEN_ALWAYS_INLINE void columns2_impl(const T* a, Index sa, const T* b, Index sb, T* o, Index so,
                                        Index n, F& f) noexcept {
@@ -212,8 +212,9 @@ template <int K>
 inline constexpr int storage_stride = K == 7 ? 8 : K;
 
 /// o_i = f(a_i, b_i) over n columns in a plain loop (the plain-loop tier above): f(x, y, r)
-/// reads the KA scalars of column x and the KB of column y, all of them before it writes the
-/// KO results to the column r (which may be x or y: in place). Strides known at compile time:
+/// reads the KA scalars of column x and the KB of column y and writes the KO results to the
+/// column r, which may be x or y (in place): then each output is written only after the
+/// inputs at its place in the column are read. Strides known at compile time:
 /// the column heights (dense arrays) and, for arrays of 7 rows, storage_stride (arrays of
 /// SE3); any other stride at run time.
 template <int KA, int KB, int KO, class T, class F>
