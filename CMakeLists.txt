@@ -29,6 +29,9 @@ option(RIGID_INSTALL "Generate the rigid install rules" ${PROJECT_IS_TOP_LEVEL})
 option(RIGID_BENCH_NATIVE "Compile the benchmarks (only them) with -march=native" OFF)
 option(RIGID_TEST_NATIVE
        "Also build the tests of the SIMD code paths with -march=native (rigid_tests_native)" OFF)
+option(RIGID_BATCH_DISPATCH
+       "Portable x86-64 GCC builds run the batch kernels' AVX register code where the CPU has AVX (off: RIGID_NO_DISPATCH)"
+       ON)
 option(RIGID_WARNINGS_AS_ERRORS "Add -Werror to the warnings of rigid's own targets" ON)
 option(RIGID_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (Clang only)" OFF)
 option(RIGID_BUILD_DOCS "Build the API reference with Doxygen (target docs; needs doxygen and doxygen-awesome-css)"
@@ -55,6 +58,9 @@ target_include_directories(rigid INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DI
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(rigid INTERFACE cxx_std_17)
 target_link_libraries(rigid INTERFACE Eigen3::Eigen)
+if(NOT RIGID_BATCH_DISPATCH)
+  target_compile_definitions(rigid INTERFACE RIGID_NO_DISPATCH)
+endif()
 
 # rigid::ceres: rigid plus Ceres, for rigid/ceres.hpp (find_package(rigid COMPONENTS ceres)).
 if(Ceres_FOUND)

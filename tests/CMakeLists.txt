@@ -162,6 +162,22 @@ if(RIGID_TEST_BITEXACT AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   endif()
 endif()
 
+# Where the build dispatches (GCC on x86-64, RIGID_BATCH_DISPATCH), test_batch.cpp's tests take
+# the AVX register tier by default on a CPU that has AVX; they run once more at the baseline
+# level (RIGID_BATCH_ISA=baseline), so that every level this machine can execute is tested.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
+   AND RIGID_BATCH_DISPATCH)
+  if(TARGET rigid_tests_bitexact)
+    set(_rigid_batch_exe rigid_tests_bitexact)
+  else()
+    set(_rigid_batch_exe rigid_tests)
+  endif()
+  add_test(NAME isa_baseline.${_rigid_batch_exe} COMMAND ${_rigid_batch_exe}
+                                                         --gtest_filter=Batch*:*/BatchTest*)
+  set_tests_properties(isa_baseline.${_rigid_batch_exe} PROPERTIES LABELS unit ENVIRONMENT
+                                                                   RIGID_BATCH_ISA=baseline)
+endif()
+
 # The accuracy table: every kernel against a higher-precision reference (its own executable).
 if(RIGID_TEST_ACCURACY)
   add_subdirectory(accuracy)

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -870,6 +871,59 @@ Mat<T, 4> planar_poses(int n, unsigned seed) {
   m.topRows(2) = unit_complex<T>(n, seed);
   for (int i = 0; i < n; ++i) m.col(i).template tail<2>() = rigid_test::random_vec<T, 2>(g, 5.0);
   return m;
+}
+
+// The register levels (rigid::batch::Isa): what this build and CPU support, the level the
+// environment chooses (RIGID_BATCH_ISA, read under dispatch), and set_isa at every level, each
+// of which must give the scalar product's results. CTest runs this file's tests once at the
+// default level and, where the build dispatches, once more with RIGID_BATCH_ISA=baseline.
+TEST(BatchIsa, LevelsAgreeWithTheScalarApi) {
+  using rigid::batch::Isa;
+  const Isa best = rigid::batch::supported_isa();
+#if defined(__AVX__)
+  EXPECT_EQ(best, Isa::avx);
+#elif RIGID_DETAIL_DISPATCH
+  __builtin_cpu_init();
+  EXPECT_EQ(best == Isa::avx, __builtin_cpu_supports("avx") != 0);
+#else
+  EXPECT_EQ(best, Isa::baseline);
+#endif
+  const char* env = std::getenv("RIGID_BATCH_ISA");
+  const bool env_baseline =
+      RIGID_DETAIL_DISPATCH && env != nullptr && std::string(env) == "baseline";
+  const Isa start = env_baseline ? Isa::baseline : best;
+  EXPECT_EQ(rigid::batch::active_isa(), start);
+
+  using S = rigid::SO3<double>;
+  const Mat<double, 4> a = quaternions<double>(53, 11), b = quaternions<double>(53, 12);
+  for (Isa isa : {Isa::baseline, Isa::avx}) {
+    if (isa > best || (!RIGID_DETAIL_DISPATCH && isa != best)) {
+      rigid_test::expect_throws_with<std::invalid_argument>([&] { rigid::batch::set_isa(isa); },
+                                                            "rigid::batch::set_isa: avx requested");
+      EXPECT_EQ(rigid::batch::active_isa(), start);
+      continue;
+    }
+    rigid::batch::set_isa(isa);
+    EXPECT_EQ(rigid::batch::active_isa(), isa);
+    Mat<double, 4> c(4, a.cols()), d(4, a.cols());
+    Mat<double, 9> m(9, a.cols());
+    rigid::batch::compose<S>(a, b, c);
+    rigid::batch::to_matrix<S>(a, m);
+    rigid::batch::from_matrix<S>(m, d);
+    for (Eigen::Index i = 0; i < a.cols(); ++i) {
+      const Eigen::Map<const S> x(a.col(i).data()), y(b.col(i).data());
+      EXPECT_LE(ulp_diff(c.col(i), (x * y).coeffs(), 1.0), kTolSameUlp) << i;
+      const rigid::Matrix3<double> r = x.matrix();
+      EXPECT_LE(ulp_diff(m.col(i), Eigen::Map<const Eigen::Matrix<double, 9, 1>>(r.data()), 1.0),
+                kTolSameUlp)
+          << i;
+      EXPECT_LE(ulp_diff(d.col(i), S::from_matrix(r).coeffs(), 1.0), kTolSameUlp) << i;
+    }
+  }
+  rigid::batch::set_isa(start);
+  rigid_test::expect_throws_with<std::invalid_argument>(
+      [] { rigid::batch::set_isa(static_cast<Isa>(7)); },
+      "rigid::batch::set_isa: unknown instruction-set level 7");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "rigid/common.hpp"
+#include "rigid/detail/simd/dispatch.hpp"
 #include "rigid/detail/traits.hpp"
 
 namespace rigid::batch {
@@ -37,6 +38,33 @@ struct traits {
 /// The scalar type of G (traits<G>::Scalar).
 template <class G>
 using scalar_t = typename traits<G>::Scalar;
+
+/// The register code of the batch kernels, lowest first: `baseline`, the build target's own
+/// (SSE2 on x86-64); `avx`, the 256-bit AVX register kernels of the few-multiply-add kernels
+/// (compose, rotate, transform, inverse, normalize, quaternion <-> matrix). A build for an AVX
+/// target (-mavx, -march=...) has them compiled in; a portable x86-64 build with GCC (no
+/// -march, the default; the CMake option RIGID_BATCH_DISPATCH, on by default) compiles them as
+/// well and runs them where the CPU has AVX. Every level gives the same results, bit for bit,
+/// wherever the build does not contract multiply-adds.
+enum class Isa { baseline = detail::kIsaBaseline, avx = detail::kIsaAvx };
+
+/// The highest Isa that this build can run on this CPU.
+inline Isa supported_isa() noexcept { return static_cast<Isa>(detail::isa_supported()); }
+
+/// The Isa that the batch kernels run at now: supported_isa(), unless lowered by set_isa or,
+/// in a build that dispatches, by the environment variable RIGID_BATCH_ISA (`baseline` or
+/// `avx`), read at the first call. Throws std::invalid_argument if that variable names an
+/// unknown or unsupported level (as then does every batch kernel).
+inline Isa active_isa() { return static_cast<Isa>(detail::isa_active()); }
+
+/// Makes the batch kernels run at `isa` from now on, in every thread (for tests and
+/// comparisons; the default is the best). Throws std::invalid_argument if this CPU cannot run
+/// it, or if the build has one level only (no dispatch) and `isa` is not that one.
+inline void set_isa(Isa isa) {
+  const int level = static_cast<int>(isa);
+  detail::check_isa(level, "rigid::batch::set_isa");
+  detail::isa_choice().store(level, std::memory_order_relaxed);
+}
 
 /// @}
 

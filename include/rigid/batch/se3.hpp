@@ -200,15 +200,11 @@ void transform(In<scalar_t<G>, 7> poses, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 
   }
 #endif
   Eigen::Index i0 = 0;  // the first column left to the staged blocks
-#if RIGID_DETAIL_AVX
-  {
-    constexpr Eigen::Index step = detail::AvxRegs<T>::cols;
-    const Eigen::Index s = poses.outerStride(), n = poses.cols();
-    if (s >= 7 && p.outerStride() == 3 && out.outerStride() == 3)
-      for (; i0 + step < n || (s >= 8 && i0 + step == n); i0 += step)
-        detail::transform_poses_regs(poses.data() + s * i0, s, p.data() + 3 * i0,
-                                     out.data() + 3 * i0);
-  }
+#if RIGID_DETAIL_AVX_REGS
+  if (poses.outerStride() >= 7 && p.outerStride() == 3 && out.outerStride() == 3 &&
+      detail::avx_regs_enabled())
+    i0 = detail::transform_poses_loop(poses.data(), poses.outerStride(), p.data(), out.data(),
+                                      poses.cols());
 #endif
   detail::map2<7, 3, 3>(
       poses.data() + i0 * poses.outerStride(), poses.outerStride(), p.data() + i0 * p.outerStride(),
@@ -238,10 +234,8 @@ void transform(const G& pose, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
   const Eigen::Index sp = p.outerStride(), so = out.outerStride();
   Eigen::Index i = 0;
 #if RIGID_DETAIL_COLUMN_REGS
-  constexpr Eigen::Index step = 2 * detail::AvxRegs<T>::cols;
-  if (sp == 3 && so == 3)
-    for (; i + step <= p.cols(); i += step)
-      detail::transform_points_regs(m, p.data() + 3 * i, out.data() + 3 * i);
+  if (sp == 3 && so == 3 && detail::avx_regs_enabled())
+    i = detail::transform_points_loop(m, p.data(), out.data(), p.cols());
 #endif
 #if RIGID_DETAIL_COLUMN_LOOP
   detail::columns1<3, 3>(p.data() + i * sp, sp, out.data() + i * so, so, p.cols() - i,

@@ -103,10 +103,8 @@ void compose(In<scalar_t<G>, traits<G>::params> a, In<scalar_t<G>, traits<G>::pa
   const Eigen::Index sa = a.outerStride(), sb = b.outerStride(), so = out.outerStride();
   Eigen::Index i = 0;
 #if RIGID_DETAIL_COLUMN_REGS
-  constexpr Eigen::Index step = 2 * detail::AvxRegs<T>::cols;
-  if (sa == 4 && sb == 4 && so == 4)
-    for (; i + step <= a.cols(); i += step)
-      detail::quat_product_regs<false>(pa + 4 * i, pb + 4 * i, po + 4 * i);
+  if (sa == 4 && sb == 4 && so == 4 && detail::avx_regs_enabled())
+    i = detail::quat_product_loop<false>(pa, pb, po, a.cols());
 #endif
   detail::columns2<4, 4, 4>(pa + i * sa, sa, pb + i * sb, sb, po + i * so, so, a.cols() - i,
                             [](const T* x, const T* y, T* r) RIGID_DETAIL_LANES_INLINE {
@@ -128,11 +126,9 @@ void compose(const G& a, In<scalar_t<G>, traits<G>::params> b,
   const T c[4] = {a.coeffs()[0], a.coeffs()[1], a.coeffs()[2], a.coeffs()[3]};
   const Eigen::Index sb = b.outerStride(), so = out.outerStride();
   Eigen::Index i = 0;
-#if RIGID_DETAIL_AVX
-  constexpr Eigen::Index step = 2 * detail::AvxRegs<T>::cols;
-  if (sb == 4 && so == 4)
-    for (; i + step <= b.cols(); i += step)
-      detail::quat_product_regs<true>(c, b.data() + 4 * i, out.data() + 4 * i);
+#if RIGID_DETAIL_AVX_REGS
+  if (sb == 4 && so == 4 && detail::avx_regs_enabled())
+    i = detail::quat_product_loop<true>(c, b.data(), out.data(), b.cols());
 #endif
   detail::columns1<4, 4>(b.data() + i * sb, sb, out.data() + i * so, so, b.cols() - i,
                          [&c](const T* y, T* r) RIGID_DETAIL_LANES_INLINE {
@@ -156,12 +152,8 @@ void inverse(In<scalar_t<G>, 4> q, Out<scalar_t<G>, 4> out) {
     const T* a = q.data();
     T* o = out.data();
     Eigen::Index k = 0;
-#if RIGID_DETAIL_AVX
-    using R = detail::AvxRegs<T>;
-    constexpr int L = R::cols;  // scalars per register, a multiple of 4
-    alignas(32) static constexpr T pattern[8] = {-1, -1, -1, 1, -1, -1, -1, 1};
-    const typename R::V sign = R::loadu(pattern);
-    for (; k + L <= 4 * q.cols(); k += L) R::storeu(o + k, R::loadu(a + k) * sign);
+#if RIGID_DETAIL_AVX_REGS
+    if (detail::avx_regs_enabled()) k = 4 * detail::conjugate_loop(a, o, q.cols());
 #endif
     for (; k < 4 * q.cols(); k += 4) {
       const T x = a[k], y = a[k + 1], z = a[k + 2], w = a[k + 3];
@@ -186,18 +178,9 @@ void normalize(Out<scalar_t<G>, 4> q) {
   using T = scalar_t<G>;
   using detail::kBlock;
   Eigen::Index base = 0;  // the first column left to the SoA blocks below
-#if RIGID_DETAIL_AVX
-  if (q.outerStride() == 4) {
-    using R = detail::AvxRegs<T>;
-    using V = typename R::V;
-    for (; base + R::cols <= q.cols(); base += R::cols) {
-      T* p = q.data() + 4 * base;
-      V x, y, z, w;
-      R::load(p, x, y, z, w);
-      const V k = R::splat(T(1)) / R::sqrt((x * x + z * z) + (y * y + w * w));
-      R::store(p, x * k, y * k, z * k, w * k);
-    }
-  }
+#if RIGID_DETAIL_AVX_REGS
+  if (q.outerStride() == 4 && detail::avx_regs_enabled())
+    base = detail::normalize_loop(q.data(), q.cols());
 #endif
   T* const p = q.data() + base * q.outerStride();
   detail::map1<4, 4>(p, q.outerStride(), p, q.outerStride(), q.cols() - base,
@@ -227,10 +210,8 @@ void rotate(In<scalar_t<G>, 4> q, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out)
   const Eigen::Index sq = q.outerStride(), sp = p.outerStride(), so = out.outerStride();
   Eigen::Index i = 0;
 #if RIGID_DETAIL_COLUMN_REGS
-  constexpr Eigen::Index step = 2 * detail::AvxRegs<T>::cols;
-  if (sq == 4 && sp == 3 && so == 3)
-    for (; i + step <= q.cols(); i += step)
-      detail::rotate_points_regs<false>(q.data() + 4 * i, p.data() + 3 * i, out.data() + 3 * i);
+  if (sq == 4 && sp == 3 && so == 3 && detail::avx_regs_enabled())
+    i = detail::rotate_points_loop<false>(q.data(), p.data(), out.data(), q.cols());
 #endif
 #if RIGID_DETAIL_COLUMN_LOOP
   detail::columns2<4, 3, 3>(
@@ -263,10 +244,8 @@ void rotate(const G& r, In<scalar_t<G>, 3> p, Out<scalar_t<G>, 3> out) {
   const Eigen::Index sp = p.outerStride(), so = out.outerStride();
   Eigen::Index i = 0;
 #if RIGID_DETAIL_COLUMN_REGS
-  constexpr Eigen::Index step = 2 * detail::AvxRegs<T>::cols;
-  if (sp == 3 && so == 3)
-    for (; i + step <= p.cols(); i += step)
-      detail::rotate_points_regs<true>(c, p.data() + 3 * i, out.data() + 3 * i);
+  if (sp == 3 && so == 3 && detail::avx_regs_enabled())
+    i = detail::rotate_points_loop<true>(c, p.data(), out.data(), p.cols());
 #endif
 #if RIGID_DETAIL_COLUMN_LOOP
   detail::columns1<3, 3>(p.data() + i * sp, sp, out.data() + i * so, so, p.cols() - i,
@@ -295,12 +274,10 @@ void to_matrix(In<scalar_t<G>, traits<G>::params> in, Out<scalar_t<G>, 9> out) {
   using detail::kBlock;
   detail::check_cols("to_matrix", in.cols(), out.cols());
   Eigen::Index i0 = 0;
-#if RIGID_DETAIL_AVX
+#if RIGID_DETAIL_AVX_REGS
   // Contiguous columns (the common case): 4 doubles or 8 floats at a time in registers.
-  constexpr Eigen::Index step = detail::AvxRegs<T>::cols;
-  if (in.outerStride() == 4 && out.outerStride() == 9)
-    for (; i0 + step <= in.cols(); i0 += step)
-      detail::quat_to_matrix_regs(in.data() + 4 * i0, out.data() + 9 * i0);
+  if (in.outerStride() == 4 && out.outerStride() == 9 && detail::avx_regs_enabled())
+    i0 = detail::quat_to_matrix_loop(in.data(), out.data(), in.cols());
 #endif
   detail::map1<4, 9>(in.data() + i0 * in.outerStride(), in.outerStride(),
                      out.data() + i0 * out.outerStride(), out.outerStride(), in.cols() - i0,

@@ -13,6 +13,7 @@
 #include <type_traits>
 
 #include "rigid/common.hpp"
+#include "rigid/detail/simd/lanes.hpp"
 
 namespace rigid::detail {
 
@@ -121,7 +122,7 @@ EIGEN_ALWAYS_INLINE void shepperd_row(const T* m, T one, T& x, T& y, T& z, T& w)
   const auto px = M::mask_and(M::gt(dx, dw), M::mask_and(M::ge(dx, dy), M::ge(dx, dz)));
   const auto py = M::mask_andnot(px, M::mask_and(M::gt(dy, dw), M::ge(dy, dz)));
   const auto pz = M::mask_andnot(M::mask_or(px, py), M::gt(dz, dw));
-  auto sel = [&](T vx, T vy, T vz, T vw) {
+  auto sel = [&](T vx, T vy, T vz, T vw) RIGID_DETAIL_LANES_INLINE {
     return M::select(px, vx, M::select(py, vy, M::select(pz, vz, vw)));
   };
   x = sel(dx, d, e, a);

@@ -38,6 +38,39 @@
 #define RIGID_DETAIL_AVX 0
 #endif
 
+/// 1 in portable x86-64 builds (a target without AVX, the default of compilers and
+/// distributions) with GCC, unless RIGID_NO_DISPATCH is defined (the CMake option
+/// RIGID_BATCH_DISPATCH=OFF): the AVX register kernels of detail/arch/avx.hpp are then
+/// compiled as functions of their own for AVX (target attributes) and run where the CPU has
+/// AVX, chosen at run time per call (detail/simd/dispatch.hpp; rigid::batch::set_isa). Not
+/// with Clang, which rejects a call that passes a 256-bit vector between functions compiled
+/// for different targets even where it is inlined (the formulas, compiled for the build's
+/// target, call the AVX mask operations of shepperd_row and the registers' splat_as).
+#if !defined(__AVX__) && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(RIGID_NO_DISPATCH)
+#define RIGID_DETAIL_DISPATCH 1
+#else
+#define RIGID_DETAIL_DISPATCH 0
+#endif
+
+/// Under dispatch the formulas of detail/formulas/ are instantiated on 256-bit registers for
+/// the AVX kernels, and GCC's -Wpsabi flags each such instantiation in a build without AVX
+/// (its vector arguments would be passed differently), though they are only ever inlined into
+/// functions compiled for AVX, so that no call passes them. GCC checks template instances at
+/// the end of the translation unit, beyond the reach of a push and pop in these headers, so
+/// in these builds the warning is off from here on.
+#if RIGID_DETAIL_DISPATCH
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
+/// 1 where the AVX register kernels are compiled: AVX targets, and portable builds that
+/// dispatch to them.
+#if RIGID_DETAIL_AVX || RIGID_DETAIL_DISPATCH
+#define RIGID_DETAIL_AVX_REGS 1
+#else
+#define RIGID_DETAIL_AVX_REGS 0
+#endif
+
 /// The tiers of the batch kernels whose columns are a few multiply-adds (quaternion products,
 /// rotations and transforms of points), chosen here by the target ISA, the one place:
 /// - RIGID_DETAIL_COLUMN_REGS (AVX without AVX-512): contiguous columns go through the 256-bit
@@ -50,8 +83,10 @@
 ///   and the plain loop is the faster one; without AVX (SSE2: 2 doubles a register) it does
 ///   not pay for its transposes, and these kernels are staged through the structure-of-arrays
 ///   blocks of detail/batch/driver.hpp instead.
+/// Under RIGID_DETAIL_DISPATCH the register tier is compiled too and taken where the CPU has
+/// AVX (the tiers of an AVX target without AVX-512); what it leaves is staged.
 /// The figures behind each choice are in docs/benchmarks.md.
-#if RIGID_DETAIL_AVX && !defined(__AVX512F__)
+#if (RIGID_DETAIL_AVX && !defined(__AVX512F__)) || RIGID_DETAIL_DISPATCH
 #define RIGID_DETAIL_COLUMN_REGS 1
 #else
 #define RIGID_DETAIL_COLUMN_REGS 0
@@ -170,6 +205,20 @@ typedef float VecF8 __attribute__((vector_size(32)));
 EIGEN_ALWAYS_INLINE VecF8 splat_as(VecF8, double c) noexcept {
   const float f = static_cast<float>(c);
   return VecF8{f, f, f, f, f, f, f, f};
+}
+#elif RIGID_DETAIL_DISPATCH
+/// The registers of the dispatched AVX kernels (the same types as __m256 and __m256d; VecD is
+/// 2 doubles in these builds). Their splat_as is compiled for AVX, as those kernels, and not
+/// forced inline: the formulas of detail/formulas/ that call it are compiled for the build's
+/// target, and only their copies inside the kernels (compiled for AVX) inline it.
+typedef float VecF8 __attribute__((vector_size(32)));
+typedef double VecD4 __attribute__((vector_size(32)));
+__attribute__((target("avx"))) inline VecF8 splat_as(VecF8, double c) noexcept {
+  const float f = static_cast<float>(c);
+  return VecF8{f, f, f, f, f, f, f, f};
+}
+__attribute__((target("avx"))) inline VecD4 splat_as(VecD4, double c) noexcept {
+  return VecD4{c, c, c, c};
 }
 #endif
 EIGEN_ALWAYS_INLINE VecD widen(VecD x) noexcept { return x; }
