@@ -30,7 +30,7 @@ option(RIGID_BENCH_NATIVE "Compile the benchmarks (only them) with -march=native
 option(RIGID_TEST_NATIVE
        "Also build the tests of the SIMD code paths with -march=native (rigid_tests_native)" OFF)
 option(RIGID_BATCH_DISPATCH
-       "Portable x86-64 GCC builds run the batch kernels' AVX register code where the CPU has AVX (off: RIGID_NO_DISPATCH)"
+       "Portable x86-64 builds (GCC, Clang) run the batch kernels' AVX register code where the CPU has AVX (off: RIGID_NO_DISPATCH)"
        ON)
 option(RIGID_WARNINGS_AS_ERRORS "Add -Werror to the warnings of rigid's own targets" ON)
 option(RIGID_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (Clang only)" OFF)

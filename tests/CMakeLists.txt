@@ -162,10 +162,11 @@ if(RIGID_TEST_BITEXACT AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   endif()
 endif()
 
-# Where the build dispatches (GCC on x86-64, RIGID_BATCH_DISPATCH), test_batch.cpp's tests take
-# the AVX register tier by default on a CPU that has AVX; they run once more at the baseline
-# level (RIGID_BATCH_ISA=baseline), so that every level this machine can execute is tested.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
+# Where the build dispatches (GCC or Clang on x86-64, RIGID_BATCH_DISPATCH), test_batch.cpp's
+# tests take the AVX register tier by default on a CPU that has AVX; they run once more at the
+# baseline level (RIGID_BATCH_ISA=baseline), so that every level this machine can execute is
+# tested.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
    AND RIGID_BATCH_DISPATCH)
   if(TARGET rigid_tests_bitexact)
     set(_rigid_batch_exe rigid_tests_bitexact)

@@ -41,11 +41,11 @@ using scalar_t = typename traits<G>::Scalar;
 
 /// The register code of the batch kernels, lowest first: `baseline`, the build target's own
 /// (SSE2 on x86-64); `avx`, the 256-bit AVX register kernels of the few-multiply-add kernels
-/// (compose, rotate, transform, inverse, normalize, quaternion <-> matrix). A build for an AVX
-/// target (-mavx, -march=...) has them compiled in; a portable x86-64 build with GCC (no
-/// -march, the default; the CMake option RIGID_BATCH_DISPATCH, on by default) compiles them as
-/// well and runs them where the CPU has AVX. Every level gives the same results, bit for bit,
-/// wherever the build does not contract multiply-adds.
+/// (SO3 compose, rotate, inverse, normalize, quaternion -> matrix; SE3 transform). A build for
+/// an AVX target (-mavx, -march=...) has them compiled in; a portable x86-64 build with GCC or
+/// Clang (no -march, the default; the CMake option RIGID_BATCH_DISPATCH, on by default)
+/// compiles them as well and runs them where the CPU has AVX. Every level gives the same results,
+/// bit for bit, wherever the build does not contract multiply-adds.
 enum class Isa { baseline = detail::kIsaBaseline, avx = detail::kIsaAvx };
 
 /// The highest Isa that this build can run on this CPU.

@@ -63,9 +63,12 @@ T stable_norm4(T w, T x, T y, T z) {
 /// to rounding when |d| < sqrt(eps), with a multiply instead of a square root and a division.
 /// T is a scalar or a lane type.
 template <class T>
-EIGEN_ALWAYS_INLINE T unit_norm_correction(T n2) noexcept {
+EIGEN_ALWAYS_INLINE void unit_norm_correction(const T& n2, T& k) noexcept {
   // = (3 - n2) / 2 bit for bit (halving commutes with rounding), as one multiply-add.
-  return splat_as(n2, 1.5) - splat_as(n2, 0.5) * n2;
+  T three_halves, half;
+  splat_to(three_halves, 1.5);
+  splat_to(half, 0.5);
+  k = three_halves - half * n2;
 }
 
 /// sin|v|/|v| from n2 = |v|^2 for n2 <= (pi/2)^2 (precondition): the Taylor polynomial

@@ -7,7 +7,6 @@
 #endif
 
 #include <Eigen/Core>
-#include <type_traits>
 
 #include "rigid/common.hpp"
 #include "rigid/detail/arch/avx.hpp"
@@ -37,46 +36,6 @@ G checked_from_matrix(const Matrix3<typename G::Scalar>& m, typename G::Scalar t
   throw_at_column(who, i, invalid_rotation_matrix_message(m, tol, factory));
 }
 
-#if RIGID_DETAIL_AVX_REGS
-#if RIGID_DETAIL_DISPATCH
-inline namespace dispatched_avx {  // as detail/arch/avx.hpp's register tier
-#endif
-/// The register tier of from_matrix_impl for SO3: the leading groups of n contiguous 9-scalar
-/// columns m to quaternion columns o, AvxRegs<T>::cols at a time; returns the columns done.
-/// A group that fails the rotation test (Checked; rare, since it throws) goes column by column
-/// through the scalar factory, which names the first bad column as the staged path does.
-template <class G, bool Checked, class T>
-RIGID_DETAIL_AVX_LOOP Eigen::Index matrix_to_quat_loop(const T* m, T* o, Eigen::Index n, T tol,
-                                                       const char* who) {
-  using R = AvxRegs<T>;
-  using V = typename R::V;
-  constexpr Eigen::Index step = R::cols;
-  [[maybe_unused]] const T tol2 = tol * tol;
-  Eigen::Index i = 0;
-  for (; i + step <= n; i += step) {
-    const T* p = m + 9 * i;
-    T* q = o + 4 * i;
-    V e[9];
-    R::load_matrices(p, e);
-    if constexpr (Checked) {
-      if (!R::all_le(rotation_error2(e, R::splat(T(1)), R::splat(T(2))), tol2)) {
-        for (Eigen::Index c = 0; c < step; ++c) {
-          const Matrix3<T> mj = Eigen::Map<const Matrix3<T>>(p + 9 * c);
-          Eigen::Map<Eigen::Matrix<T, 4, 1>>(q + 4 * c) =
-              checked_from_matrix<G>(mj, tol, who, i + c).coeffs();
-        }
-        continue;
-      }
-    }
-    matrix_to_quat_regs<T>(e, q);
-  }
-  return i;
-}
-#if RIGID_DETAIL_DISPATCH
-}  // namespace dispatched_avx
-#endif
-#endif
-
 /// matrix -> SO3 or Euler for the lanes of one block; `checked` adds the rotation test.
 template <class G, bool Checked>
 void from_matrix_impl(
@@ -88,13 +47,34 @@ void from_matrix_impl(
   check_cols(who, m.cols(), out.cols());
   [[maybe_unused]] const T tol2 = tol * tol;
   Eigen::Index base = 0;  // the first column left to the SoA blocks below
-#if RIGID_DETAIL_AVX_REGS
-  // Not for floats under dispatch: there the staged kernel, on SSE registers of 4 floats, is
-  // faster than the register kernel compiled for AVX without the build's other flags
-  // (docs/benchmarks.md).
-  if constexpr (is_so3<G> && !(RIGID_DETAIL_DISPATCH && std::is_same_v<T, float>))
-    if (m.outerStride() == 9 && out.outerStride() == 4 && avx_regs_enabled())
-      base = matrix_to_quat_loop<G, Checked>(m.data(), out.data(), m.cols(), tol, who);
+#if RIGID_DETAIL_AVX
+  if constexpr (is_so3<G>) {
+    // Contiguous columns: 4 doubles or 8 floats at a time in registers.
+    using R = AvxRegs<T>;
+    using V = typename R::V;
+    constexpr Eigen::Index step = R::cols;
+    if (m.outerStride() == 9 && out.outerStride() == 4) {
+      for (; base + step <= m.cols(); base += step) {
+        const T* p = m.data() + 9 * base;
+        T* o = out.data() + 4 * base;
+        V e[9];
+        R::load_matrices(p, e);
+        if constexpr (Checked) {
+          if (!R::all_le(rotation_error2(e, R::splat(T(1)), R::splat(T(2))), tol2)) {
+            // A failed test (rare: it throws): the group column by column through the scalar
+            // factory, which names the first bad column as the SoA path does.
+            for (Eigen::Index c = 0; c < step; ++c) {
+              const Matrix3<T> mj = Eigen::Map<const Matrix3<T>>(p + 9 * c);
+              Eigen::Map<Eigen::Matrix<T, 4, 1>>(o + 4 * c) =
+                  checked_from_matrix<G>(mj, tol, who, base + c).coeffs();
+            }
+            continue;
+          }
+        }
+        matrix_to_quat_regs<T>(e, o);
+      }
+    }
+  }
 #endif
   map1<9, KO>(
       m.data() + base * m.outerStride(), m.outerStride(), out.data() + base * out.outerStride(),

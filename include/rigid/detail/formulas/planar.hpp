@@ -22,7 +22,8 @@ template <class V>
 EIGEN_ALWAYS_INLINE void so2_product(V ac, V as, V bc, V bs, V& oc, V& os) noexcept {
   const V c = ac * bc - as * bs;
   const V s = ac * bs + as * bc;
-  const V k = unit_norm_correction<V>(c * c + s * s);
+  V k;
+  unit_norm_correction<V>(c * c + s * s, k);
   oc = c * k;
   os = s * k;
 }

@@ -12,13 +12,22 @@
 
 namespace rigid::detail {
 
+// The lane-generic formulas take their inputs by const reference and give their results
+// through reference arguments: under dispatch they run on 256-bit registers in builds without
+// AVX, where a vector passed or returned by value would have another calling convention (GCC
+// flags each such function, -Wpsabi). Each reads its inputs into locals before it writes an
+// output, so that an output may be an input (in place).
+
 /// R(q) p for the unit quaternion q = (x, y, z, w): t = 2 v x p, then p + w t + v x t (15
 /// multiplications), the rotation of SO3's operator* and of every batch tier. T is a scalar
 /// or a lane type.
 template <class T>
-EIGEN_ALWAYS_INLINE void quat_rotate(T x, T y, T z, T w, T p0, T p1, T p2, T& o0, T& o1,
+EIGEN_ALWAYS_INLINE void quat_rotate(const T& qx, const T& qy, const T& qz, const T& qw,
+                                     const T& px, const T& py, const T& pz, T& o0, T& o1,
                                      T& o2) noexcept {
-  const T two = splat_as(p0, 2.0);
+  const T x = qx, y = qy, z = qz, w = qw, p0 = px, p1 = py, p2 = pz;
+  T two;
+  splat_to(two, 2.0);
   const T tx = two * (y * p2 - z * p1);
   const T ty = two * (z * p0 - x * p2);
   const T tz = two * (x * p1 - y * p0);
@@ -31,13 +40,16 @@ EIGEN_ALWAYS_INLINE void quat_rotate(T x, T y, T z, T w, T p0, T p1, T p2, T& o0
 /// translation): p + 2 (w c + v x c) + o with c = v x p, as SE3's operator* and every batch
 /// tier compute it. T is a scalar or a lane type.
 template <class T>
-EIGEN_ALWAYS_INLINE void pose_apply(T x, T y, T z, T w, T px, T py, T pz, T ox, T oy, T oz, T& r0,
-                                    T& r1, T& r2) noexcept {
+EIGEN_ALWAYS_INLINE void pose_apply(const T& qx, const T& qy, const T& qz, const T& qw, const T& p0,
+                                    const T& p1, const T& p2, const T& o0, const T& o1, const T& o2,
+                                    T& r0, T& r1, T& r2) noexcept {
+  const T x = qx, y = qy, z = qz, w = qw, px = p0, py = p1, pz = p2, ox = o0, oy = o1, oz = o2;
   const T cx = y * pz - z * py, cy = z * px - x * pz, cz = x * py - y * px;
   const T ex = w * cx + (y * cz - z * cy);
   const T ey = w * cy + (z * cx - x * cz);
   const T ez = w * cz + (x * cy - y * cx);
-  const T two = splat_as(px, 2.0);
+  T two;
+  splat_to(two, 2.0);
   r0 = px + two * ex + ox;
   r1 = py + two * ey + oy;
   r2 = pz + two * ez + oz;
@@ -57,7 +69,8 @@ EIGEN_ALWAYS_INLINE void quat_product(const T& ax, const T& ay, const T& az, con
   const T y = aw * by - ax * bz + ay * bw + az * bx;
   const T z = aw * bz + ax * by - ay * bx + az * bw;
   const T w = aw * bw - ax * bx - ay * by - az * bz;
-  const T k = unit_norm_correction<T>((x * x + y * y) + (z * z + w * w));
+  T k;
+  unit_norm_correction<T>((x * x + y * y) + (z * z + w * w), k);
   ox = x * k;
   oy = y * k;
   oz = z * k;

@@ -13,7 +13,6 @@
 #include <type_traits>
 
 #include "rigid/common.hpp"
-#include "rigid/detail/simd/lanes.hpp"
 
 namespace rigid::detail {
 
@@ -36,10 +35,12 @@ EIGEN_ALWAYS_INLINE T rotation_error2(const T* m, T one = T(1), T two = T(2)) no
 
 /// R(q) for q = (x, y, z, w), written to e as its 9 entries in column-major order: the one
 /// formula of SO3::matrix and of the batch kernels. T is a scalar or a SIMD vector of lanes
-/// (then `one`, `two` the broadcast constants).
+/// (then `one`, `two` the broadcast constants), by reference as the formulas of
+/// detail/formulas/quaternion.hpp.
 template <class T>
-EIGEN_ALWAYS_INLINE void quat_to_matrix_entries(T x, T y, T z, T w, T* e, T one = T(1),
-                                                T two = T(2)) noexcept {
+EIGEN_ALWAYS_INLINE void quat_to_matrix_entries(const T& x, const T& y, const T& z, const T& w,
+                                                T* e, const T& one = T(1),
+                                                const T& two = T(2)) noexcept {
   const T tx = two * x, ty = two * y, tz = two * z;
   const T twx = tx * w, twy = ty * w, twz = tz * w;
   const T txx = tx * x, txy = ty * x, txz = tz * x;
@@ -122,7 +123,7 @@ EIGEN_ALWAYS_INLINE void shepperd_row(const T* m, T one, T& x, T& y, T& z, T& w)
   const auto px = M::mask_and(M::gt(dx, dw), M::mask_and(M::ge(dx, dy), M::ge(dx, dz)));
   const auto py = M::mask_andnot(px, M::mask_and(M::gt(dy, dw), M::ge(dy, dz)));
   const auto pz = M::mask_andnot(M::mask_or(px, py), M::gt(dz, dw));
-  auto sel = [&](T vx, T vy, T vz, T vw) RIGID_DETAIL_LANES_INLINE {
+  auto sel = [&](T vx, T vy, T vz, T vw) {
     return M::select(px, vx, M::select(py, vy, M::select(pz, vz, vw)));
   };
   x = sel(dx, d, e, a);
@@ -136,8 +137,11 @@ EIGEN_ALWAYS_INLINE void shepperd_row(const T* m, T one, T& x, T& y, T& z, T& w)
 /// every batch tier of batch::transform(pose, points). M is the entries' type (a scalar, or
 /// the lane type V for registers of broadcast entries), V a scalar or a lane type.
 template <class M, class V>
-EIGEN_ALWAYS_INLINE void affine_apply(const M (&m)[12], V x, V y, V z, V& o0, V& o1,
-                                      V& o2) noexcept {
+EIGEN_ALWAYS_INLINE void affine_apply(const M (&m)[12], const V& px, const V& py, const V& pz,
+                                      V& o0, V& o1, V& o2) noexcept {
+  // The point read into locals first: o may be p (in place). By reference, as the formulas of
+  // detail/formulas/quaternion.hpp.
+  const V x = px, y = py, z = pz;
   o0 = m[0] * x + m[1] * y + m[2] * z + m[3];
   o1 = m[4] * x + m[5] * y + m[6] * z + m[7];
   o2 = m[8] * x + m[9] * y + m[10] * z + m[11];

@@ -22,10 +22,9 @@
 /// The attributes of the functions of the AVX register tier: nothing in builds for an AVX
 /// target; under RIGID_DETAIL_DISPATCH the AVX target, so that they compile (and inline into
 /// one another) in a build whose target lacks it. RIGID_DETAIL_AVX_INLINE marks the small
-/// helpers (forced inline), RIGID_DETAIL_AVX_FN the members of AvxRegs that the formulas call
-/// (not forced: a formula is compiled for the build's target, and only its copies inlined
-/// into an AVX function may inline them), RIGID_DETAIL_AVX_LOOP the loops that the batch
-/// kernels call (under dispatch out of line, everything inlined into them).
+/// helpers (forced inline), RIGID_DETAIL_AVX_FN the members of AvxRegs (inlined at the
+/// compiler's choice, as in builds for an AVX target), RIGID_DETAIL_AVX_LOOP the loops that
+/// the batch kernels call (under dispatch out of line, with everything inlined into them).
 #if RIGID_DETAIL_DISPATCH
 #define RIGID_DETAIL_AVX_FN __attribute__((target("avx")))
 #define RIGID_DETAIL_AVX_INLINE inline __attribute__((target("avx"), always_inline))

@@ -39,28 +39,17 @@
 #endif
 
 /// 1 in portable x86-64 builds (a target without AVX, the default of compilers and
-/// distributions) with GCC, unless RIGID_NO_DISPATCH is defined (the CMake option
+/// distributions) with GCC or Clang, unless RIGID_NO_DISPATCH is defined (the CMake option
 /// RIGID_BATCH_DISPATCH=OFF): the AVX register kernels of detail/arch/avx.hpp are then
 /// compiled as functions of their own for AVX (target attributes) and run where the CPU has
-/// AVX, chosen at run time per call (detail/simd/dispatch.hpp; rigid::batch::set_isa). Not
-/// with Clang, which rejects a call that passes a 256-bit vector between functions compiled
-/// for different targets even where it is inlined (the formulas, compiled for the build's
-/// target, call the AVX mask operations of shepperd_row and the registers' splat_as).
-#if !defined(__AVX__) && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
-    !defined(RIGID_NO_DISPATCH)
+/// AVX, chosen at run time per call (detail/simd/dispatch.hpp; rigid::batch::set_isa). The
+/// formulas they call are compiled for the build's target and inlined into them; those pass
+/// and return nothing by value (detail/formulas/quaternion.hpp), which is what lets code of the
+/// two targets call one another.
+#if !defined(__AVX__) && defined(__x86_64__) && defined(__GNUC__) && !defined(RIGID_NO_DISPATCH)
 #define RIGID_DETAIL_DISPATCH 1
 #else
 #define RIGID_DETAIL_DISPATCH 0
-#endif
-
-/// Under dispatch the formulas of detail/formulas/ are instantiated on 256-bit registers for
-/// the AVX kernels, and GCC's -Wpsabi flags each such instantiation in a build without AVX
-/// (its vector arguments would be passed differently), though they are only ever inlined into
-/// functions compiled for AVX, so that no call passes them. GCC checks template instances at
-/// the end of the translation unit, beyond the reach of a push and pop in these headers, so
-/// in these builds the warning is off from here on.
-#if RIGID_DETAIL_DISPATCH
-#pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 
 /// 1 where the AVX register kernels are compiled: AVX targets, and portable builds that
@@ -121,6 +110,19 @@ EIGEN_ALWAYS_INLINE T splat_as(const T&, double c) noexcept {
 }
 EIGEN_ALWAYS_INLINE float splat_as(float, double c) noexcept { return static_cast<float>(c); }
 EIGEN_ALWAYS_INLINE double splat_as(double, double c) noexcept { return c; }
+
+/// out = c in out's lane type (T(c) for a scalar, c in every lane of a vector): splat_as for the
+/// formulas that the dispatched AVX kernels run on 256-bit registers, which return nothing by
+/// value (see detail/formulas/quaternion.hpp).
+template <class T>
+EIGEN_ALWAYS_INLINE void splat_to(T& out, double c) noexcept {
+  if constexpr (std::is_class_v<T> || std::is_floating_point_v<T>) {
+    out = static_cast<T>(c);
+  } else {
+    using S = std::remove_reference_t<decltype(out[0])>;
+    for (int i = 0; i < int(sizeof(T) / sizeof(S)); ++i) out[i] = static_cast<S>(c);
+  }
+}
 
 /// The lanes in double: float widened (the polynomials are evaluated in double), double and
 /// VecD as they are.
@@ -205,20 +207,6 @@ typedef float VecF8 __attribute__((vector_size(32)));
 EIGEN_ALWAYS_INLINE VecF8 splat_as(VecF8, double c) noexcept {
   const float f = static_cast<float>(c);
   return VecF8{f, f, f, f, f, f, f, f};
-}
-#elif RIGID_DETAIL_DISPATCH
-/// The registers of the dispatched AVX kernels (the same types as __m256 and __m256d; VecD is
-/// 2 doubles in these builds). Their splat_as is compiled for AVX, as those kernels, and not
-/// forced inline: the formulas of detail/formulas/ that call it are compiled for the build's
-/// target, and only their copies inside the kernels (compiled for AVX) inline it.
-typedef float VecF8 __attribute__((vector_size(32)));
-typedef double VecD4 __attribute__((vector_size(32)));
-__attribute__((target("avx"))) inline VecF8 splat_as(VecF8, double c) noexcept {
-  const float f = static_cast<float>(c);
-  return VecF8{f, f, f, f, f, f, f, f};
-}
-__attribute__((target("avx"))) inline VecD4 splat_as(VecD4, double c) noexcept {
-  return VecD4{c, c, c, c};
 }
 #endif
 EIGEN_ALWAYS_INLINE VecD widen(VecD x) noexcept { return x; }
