@@ -177,6 +177,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_SYSTEM_PROCESSOR MATCHES 
                                                          --gtest_filter=Batch*:*/BatchTest*)
   set_tests_properties(isa_baseline.${_rigid_batch_exe} PROPERTIES LABELS unit ENVIRONMENT
                                                                    RIGID_BATCH_ISA=baseline)
+  add_test(NAME isa_invalid.${_rigid_batch_exe} COMMAND ${_rigid_batch_exe}
+                                                        --gtest_filter=BatchIsa.*)
+  set_tests_properties(isa_invalid.${_rigid_batch_exe} PROPERTIES LABELS unit ENVIRONMENT
+                                                                  RIGID_BATCH_ISA=avx-512)
 endif()
 
 # The accuracy table: every kernel against a higher-precision reference (its own executable).

@@ -874,9 +874,11 @@ Mat<T, 4> planar_poses(int n, unsigned seed) {
 }
 
 // The register levels (rigid::batch::Isa): what this build and CPU support, the level the
-// environment chooses (RIGID_BATCH_ISA, read under dispatch), and set_isa at every level, each
-// of which must give the scalar product's results. CTest runs this file's tests once at the
-// default level and, where the build dispatches, once more with RIGID_BATCH_ISA=baseline.
+// environment chooses (RIGID_BATCH_ISA, read under dispatch; an invalid value leaves the
+// kernels at baseline and makes active_isa throw), and set_isa at every level, each of which
+// must give the scalar API's results. CTest runs this file's tests once at the default level
+// and, where the build dispatches, once more with RIGID_BATCH_ISA=baseline, and this test with
+// a value that names no level.
 TEST(BatchIsa, LevelsAgreeWithTheScalarApi) {
   using rigid::batch::Isa;
   const Isa best = rigid::batch::supported_isa();
@@ -888,11 +890,24 @@ TEST(BatchIsa, LevelsAgreeWithTheScalarApi) {
 #else
   EXPECT_EQ(best, Isa::baseline);
 #endif
-  const char* env = std::getenv("RIGID_BATCH_ISA");
-  const bool env_baseline =
-      RIGID_DETAIL_DISPATCH && env != nullptr && std::string(env) == "baseline";
-  const Isa start = env_baseline ? Isa::baseline : best;
-  EXPECT_EQ(rigid::batch::active_isa(), start);
+  const std::string env = std::getenv("RIGID_BATCH_ISA") ? std::getenv("RIGID_BATCH_ISA") : "";
+  const bool env_valid = env.empty() || env == "baseline" || (env == "avx" && best == Isa::avx);
+  const Isa start = RIGID_DETAIL_DISPATCH && env == "baseline" ? Isa::baseline : best;
+  if (RIGID_DETAIL_DISPATCH && !env_valid) {
+    rigid_test::expect_throws_with<std::invalid_argument>(
+        [] { rigid::batch::active_isa(); },
+        "rigid::batch::active_isa: RIGID_BATCH_ISA=" + env + ": expected baseline");
+    // The kernels run at baseline meanwhile, and give the scalar's results.
+    EXPECT_EQ(rigid::detail::isa_active(), rigid::detail::kIsaBaseline);
+    const Mat<double, 4> q = quaternions<double>(9, 13);
+    Mat<double, 4> qi(4, 9);
+    rigid::batch::inverse<rigid::SO3<double>>(q, qi);
+    for (Eigen::Index i = 0; i < q.cols(); ++i)
+      EXPECT_EQ(qi.col(i),
+                Eigen::Map<const rigid::SO3<double>>(q.col(i).data()).inverse().coeffs());
+  } else {
+    EXPECT_EQ(rigid::batch::active_isa(), start);
+  }
 
   using S = rigid::SO3<double>;
   const Mat<double, 4> a = quaternions<double>(53, 11), b = quaternions<double>(53, 12);
@@ -900,7 +915,6 @@ TEST(BatchIsa, LevelsAgreeWithTheScalarApi) {
     if (isa > best || (!RIGID_DETAIL_DISPATCH && isa != best)) {
       rigid_test::expect_throws_with<std::invalid_argument>([&] { rigid::batch::set_isa(isa); },
                                                             "rigid::batch::set_isa: avx requested");
-      EXPECT_EQ(rigid::batch::active_isa(), start);
       continue;
     }
     rigid::batch::set_isa(isa);

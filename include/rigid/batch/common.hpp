@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 
 #include "rigid/common.hpp"
 #include "rigid/detail/simd/dispatch.hpp"
@@ -53,17 +54,27 @@ inline Isa supported_isa() noexcept { return static_cast<Isa>(detail::isa_suppor
 
 /// The Isa that the batch kernels run at now: supported_isa(), unless lowered by set_isa or,
 /// in a build that dispatches, by the environment variable RIGID_BATCH_ISA (`baseline` or
-/// `avx`), read at the first call. Throws std::invalid_argument if that variable names an
-/// unknown or unsupported level (as then does every batch kernel).
-inline Isa active_isa() { return static_cast<Isa>(detail::isa_active()); }
+/// `avx`), read at the first batch call. Throws std::invalid_argument, naming the value, if
+/// that variable (and no set_isa call since) asks for an unknown level or one this CPU cannot
+/// run; the kernels then run at baseline.
+inline Isa active_isa() {
+  if (!detail::isa_set_by_call().load(std::memory_order_relaxed)) {
+    std::string error;
+    detail::isa_from_environment(&error);
+    if (!error.empty()) RIGID_THROW(std::invalid_argument, "rigid::batch::active_isa: " + error);
+  }
+  return static_cast<Isa>(detail::isa_active());
+}
 
 /// Makes the batch kernels run at `isa` from now on, in every thread (for tests and
-/// comparisons; the default is the best). Throws std::invalid_argument if this CPU cannot run
-/// it, or if the build has one level only (no dispatch) and `isa` is not that one.
+/// comparisons; the default is the best), overriding RIGID_BATCH_ISA. Throws
+/// std::invalid_argument if this CPU cannot run it, or if the build has one level only (no
+/// dispatch) and `isa` is not that one.
 inline void set_isa(Isa isa) {
   const int level = static_cast<int>(isa);
   detail::check_isa(level, "rigid::batch::set_isa");
   detail::isa_choice().store(level, std::memory_order_relaxed);
+  detail::isa_set_by_call().store(true, std::memory_order_relaxed);
 }
 
 /// @}

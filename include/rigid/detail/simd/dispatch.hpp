@@ -78,40 +78,49 @@ inline void check_isa(int level, const std::string& who) {
                                            "expected baseline");
 }
 
-/// The level from RIGID_BATCH_ISA (baseline or avx; unset or empty: the highest supported).
-/// Read under dispatch only: other builds have one level.
-inline int isa_from_environment() {
+/// The level RIGID_BATCH_ISA asks for (baseline or avx; unset or empty: the highest supported),
+/// read under dispatch only (other builds have one level). A value that names no level, or one
+/// this CPU cannot run, gives the baseline level, which runs everywhere, and its reason in
+/// *error (if given): the kernels keep their error contracts, and active_isa reports it.
+inline int isa_from_environment(std::string* error) {
   const int best = isa_supported();
   if (!RIGID_DETAIL_DISPATCH) return best;
   const char* e = std::getenv("RIGID_BATCH_ISA");
   if (e == nullptr || *e == '\0') return best;
   const int level =
       std::strcmp(e, "baseline") == 0 ? kIsaBaseline : (std::strcmp(e, "avx") == 0 ? kIsaAvx : -1);
-  if (level < 0)
-    RIGID_THROW(std::invalid_argument,
-                std::string("RIGID_BATCH_ISA=") + e + ": expected baseline or avx (or unset)");
-  check_isa(level, std::string("RIGID_BATCH_ISA=") + e);
-  return level;
+  if (level >= 0 && level <= best) return level;
+  if (error != nullptr)
+    *error = std::string("RIGID_BATCH_ISA=") + e +
+             (level < 0 ? ": expected baseline or avx (or unset)"
+                        : ": this CPU does not support it; expected baseline (or unset)");
+  return kIsaBaseline;
 }
 
-/// The chosen level (-1 until the first call reads the environment).
+/// The chosen level: -1 until the first call reads the environment or set_isa sets it.
 inline std::atomic<int>& isa_choice() noexcept {
   static std::atomic<int> choice{-1};
   return choice;
 }
 
+/// Whether set_isa has chosen the level (which then overrides the environment).
+inline std::atomic<bool>& isa_set_by_call() noexcept {
+  static std::atomic<bool> set{false};
+  return set;
+}
+
 /// The level the batch kernels run at now.
-inline int isa_active() {
+inline int isa_active() noexcept {
   int level = isa_choice().load(std::memory_order_relaxed);
   if (level < 0) {
-    level = isa_from_environment();
+    level = isa_from_environment(nullptr);
     isa_choice().store(level, std::memory_order_relaxed);
   }
   return level;
 }
 
 /// Whether the batch kernels take their AVX register tier now: a constant without dispatch.
-EIGEN_ALWAYS_INLINE bool avx_regs_enabled() {
+EIGEN_ALWAYS_INLINE bool avx_regs_enabled() noexcept {
 #if RIGID_DETAIL_DISPATCH
   return isa_active() == kIsaAvx;
 #else
