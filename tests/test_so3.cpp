@@ -409,7 +409,9 @@ TYPED_TEST(SO3Test, NewtonFactorIsTheHalvedDifferenceBitForBit) {
   for (const T n2 : n2s) {
     volatile T three = T(3);  // the reference is (3 - n2) / 2 as written, not folded
     const T expected = (three - n2) / T(2);
-    EXPECT_EQ(rigid::detail::unit_norm_correction(n2), expected) << n2;
+    T k;
+    rigid::detail::unit_norm_correction(n2, k);
+    EXPECT_EQ(k, expected) << n2;
   }
 }
 
