@@ -913,8 +913,10 @@ TEST(BatchIsa, LevelsAgreeWithTheScalarApi) {
   const Mat<double, 4> a = quaternions<double>(53, 11), b = quaternions<double>(53, 12);
   for (Isa isa : {Isa::baseline, Isa::avx}) {
     if (isa > best || (!RIGID_DETAIL_DISPATCH && isa != best)) {
-      rigid_test::expect_throws_with<std::invalid_argument>([&] { rigid::batch::set_isa(isa); },
-                                                            "rigid::batch::set_isa: avx requested");
+      rigid_test::expect_throws_with<std::invalid_argument>(
+          [&] { rigid::batch::set_isa(isa); }, std::string("rigid::batch::set_isa: ") +
+                                                   (isa == Isa::avx ? "avx" : "baseline") +
+                                                   " requested");
       continue;
     }
     rigid::batch::set_isa(isa);
