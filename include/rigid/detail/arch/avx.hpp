@@ -259,7 +259,7 @@ RIGID_DETAIL_AVX_INLINE void store9x8f(float* p, const __m256 (&e)[9]) noexcept 
   // column 2 j + 1 (load8x4f).
   alignas(32) float e8[8];
   _mm256_store_ps(e8, e[8]);
-  for (int j = 0; j < 4; ++j) {
+  for (Index j = 0; j < 4; ++j) {
     _mm256_storeu_ps(p + 18 * j, _mm256_permute2f128_ps(s[j], s[j + 4], 0x20));
     _mm256_storeu_ps(p + 18 * j + 9, _mm256_permute2f128_ps(s[j], s[j + 4], 0x31));
     p[18 * j + 8] = e8[j];
@@ -275,8 +275,8 @@ RIGID_DETAIL_AVX_INLINE void load9x8f(const float* p, __m256 (&e)[9]) noexcept {
   __m256 s[8];
   // s[4 h + k] = (entry k of 4 columns | entry k + 4 of them): columns 0 2 4 6 for h = 0,
   // 1 3 5 7 for h = 1.
-  for (int h = 0; h < 2; ++h) {
-    for (int c = 0; c < 4; ++c) s[4 * h + c] = _mm256_loadu_ps(p + 9 * h + 18 * c);
+  for (Index h = 0; h < 2; ++h) {
+    for (Index c = 0; c < 4; ++c) s[4 * h + c] = _mm256_loadu_ps(p + 9 * h + 18 * c);
     transpose4_halves(s[4 * h], s[4 * h + 1], s[4 * h + 2], s[4 * h + 3]);
   }
   for (int k = 0; k < 4; ++k) {
