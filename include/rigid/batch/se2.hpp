@@ -94,61 +94,62 @@ void log(In<scalar_t<G>, traits<G>::params> elements, Out<scalar_t<G>, traits<G>
 /// Element-wise composition out_i = a_i * b_i (apply b_i first) of 4xN poses, as SE2's
 /// operator* (the rotations as SO2's, the translation R_a t_b + t_a). out may be a or b (in
 /// place). Throws only on a size mismatch. The plain column loop where
-/// RIGID_DETAIL_COLUMN_LOOP, else staged.
+/// RIGID_DETAIL_COLUMN_LOOP, and for doubles everywhere (se2_plain_loop); else staged.
 template <class G, std::enable_if_t<detail::is_se2<G>, int> = 0>
 void compose(In<scalar_t<G>, traits<G>::params> a, In<scalar_t<G>, traits<G>::params> b,
              Out<scalar_t<G>, traits<G>::params> out) {
   using T = scalar_t<G>;
   detail::check_cols("compose", a.cols(), b.cols());
   detail::check_cols("compose", a.cols(), out.cols());
-#if RIGID_DETAIL_COLUMN_LOOP
-  detail::columns2<4, 4, 4>(a.data(), a.outerStride(), b.data(), b.outerStride(), out.data(),
-                            out.outerStride(), a.cols(),
-                            [](const T* x, const T* y, T* r) RIGID_DETAIL_LANES_INLINE {
-                              // The translation first: it reads the rotation of x, which the
-                              // product overwrites when r is x.
-                              detail::so2_apply(x[0], x[1], y[2], y[3], x[2], x[3], r[2], r[3]);
-                              detail::so2_product(x[0], x[1], y[0], y[1], r[0], r[1]);
-                            });
-#else
-  using detail::kBlock;
-  detail::map2<4, 4, 4>(
-      a.data(), a.outerStride(), b.data(), b.outerStride(), out.data(), out.outerStride(), a.cols(),
-      [&](const detail::Lanes<T, 4>& RIGID_DETAIL_RESTRICT x,
-          const detail::Lanes<T, 4>& RIGID_DETAIL_RESTRICT y,
-          detail::Lanes<T, 4>& RIGID_DETAIL_RESTRICT o, int, Eigen::Index) {
-        for (int j = 0; j < kBlock; ++j) {
-          detail::so2_product(x[0][j], x[1][j], y[0][j], y[1][j], o[0][j], o[1][j]);
-          detail::so2_apply(x[0][j], x[1][j], y[2][j], y[3][j], x[2][j], x[3][j], o[2][j], o[3][j]);
-        }
-      });
-#endif
+  if constexpr (detail::se2_plain_loop<T>) {
+    detail::columns2<4, 4, 4>(a.data(), a.outerStride(), b.data(), b.outerStride(), out.data(),
+                              out.outerStride(), a.cols(),
+                              [](const T* x, const T* y, T* r) RIGID_DETAIL_LANES_INLINE {
+                                // The translation first: it reads the rotation of x, which the
+                                // product overwrites when r is x.
+                                detail::so2_apply(x[0], x[1], y[2], y[3], x[2], x[3], r[2], r[3]);
+                                detail::so2_product(x[0], x[1], y[0], y[1], r[0], r[1]);
+                              });
+  } else {
+    using detail::kBlock;
+    detail::map2<4, 4, 4>(a.data(), a.outerStride(), b.data(), b.outerStride(), out.data(),
+                          out.outerStride(), a.cols(),
+                          [&](const detail::Lanes<T, 4>& RIGID_DETAIL_RESTRICT x,
+                              const detail::Lanes<T, 4>& RIGID_DETAIL_RESTRICT y,
+                              detail::Lanes<T, 4>& RIGID_DETAIL_RESTRICT o, int, Eigen::Index) {
+                            for (int j = 0; j < kBlock; ++j) {
+                              detail::so2_product(x[0][j], x[1][j], y[0][j], y[1][j], o[0][j],
+                                                  o[1][j]);
+                              detail::so2_apply(x[0][j], x[1][j], y[2][j], y[3][j], x[2][j],
+                                                x[3][j], o[2][j], o[3][j]);
+                            }
+                          });
+  }
 }
 
 /// Transforms the points in the columns of a 2xN array by one pose: out_i = R p_i + t, as
 /// SE2's operator* on points (a 2D scan into the world frame). out may be p (in place).
-/// Throws only on a size mismatch. The plain column loop where RIGID_DETAIL_COLUMN_LOOP, else
-/// staged.
+/// Throws only on a size mismatch. As compose: the plain column loop or staged.
 template <class G, std::enable_if_t<detail::is_se2<G>, int> = 0>
 void transform(const G& pose, In<scalar_t<G>, 2> p, Out<scalar_t<G>, 2> out) {
   using T = scalar_t<G>;
   detail::check_cols("transform", p.cols(), out.cols());
   const T* d = pose.data();
   const T c = d[0], s = d[1], tx = d[2], ty = d[3];
-#if RIGID_DETAIL_COLUMN_LOOP
-  detail::columns1<2, 2>(p.data(), p.outerStride(), out.data(), out.outerStride(), p.cols(),
-                         [=](const T* x, T* o) RIGID_DETAIL_LANES_INLINE {
-                           detail::so2_apply(c, s, x[0], x[1], tx, ty, o[0], o[1]);
-                         });
-#else
-  using detail::kBlock;
-  detail::map1<2, 2>(p.data(), p.outerStride(), out.data(), out.outerStride(), p.cols(),
-                     [&](const detail::Lanes<T, 2>& RIGID_DETAIL_RESTRICT x,
-                         detail::Lanes<T, 2>& RIGID_DETAIL_RESTRICT o, int, Eigen::Index) {
-                       for (int j = 0; j < kBlock; ++j)
-                         detail::so2_apply(c, s, x[0][j], x[1][j], tx, ty, o[0][j], o[1][j]);
-                     });
-#endif
+  if constexpr (detail::se2_plain_loop<T>) {
+    detail::columns1<2, 2>(p.data(), p.outerStride(), out.data(), out.outerStride(), p.cols(),
+                           [=](const T* x, T* o) RIGID_DETAIL_LANES_INLINE {
+                             detail::so2_apply(c, s, x[0], x[1], tx, ty, o[0], o[1]);
+                           });
+  } else {
+    using detail::kBlock;
+    detail::map1<2, 2>(p.data(), p.outerStride(), out.data(), out.outerStride(), p.cols(),
+                       [&](const detail::Lanes<T, 2>& RIGID_DETAIL_RESTRICT x,
+                           detail::Lanes<T, 2>& RIGID_DETAIL_RESTRICT o, int, Eigen::Index) {
+                         for (int j = 0; j < kBlock; ++j)
+                           detail::so2_apply(c, s, x[0][j], x[1][j], tx, ty, o[0][j], o[1][j]);
+                       });
+  }
 }
 
 }  // namespace rigid::batch

@@ -93,6 +93,13 @@
 
 namespace rigid::detail {
 
+/// Whether SE2's batch compose and transform take the plain column loop for the scalar T:
+/// where RIGID_DETAIL_COLUMN_LOOP, and for doubles without AVX too, where 2 lanes a register
+/// do not repay staging SE2's short columns; floats (4 lanes) stay staged there. A tier choice
+/// as the two macros above (figures in docs/benchmarks.md).
+template <class T>
+inline constexpr bool se2_plain_loop = RIGID_DETAIL_COLUMN_LOOP || std::is_same_v<T, double>;
+
 /// The constant v in the lane type T: T(v) for a scalar; the SIMD lane types below
 /// specialise it, so that the pure-arithmetic series of detail/math.hpp serve scalars and
 /// lanes alike.
