@@ -44,7 +44,9 @@
 // registers, 4 doubles or 8 floats a register (detail::AvxRegs: the transposes by
 // blends of whole and broadcast loads, unpacks and in-lane shuffles), with the same formulas;
 // strided arrays and the last columns take the SoA blocks (or, for SO3 compose, a plain
-// column loop).
+// column loop). Portable x86-64 builds compile these register kernels for AVX as well and
+// run them where the CPU has it (but matrix -> quaternion), chosen at each call
+// (detail/simd/dispatch.hpp, rigid::batch::Isa).
 #pragma once
 
 #include "rigid/batch/common.hpp"
