@@ -60,22 +60,27 @@ inline int isa_supported() noexcept {
 #endif
 }
 
-/// Throws unless level can run here: without dispatch only the compiled level can.
-inline void check_isa(int level, const std::string& who) {
+/// Why `level` cannot run here (empty when it can): an unknown level; without dispatch any
+/// other than the compiled one; one above what this CPU supports.
+inline std::string isa_unavailable(int level) {
   if (level != kIsaBaseline && level != kIsaAvx)
-    RIGID_THROW(std::invalid_argument, who + ": unknown instruction-set level " +
-                                           std::to_string(level) +
-                                           "; expected rigid::batch::Isa::baseline or Isa::avx");
+    return "unknown instruction-set level " + std::to_string(level) +
+           "; expected rigid::batch::Isa::baseline or Isa::avx";
   if (!RIGID_DETAIL_DISPATCH && level != isa_supported())
-    RIGID_THROW(std::invalid_argument,
-                who + ": " + isa_name(level) + " requested, but this build's batch kernels are " +
-                    "compiled for " + isa_name(isa_supported()) +
-                    " by its target flags; choosing at run time needs a build for a target "
-                    "without AVX (no -mavx, -march) and without RIGID_NO_DISPATCH");
+    return std::string(isa_name(level)) + " requested, but this build's batch kernels are " +
+           "compiled for " + isa_name(isa_supported()) +
+           " by its target flags; choosing at run time needs a build for a target without "
+           "AVX (no -mavx, -march) and without RIGID_NO_DISPATCH";
   if (level > isa_supported())
-    RIGID_THROW(std::invalid_argument, who + ": " + isa_name(level) +
-                                           " requested, but this CPU does not support it; "
-                                           "expected baseline");
+    return std::string(isa_name(level)) +
+           " requested, but this CPU does not support it; expected baseline";
+  return {};
+}
+
+/// Throws std::invalid_argument, starting with `who`, unless level can run here.
+inline void check_isa(int level, const std::string& who) {
+  const std::string why = isa_unavailable(level);
+  if (!why.empty()) RIGID_THROW(std::invalid_argument, who + ": " + why);
 }
 
 /// The level RIGID_BATCH_ISA asks for (baseline or avx; unset or empty: the highest supported),
@@ -91,9 +96,8 @@ inline int isa_from_environment(std::string* error) {
       std::strcmp(e, "baseline") == 0 ? kIsaBaseline : (std::strcmp(e, "avx") == 0 ? kIsaAvx : -1);
   if (level >= 0 && level <= best) return level;
   if (error != nullptr)
-    *error = std::string("RIGID_BATCH_ISA=") + e +
-             (level < 0 ? ": expected baseline or avx (or unset)"
-                        : ": this CPU does not support it; expected baseline (or unset)");
+    *error = std::string("RIGID_BATCH_ISA=") + e + ": " +
+             (level < 0 ? "expected baseline or avx (or unset)" : isa_unavailable(level));
   return kIsaBaseline;
 }
 

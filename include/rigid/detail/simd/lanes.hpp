@@ -2,7 +2,7 @@
 //
 // A formula of detail/formulas/ is a template over its lane type V: a scalar (float, double,
 // or an autodiff scalar for the scalar API), or a SIMD register of lanes (VecD, VecF: GCC's
-// and Clang's vector extensions, 2 lanes of SSE2 or 4 of AVX; VecF8 and the AVX register
+// and Clang's vector extensions, 2 lanes of SSE2 or 4 of AVX; and the AVX register
 // types of detail/arch/). Arithmetic and comparisons read as on scalars; `m ? a : b` selects
 // lane by lane in both compilers. What differs between lane types is here: constants
 // (splat_as, LaneConstant), widening to double and back (widen, narrow), abs and copysign
@@ -108,19 +108,10 @@ struct LaneConstant {
   static T of(long double v) noexcept { return constant<T>(v); }
 };
 
-/// c in x's lane type: T(c) for a scalar (long double, an autodiff scalar); the overloads
-/// below for float, double and the SIMD lane types (which are neither class nor
-/// floating-point types).
-template <class T, std::enable_if_t<std::is_class_v<T> || std::is_floating_point_v<T>, int> = 0>
-EIGEN_ALWAYS_INLINE T splat_as(const T&, double c) noexcept {
-  return T(c);
-}
-EIGEN_ALWAYS_INLINE float splat_as(float, double c) noexcept { return static_cast<float>(c); }
-EIGEN_ALWAYS_INLINE double splat_as(double, double c) noexcept { return c; }
-
-/// out = c in out's lane type (T(c) for a scalar, c in every lane of a vector): splat_as for the
-/// formulas that the dispatched AVX kernels run on 256-bit registers, which return nothing by
-/// value (see detail/formulas/quaternion.hpp).
+/// out = c in out's lane type: T(c) for a scalar (float, double, long double, an autodiff
+/// scalar), c in every lane of a SIMD lane type (VecD, VecF, the AVX registers). Through a
+/// reference, so that the formulas the dispatched AVX kernels run on 256-bit registers return
+/// nothing by value (see detail/formulas/quaternion.hpp).
 template <class T>
 EIGEN_ALWAYS_INLINE void splat_to(T& out, double c) noexcept {
   if constexpr (std::is_class_v<T> || std::is_floating_point_v<T>) {
@@ -129,6 +120,14 @@ EIGEN_ALWAYS_INLINE void splat_to(T& out, double c) noexcept {
     using S = std::remove_reference_t<decltype(out[0])>;
     for (int i = 0; i < int(sizeof(T) / sizeof(S)); ++i) out[i] = static_cast<S>(c);
   }
+}
+
+/// c in x's lane type, as a value (splat_to).
+template <class T>
+EIGEN_ALWAYS_INLINE T splat_as(const T&, double c) noexcept {
+  T out{};
+  splat_to(out, c);
+  return out;
 }
 
 /// The lanes in double: float widened (the polynomials are evaluated in double), double and
@@ -191,7 +190,7 @@ typedef int VecI __attribute__((vector_size(4 * kVecLanes)));
 
 EIGEN_ALWAYS_INLINE VecD splat(double c) noexcept {
   VecD v{};  // (not VecD{} + c, which turns -0.0 into +0.0)
-  for (int i = 0; i < kVecLanes; ++i) v[i] = c;
+  splat_to(v, c);
   return v;
 }
 EIGEN_ALWAYS_INLINE VecD vload(const double* p) noexcept {
@@ -207,20 +206,8 @@ EIGEN_ALWAYS_INLINE VecF vload(const float* p) noexcept {
 }
 EIGEN_ALWAYS_INLINE void vstore(float* p, VecF v) noexcept { __builtin_memcpy(p, &v, sizeof v); }
 
-EIGEN_ALWAYS_INLINE VecD splat_as(VecD, double c) noexcept { return splat(c); }
-#if RIGID_DETAIL_AVX
-/// A register of 8 floats (the same type as __m256), for the AVX register kernels.
-typedef float VecF8 __attribute__((vector_size(32)));
-EIGEN_ALWAYS_INLINE VecF8 splat_as(VecF8, double c) noexcept {
-  const float f = static_cast<float>(c);
-  return VecF8{f, f, f, f, f, f, f, f};
-}
-#endif
 EIGEN_ALWAYS_INLINE VecD widen(VecD x) noexcept { return x; }
 EIGEN_ALWAYS_INLINE VecD widen(VecF x) noexcept { return __builtin_convertvector(x, VecD); }
-EIGEN_ALWAYS_INLINE VecF splat_as(VecF, double c) noexcept {
-  return __builtin_convertvector(splat(c), VecF);
-}
 EIGEN_ALWAYS_INLINE VecD lane_abs(VecD x) noexcept {
   return reinterpret_cast<VecD>(reinterpret_cast<VecL>(x) & ~reinterpret_cast<VecL>(splat(-0.0)));
 }
